@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.20)
+project(gnomon VERSION 0.1.0 LANGUAGES CXX)
+
+# Options are GNOMON_-prefixed so a parent project can set them; tests, tools and the demo
+# build by default only when Gnomon is the top-level project.
+set(_gnomon_top OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(_gnomon_top ON)
+endif()
+option(GNOMON_BUILD_ENGINE "Build the host engine (gnomon::engine)" ${_gnomon_top})
+option(GNOMON_BUILD_DEMO "Build gnomon-render and the demos" ${_gnomon_top})
+option(GNOMON_BUILD_TOOLS "Build the asset generators" ${_gnomon_top})
+option(GNOMON_BUILD_TESTS "Build the test suite" ${_gnomon_top})
+option(GNOMON_WERROR "Treat compiler warnings as errors" ${_gnomon_top})
+
+if(_gnomon_top AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(glm REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warning flags are attached per target (never global) through this interface target.
+add_library(gnomon_warnings INTERFACE)
+target_compile_options(gnomon_warnings INTERFACE -Wall -Wextra $<$<BOOL:${GNOMON_WERROR}>:-Werror>)
+
+add_subdirectory(shadows)
+if(GNOMON_BUILD_ENGINE)
+  add_subdirectory(engine)
+endif()
+if(GNOMON_BUILD_DEMO)
+  add_subdirectory(demo)
+endif()
+if(GNOMON_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(GNOMON_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

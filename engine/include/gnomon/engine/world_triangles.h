@@ -1,0 +1,35 @@
+#pragma once
+// The posed scene flattened into one world-space triangle array (what the module traces).
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "gnomon/engine/job_system.h"
+#include "gnomon/engine/scene.h"
+#include "gnomon/triangle_input.h"
+
+namespace gnomon::engine {
+
+/// Owns the flattened arrays; buffers are reused across frames (grown, never shrunk).
+class WorldTriangles {
+public:
+    /// Writes every mesh instance's triangles, transformed by its node's world matrix (normals
+    /// by the inverse transpose), in node order then index order — deterministic. Runs in
+    /// parallel over triangles. Meshes without colours get white; without normals, none.
+    void flatten(const Scene& scene, const std::vector<glm::mat4>& worldMatrices, JobSystem& jobs);
+
+    gnomon::TriangleInput view() const;
+    std::size_t count() const { return flags_.size(); }
+
+private:
+    std::vector<glm::vec3> positions_, normals_, colors_;
+    std::vector<std::uint8_t> flags_;
+    bool hasNormals_ = false;
+    struct Instance { int mesh; int node; std::size_t firstTriangle; };
+    std::vector<Instance> instances_;
+};
+
+}  // namespace gnomon::engine

@@ -1,0 +1,43 @@
+#pragma once
+// What a frame produces. Buffers are owned by the caller; any may be null to skip it.
+
+#include <cstddef>
+#include <cstdint>
+
+namespace gnomon {
+
+/// Caller-owned output buffers for one frame, row 0 at the top, width x height pixels.
+struct FrameOutput {
+    /// width * height * 4 bytes: sRGB-encoded RGBA8, alpha 255 on surfaces, 0 on background.
+    std::uint8_t* color = nullptr;
+    /// width * height floats: distance from the eye along the normalised pixel ray to the
+    /// visible hit, +inf where the ray hits nothing.
+    float* depth = nullptr;
+    /// lightCount * width * height bytes, light i at offset i * width * height:
+    /// 255 lit, 0 shadowed (or facing away, or outside a spot cone), 128 background.
+    std::uint8_t* masks = nullptr;
+    /// width * height triangle ids of the visible hit, kNoTriangle on background.
+    std::uint32_t* triangleIds = nullptr;
+};
+
+inline constexpr std::uint32_t kNoTriangle = 0xffffffffu;
+
+/// Measurements of one frame. Times are wall-clock milliseconds.
+struct FrameStats {
+    double buildMs = 0.0;                 ///< eye grid and every light grid
+    double eyeMs = 0.0;                   ///< eye rays (share of the tile pass)
+    double shadowMs = 0.0;                ///< shadow rays (share of the tile pass)
+    double shadeMs = 0.0;                 ///< shading and tone mapping (share of the tile pass)
+    double totalMs = 0.0;                 ///< the whole renderFrame call
+    std::uint64_t eyeRays = 0;            ///< one per pixel
+    std::uint64_t shadowQueries = 0;      ///< pixel-light pairs on surfaces
+    std::uint64_t shadowRaysTraced = 0;   ///< queries that needed an any-hit ray
+    std::uint64_t shadowEarlyLit = 0;     ///< queries lit by the cell minimum distance alone
+    std::uint64_t shadowBackFacing = 0;   ///< queries shadowed because the surface faces away
+    std::uint64_t eyeTriangleRefs = 0;    ///< triangle references in the eye grid
+    std::uint64_t lightTriangleRefs = 0;  ///< triangle references in all light grids
+    std::uint64_t skippedTriangles = 0;   ///< degenerate or non-finite input triangles
+    std::size_t gridBytes = 0;            ///< memory held by all grids after this frame
+};
+
+}  // namespace gnomon

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <cstdint>
+
+namespace gnomon {
+
+enum class ShadowMode {
+    kOff,   ///< every surface facing a light is lit by it
+    kHard,  ///< exact hard shadows: one any-hit ray per pixel and light (paper 5.2)
+};
+
+/// Settings of a ShadowSystem. Every default is valid; out-of-range values are clamped and
+/// reported once through RenderResult::message.
+struct Options {
+    ShadowMode shadows = ShadowMode::kHard;
+    /// Eye grid tile edge in pixels (paper 5.1: ~100 so a tile's hit buffers stay in L2).
+    std::uint32_t eyeTileSize = 64;
+    /// Cells per edge of each face of a point light's cube (paper 5.2: 200x200).
+    std::uint32_t cubeFaceResolution = 200;
+    /// Cells per edge of a spot light's grid.
+    std::uint32_t spotResolution = 200;
+    /// Ambient term added to every lit or shadowed surface (linear, times the albedo).
+    float ambient = 0.08f;
+};
+
+}  // namespace gnomon

@@ -1,0 +1,44 @@
+#pragma once
+// The only way Gnomon runs work in parallel: the host engine implements this interface over
+// its own job system (the Jolt model: the scheduler is passed per call, no global pool).
+
+#include <cstddef>
+#include <cstdint>
+
+#include "gnomon/function_ref.h"
+
+namespace gnomon {
+
+/// Work over the index range [begin, end), run on worker `worker` (< workerCount()).
+/// The worker index lets the task use per-worker scratch without locks.
+using RangeTask = FunctionRef<void(std::size_t begin, std::size_t end, std::uint32_t worker)>;
+
+/// Implementer's guide:
+/// - parallelFor calls `task` on disjoint subranges that together cover [0, count) exactly
+///   once, each at most `grain` long (grain 0 means 1), and returns only when all are done;
+/// - two calls running at once never see the same worker index;
+/// - the calling thread may (and should) run subranges itself while it waits;
+/// - tasks passed by Gnomon never throw.
+class TaskScheduler {
+public:
+    virtual ~TaskScheduler() = default;
+
+    /// Number of distinct worker indices tasks may receive; at least 1.
+    virtual std::uint32_t workerCount() const noexcept = 0;
+
+    /// Runs task over [0, count) in chunks of at most `grain` indices; blocks until done.
+    virtual void parallelFor(std::size_t count, std::size_t grain, RangeTask task) = 0;
+};
+
+/// A scheduler that runs everything on the calling thread: the reference for determinism.
+class SerialScheduler final : public TaskScheduler {
+public:
+    std::uint32_t workerCount() const noexcept override { return 1; }
+    void parallelFor(std::size_t count, std::size_t grain, RangeTask task) override {
+        if (grain == 0) grain = 1;
+        for (std::size_t b = 0; b < count; b += grain)
+            task(b, b + grain < count ? b + grain : count, 0);
+    }
+};
+
+}  // namespace gnomon

@@ -1,0 +1,227 @@
+// Orchestration of a frame: validate, build the eye grid and the light grids, run the tile pass,
+// collect statistics. Each step lives in its own file; this one only puts them in order.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <new>
+#include <string>
+
+#include "frame/shadow_system_impl.h"
+#include "geometry/triangle_setup.h"
+
+namespace gnomon {
+namespace detail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+double seconds(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+}
+
+// Clamps settings into their valid ranges; returns a note naming what changed (empty if none).
+std::string clampOptions(Options& o) {
+    std::string note;
+    auto clampU = [&](std::uint32_t& v, std::uint32_t lo, std::uint32_t hi, const char* name) {
+        const std::uint32_t c = std::clamp(v, lo, hi);
+        if (c != v) {
+            note += std::string(note.empty() ? "" : "; ") + "options." + name + " " +
+                    std::to_string(v) + " clamped to " + std::to_string(c);
+            v = c;
+        }
+    };
+    clampU(o.eyeTileSize, 4, 512, "eyeTileSize");
+    clampU(o.cubeFaceResolution, 1, 4096, "cubeFaceResolution");
+    clampU(o.spotResolution, 1, 4096, "spotResolution");
+    if (!(o.ambient >= 0.0f) || !std::isfinite(o.ambient)) {
+        note += std::string(note.empty() ? "" : "; ") + "options.ambient clamped to 0";
+        o.ambient = 0.0f;
+    }
+    return note;
+}
+
+RenderResult invalid(std::string message) {
+    return {Status::kInvalidArgument, std::move(message)};
+}
+
+RenderResult validateLights(std::span<const Light> lights) {
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const Light& l = lights[i];
+        const std::string name = "lights[" + std::to_string(i) + "]";
+        if (!isFinite(l.position)) return invalid(name + ".position is not finite");
+        if (!isFinite(l.color) || l.color.r < 0.0f || l.color.g < 0.0f || l.color.b < 0.0f)
+            return invalid(name + ".color must be finite and non-negative");
+        if (l.type == LightType::kSpot) {
+            if (!isFinite(l.direction) || glm::length(l.direction) == 0.0f)
+                return invalid(name + ".direction must be finite and non-zero");
+            if (!(l.coneAngleDegrees > 0.0f && l.coneAngleDegrees <= 170.0f))
+                return invalid(name + ".coneAngleDegrees " + std::to_string(l.coneAngleDegrees) +
+                               " is outside (0, 170]");
+        }
+    }
+    return {};
+}
+
+}  // namespace
+
+ShadowSystemImpl::ShadowSystemImpl(const Options& o) : options(o) {
+    pendingNote_ = clampOptions(options);
+}
+
+void ShadowSystemImpl::setOptions(const Options& o) {
+    options = o;
+    pendingNote_ = clampOptions(options);
+}
+
+RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskScheduler& scheduler,
+                                           const FrameOutput& output, FrameStats* stats) {
+    const Clock::time_point frameStart = Clock::now();
+    if (input.triangles.count > 0 && !input.triangles.positions)
+        return invalid("triangles.positions is null but triangles.count is " +
+                       std::to_string(input.triangles.count));
+    if (input.triangles.count >= (std::size_t(1) << 31))
+        return invalid("triangles.count " + std::to_string(input.triangles.count) +
+                       " exceeds 2^31 - 1");
+    if (!makeEyeView(input.camera, view_))
+        return invalid(
+            "camera is degenerate (eye == target, up parallel to the view, fov outside "
+            "(0, 180) or a zero image size)");
+    if (RenderResult r = validateLights(input.lights); !r.ok()) return r;
+    RenderResult result;
+    result.message = std::move(pendingNote_);
+    pendingNote_.clear();
+
+    const bool hard = options.shadows == ShadowMode::kHard;
+    const std::size_t lightCount = input.lights.size();
+
+    // Build: eye grid, then one grid per light. Each build is itself parallel over triangles.
+    const Clock::time_point buildStart = Clock::now();
+    eyeGrid_.build(input.triangles, view_, options.eyeTileSize, scheduler);
+    if (hard) {
+        if (lightGrids_.size() < lightCount) lightGrids_.resize(lightCount);
+        for (std::size_t i = 0; i < lightCount; ++i) {
+            const Light& l = input.lights[i];
+            lightGrids_[i].build(
+                input.triangles, l,
+                l.type == LightType::kPoint ? options.cubeFaceResolution : options.spotResolution,
+                scheduler);
+        }
+    }
+    lightGridsUsed_ = hard ? lightCount : 0;
+    const double buildMs = msSince(buildStart);
+
+    // Tile pass.
+    const std::uint32_t workers = std::max<std::uint32_t>(1, scheduler.workerCount());
+    if (scratch_.size() < workers) scratch_.resize(workers);
+    for (TileScratch& s : scratch_) {
+        s.resize(eyeGrid_.tileSize(), lightCount);
+        s.resetCounters();
+    }
+    TileFrame frame;
+    frame.triangles = &input.triangles;
+    frame.view = &view_;
+    frame.eyeGrid = &eyeGrid_;
+    frame.lights = input.lights;
+    frame.lightGrids = lightGrids_.data();
+    frame.options = &options;
+    frame.srgb = &srgb_;
+    frame.output = &output;
+    if (history.valid) {
+        frame.range = history;
+    } else {
+        // First frame: the largest value shading can produce (albedo <= 1).
+        float top = options.ambient;
+        for (const Light& l : input.lights)
+            top += std::max(l.color.r, std::max(l.color.g, l.color.b));
+        frame.range = {0.0f, std::max(top, 1e-6f), true};
+    }
+
+    const Clock::time_point passStart = Clock::now();
+    scheduler.parallelFor(eyeGrid_.tileCount(), 1,
+                          [&](std::size_t b, std::size_t e, std::uint32_t worker) {
+                              TileScratch& s = scratch_[worker];
+                              for (std::size_t tile = b; tile < e; ++tile) {
+                                  const TileRect rect = tileRect(frame, std::uint32_t(tile));
+                                  const Clock::time_point t0 = Clock::now();
+                                  traceEyeTile(frame, rect, s);
+                                  const Clock::time_point t1 = Clock::now();
+                                  traceShadowTile(frame, rect, s);
+                                  const Clock::time_point t2 = Clock::now();
+                                  shadeTile(frame, rect, s);
+                                  const Clock::time_point t3 = Clock::now();
+                                  s.eyeSeconds += seconds(t0, t1);
+                                  s.shadowSeconds += seconds(t1, t2);
+                                  s.shadeSeconds += seconds(t2, t3);
+                              }
+                          });
+    const double passMs = msSince(passStart);
+
+    FrameStats st;
+    double eyeS = 0.0, shadowS = 0.0, shadeS = 0.0;
+    float lo = INFINITY, hi = -INFINITY;
+    for (std::uint32_t w = 0; w < workers; ++w) {
+        const TileScratch& s = scratch_[w];
+        eyeS += s.eyeSeconds;
+        shadowS += s.shadowSeconds;
+        shadeS += s.shadeSeconds;
+        st.shadowQueries += s.shadowQueries;
+        st.shadowRaysTraced += s.shadowTraced;
+        st.shadowEarlyLit += s.shadowEarlyLit;
+        st.shadowBackFacing += s.shadowBackFacing;
+        lo = std::min(lo, s.minIntensity);
+        hi = std::max(hi, s.maxIntensity);
+    }
+    if (hi >= lo) history = {lo, std::max(hi, lo + 1e-6f), true};
+
+    // The tile pass interleaves the three steps per tile; its wall time is split in proportion
+    // to the time the workers spent in each.
+    const double busy = std::max(eyeS + shadowS + shadeS, 1e-12);
+    st.buildMs = buildMs;
+    st.eyeMs = passMs * eyeS / busy;
+    st.shadowMs = passMs * shadowS / busy;
+    st.shadeMs = passMs * shadeS / busy;
+    st.eyeRays = std::uint64_t(view_.width) * view_.height;
+    st.eyeTriangleRefs = eyeGrid_.references();
+    st.skippedTriangles = eyeGrid_.skippedTriangles();
+    st.gridBytes = eyeGrid_.memoryBytes();
+    for (std::size_t i = 0; i < lightGrids_.size(); ++i) {
+        if (i < lightGridsUsed_) st.lightTriangleRefs += lightGrids_[i].references();
+        st.gridBytes += lightGrids_[i].memoryBytes();
+    }
+    st.totalMs = msSince(frameStart);
+    if (stats) *stats = st;
+    return result;
+}
+
+}  // namespace detail
+
+ShadowSystem::ShadowSystem(const Options& options)
+    : impl_(std::make_unique<detail::ShadowSystemImpl>(options)) {}
+ShadowSystem::~ShadowSystem() = default;
+ShadowSystem::ShadowSystem(ShadowSystem&&) noexcept = default;
+ShadowSystem& ShadowSystem::operator=(ShadowSystem&&) noexcept = default;
+
+const Options& ShadowSystem::options() const {
+    return impl_->options;
+}
+void ShadowSystem::setOptions(const Options& options) {
+    impl_->setOptions(options);
+}
+void ShadowSystem::resetHistory() {
+    impl_->history = {};
+}
+
+RenderResult ShadowSystem::renderFrame(const FrameInput& input, TaskScheduler& scheduler,
+                                       const FrameOutput& output, FrameStats* stats) noexcept {
+    try {
+        return impl_->renderFrame(input, scheduler, output, stats);
+    } catch (const std::bad_alloc&) {
+        // Growing a grid or scratch buffer is the only thing on the frame path that can throw.
+        return {Status::kOutOfMemory, "frame failed: out of memory while growing the grids"};
+    }
+}
+
+}  // namespace gnomon

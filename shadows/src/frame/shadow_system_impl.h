@@ -1,0 +1,45 @@
+#pragma once
+// The state a ShadowSystem keeps between frames: grids and per-worker scratch (reused, grown,
+// never shrunk) and the previous frame's tone-mapping range (paper 5.1).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gnomon/shadow_system.h"
+#include "grid/eye_grid.h"
+#include "grid/eye_view.h"
+#include "grid/light_grid.h"
+#include "shade/tone_map.h"
+#include "trace/tile_tracer.h"
+
+namespace gnomon::detail {
+
+class ShadowSystemImpl {
+public:
+    explicit ShadowSystemImpl(const Options& options);
+
+    RenderResult renderFrame(const FrameInput& input, TaskScheduler& scheduler,
+                             const FrameOutput& output, FrameStats* stats);
+
+    const EyeGrid& eyeGrid() const { return eyeGrid_; }
+    std::size_t lightGridCount() const { return lightGridsUsed_; }
+    const LightGrid& lightGrid(std::size_t i) const { return lightGrids_[i]; }
+    const EyeView& eyeView() const { return view_; }
+
+    void setOptions(const Options& options);
+
+    Options options;
+    ToneRange history;  ///< previous frame's range; invalid before the first frame
+
+private:
+    std::string pendingNote_;  // clamping note, reported once by the next frame
+    SrgbEncoder srgb_;
+    EyeView view_;
+    EyeGrid eyeGrid_;
+    std::vector<LightGrid> lightGrids_;
+    std::size_t lightGridsUsed_ = 0;
+    std::vector<TileScratch> scratch_;  // one per worker
+};
+
+}  // namespace gnomon::detail

@@ -1,0 +1,61 @@
+#pragma once
+// The eye perspective grid (paper 5.1): screen tiles, no depth splits. Each tile lists, in
+// ascending triangle id, every triangle whose projection (after near-plane clipping) may cover
+// one of the tile's pixel centres. Per listed triangle the build also stores the setup the tile
+// tracer needs: three edge functions that are linear in pixel coordinates, as in a rasterizer.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "gnomon/task_scheduler.h"
+#include "gnomon/triangle_input.h"
+#include "grid/bin_sort.h"
+#include "grid/eye_view.h"
+
+namespace gnomon::detail {
+
+/// Per-triangle setup for eye rays, camera-relative. For the pixel-centre coordinate (px, py)
+/// edge function i is e_i = c0[i] + px * cx[i] + py * cy[i]; the ray hits the triangle iff
+/// every e_i >= 0 (inclusive, so a shared edge is covered by both neighbours: no cracks), and
+/// then the hit is at t = det / (e_0 + e_1 + e_2) along the unnormalised pixel direction, with
+/// barycentrics (e_0, e_1, e_2) / sum for (v0, v1, v2). Edge normals are pre-multiplied by the
+/// sign of det, so two-sided triangles seen from the back need no second code path.
+struct EyeTriangle {
+    float c0[3], cx[3], cy[3];
+    float det;                    ///< |(v0 - eye) . ((v1 - eye) x (v2 - eye))|, > 0
+    std::int32_t x0, y0, x1, y1;  ///< inclusive pixel rectangle that may be covered
+    bool backFacing;              ///< seen from its back side (only for two-sided triangles)
+};
+
+class EyeGrid {
+public:
+    /// Rebuilds the grid for this frame. `tileSize` is the tile edge in pixels (>= 1).
+    void build(const TriangleInput& triangles, const EyeView& view, std::uint32_t tileSize,
+               TaskScheduler& scheduler);
+
+    std::uint32_t tileSize() const { return tileSize_; }
+    std::uint32_t tilesX() const { return tilesX_; }
+    std::uint32_t tilesY() const { return tilesY_; }
+    std::uint32_t tileCount() const { return tilesX_ * tilesY_; }
+    /// Source triangle ids listed in a tile (row-major tile index), ascending.
+    std::span<const std::uint32_t> tileTriangles(std::uint32_t tile) const {
+        return bins_.cell(tile);
+    }
+    /// Setup of a source triangle; valid only for triangles listed in some tile.
+    const EyeTriangle& triangle(std::uint32_t id) const { return setup_[id]; }
+    /// Input triangles skipped as non-finite or degenerate this frame.
+    std::uint64_t skippedTriangles() const { return skipped_; }
+    std::uint64_t references() const { return bins_.references(); }
+    std::size_t memoryBytes() const;
+
+private:
+    std::uint32_t tileSize_ = 0, tilesX_ = 0, tilesY_ = 0;
+    std::vector<EyeTriangle> setup_;           // indexed by source triangle id
+    std::vector<std::uint32_t> refCount_;      // per source triangle: tiles it is listed in
+    std::vector<std::uint64_t> chunkSkipped_;  // per worker
+    BinSort bins_;
+    std::uint64_t skipped_ = 0;
+};
+
+}  // namespace gnomon::detail

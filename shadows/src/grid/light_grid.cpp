@@ -1,0 +1,201 @@
+#include "grid/light_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+#include "geometry/near_clip.h"
+#include "geometry/point_triangle_distance.h"
+#include "geometry/triangle_setup.h"
+#include "grid/spot_cone.h"
+
+namespace gnomon::detail {
+namespace {
+
+constexpr std::size_t kSetupGrain = 512;
+constexpr float kRelativeNear = 1e-6f;  // as for the eye grid: bounds only
+// Projected bounds grow by this relative amount so that rounding in projecting the vertices can
+// never leave out a cell whose direction meets the triangle (locate() maps directions with the
+// same monotone formula, so containment in the grown bounds implies the cell is listed).
+constexpr float kBoundsGrowth = 1e-5f;
+
+// Face coordinates (u, v, depth) of a light-relative vector. For the cube the components are
+// selected, not computed, so a direction on a face edge has |u| == depth exactly.
+glm::vec3 toFace(const LightFace& f, bool cube, std::uint32_t faceIndex, const glm::vec3& q) {
+    if (cube) {
+        const std::uint32_t k = faceIndex / 2;
+        const float d = (faceIndex & 1) ? -q[k] : q[k];
+        return {q[(k + 1) % 3], q[(k + 2) % 3], d};
+    }
+    return {glm::dot(f.u, q), glm::dot(f.v, q), glm::dot(f.w, q)};
+}
+
+std::uint32_t cellCoord(float x, float extent, std::uint32_t res) {
+    const float c = (x / extent + 1.0f) * 0.5f * float(res);
+    if (!(c > 0.0f)) return 0;
+    if (c >= float(res)) return res - 1;
+    return std::uint32_t(c);
+}
+
+}  // namespace
+
+void LightGrid::build(const TriangleInput& input, const Light& light, std::uint32_t resolution,
+                      TaskScheduler& scheduler) {
+    resolution_ = std::clamp<std::uint32_t>(resolution, 1, 4096);
+    position_ = light.position;
+    const bool cube = light.type == LightType::kPoint;
+    if (cube) {
+        faceCount_ = 6;
+        extent_ = 1.0f;
+        for (std::uint32_t f = 0; f < 6; ++f) {
+            const std::uint32_t k = f / 2;
+            glm::vec3 w(0.0f), u(0.0f), v(0.0f);
+            w[k] = (f & 1) ? -1.0f : 1.0f;
+            u[(k + 1) % 3] = 1.0f;
+            v[(k + 2) % 3] = 1.0f;
+            faces_[f] = {u, v, w};
+        }
+    } else {
+        faceCount_ = 1;
+        cone_ = spotCone(light);
+        extent_ = cone_.tanHalfAngle;
+        const glm::vec3 w = cone_.axis;
+        const glm::vec3 helper = std::fabs(w.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+        const glm::vec3 u = glm::normalize(glm::cross(helper, w));
+        faces_[0] = {u, glm::cross(w, u), w};
+    }
+
+    const std::size_t n = input.count;
+    setup_.resize(n);
+    rects_.resize(n * kMaxFaces);
+    refCount_.resize(n);
+    const std::uint32_t res = resolution_;
+
+    scheduler.parallelFor(n, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t) {
+        for (std::size_t i = b; i < e; ++i) {
+            refCount_[i] = 0;
+            const glm::vec3* v = input.positions + 3 * i;
+            if (isUnusableTriangle(v[0], v[1], v[2])) continue;
+            const glm::vec3 rel[3] = {v[0] - position_, v[1] - position_, v[2] - position_};
+            const EdgeSetup s = edgeSetup(rel[0], rel[1], rel[2]);
+            if (!(s.det != 0.0f) || !std::isfinite(s.det)) continue;
+            // det > 0: the light sees the back face. Closed meshes keep only those (paper 5.2).
+            const bool closed = input.flags && (input.flags[i] & kTriangleClosed);
+            if (closed && s.det < 0.0f) continue;
+            const float sign = s.det > 0.0f ? 1.0f : -1.0f;
+
+            std::uint32_t refs = 0;
+            float scale = std::fmax(maxAbs(rel[0]), std::fmax(maxAbs(rel[1]), maxAbs(rel[2])));
+            for (std::uint32_t f = 0; f < faceCount_; ++f) {
+                FaceRect& r = rects_[i * kMaxFaces + f];
+                r = {1, 1, 0, 0};
+                const glm::vec3 fc[3] = {toFace(faces_[f], cube, f, rel[0]),
+                                         toFace(faces_[f], cube, f, rel[1]),
+                                         toFace(faces_[f], cube, f, rel[2])};
+                const ClippedPolygon poly = clipToNear(fc, kRelativeNear * scale);
+                if (poly.count == 0) continue;
+                float minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY;
+                for (std::uint32_t k = 0; k < poly.count; ++k) {
+                    const float x = poly.v[k].x / poly.v[k].z, y = poly.v[k].y / poly.v[k].z;
+                    minX = std::fmin(minX, x);
+                    maxX = std::fmax(maxX, x);
+                    minY = std::fmin(minY, y);
+                    maxY = std::fmax(maxY, y);
+                }
+                minX -= kBoundsGrowth * (extent_ + std::fabs(minX));
+                minY -= kBoundsGrowth * (extent_ + std::fabs(minY));
+                maxX += kBoundsGrowth * (extent_ + std::fabs(maxX));
+                maxY += kBoundsGrowth * (extent_ + std::fabs(maxY));
+                if (maxX < -extent_ || maxY < -extent_ || minX > extent_ || minY > extent_)
+                    continue;
+                r.x0 = std::uint16_t(cellCoord(minX, extent_, res));
+                r.x1 = std::uint16_t(cellCoord(maxX, extent_, res));
+                r.y0 = std::uint16_t(cellCoord(minY, extent_, res));
+                r.y1 = std::uint16_t(cellCoord(maxY, extent_, res));
+                refs += (r.x1 - r.x0 + 1u) * (r.y1 - r.y0 + 1u);
+            }
+            if (refs == 0) continue;
+            refCount_[i] = refs;
+            LightTriangle& t = setup_[i];
+            for (int k = 0; k < 3; ++k)
+                t.edge[k] = sign * s.n[k];
+            t.det = std::fabs(s.det);
+            // Shrunk by a bound on its own rounding (relative to the coordinates' size, since the
+            // closest point is computed from them), so the stored value stays a lower bound.
+            const float d = originTriangleDistance(rel[0], rel[1], rel[2]);
+            t.minDistance = std::fmax(0.0f, d - 1e-5f * (d + scale));
+        }
+    });
+
+    const std::uint32_t perFace = cellsPerFace();
+    bins_.build(refCount_, faceCount_ * perFace, scheduler, [&](std::size_t i, std::uint32_t* out) {
+        for (std::uint32_t f = 0; f < faceCount_; ++f) {
+            const FaceRect& r = rects_[i * kMaxFaces + f];
+            for (std::uint32_t y = r.y0; y <= r.y1 && r.x0 <= r.x1; ++y)
+                for (std::uint32_t x = r.x0; x <= r.x1; ++x)
+                    *out++ = f * perFace + y * res + x;
+        }
+    });
+
+    const std::uint32_t cells = faceCount_ * perFace;
+    cellMin_.resize(cells);
+    scheduler.parallelFor(cells, 4096, [&](std::size_t b, std::size_t e, std::uint32_t) {
+        for (std::size_t c = b; c < e; ++c) {
+            float m = std::numeric_limits<float>::infinity();
+            for (std::uint32_t id : bins_.cell(std::uint32_t(c)))
+                m = std::fmin(m, setup_[id].minDistance);
+            cellMin_[c] = m;
+        }
+    });
+}
+
+bool LightGrid::locate(const glm::vec3& q, std::uint32_t& face, std::uint32_t& cell) const {
+    glm::vec3 fc;
+    if (faceCount_ == 6) {
+        const float ax = std::fabs(q.x), ay = std::fabs(q.y), az = std::fabs(q.z);
+        const std::uint32_t k = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
+        if (!(q[k] != 0.0f)) return false;
+        face = 2 * k + (q[k] < 0.0f ? 1 : 0);
+        fc = toFace(faces_[face], true, face, q);
+    } else {
+        face = 0;
+        if (!cone_.contains(q)) return false;
+        fc = toFace(faces_[0], false, 0, q);
+    }
+    cell = cellCoord(fc.y / fc.z, extent_, resolution_) * resolution_ +
+           cellCoord(fc.x / fc.z, extent_, resolution_);
+    return true;
+}
+
+glm::vec3 LightGrid::cellDirection(std::uint32_t face, float fx, float fy) const {
+    const LightFace& f = faces_[face];
+    const float x = (fx / float(resolution_) * 2.0f - 1.0f) * extent_;
+    const float y = (fy / float(resolution_) * 2.0f - 1.0f) * extent_;
+    return f.w + x * f.u + y * f.v;
+}
+
+bool LightGrid::occluded(const glm::vec3& q, std::uint32_t face, std::uint32_t cell,
+                         std::uint32_t exclude) const {
+    for (std::uint32_t id : cellTriangles(face, cell)) {
+        if (id == exclude) continue;
+        const LightTriangle& t = setup_[id];
+        const float e0 = glm::dot(q, t.edge[0]);
+        const float e1 = glm::dot(q, t.edge[1]);
+        const float e2 = glm::dot(q, t.edge[2]);
+        if (e0 >= 0.0f && e1 >= 0.0f && e2 >= 0.0f) {
+            // t = det / sum < kShadowSegmentEnd, without the division.
+            if (t.det < kShadowSegmentEnd * (e0 + e1 + e2)) return true;
+        }
+    }
+    return false;
+}
+
+std::size_t LightGrid::memoryBytes() const {
+    return setup_.capacity() * sizeof(LightTriangle) + rects_.capacity() * sizeof(FaceRect) +
+           refCount_.capacity() * sizeof(std::uint32_t) + cellMin_.capacity() * sizeof(float) +
+           bins_.memoryBytes();
+}
+
+}  // namespace gnomon::detail

@@ -1,0 +1,100 @@
+#pragma once
+// A hard-shadow perspective grid for one light (paper 5.2): a cube of six faces for an omni
+// point light, one face over the cone's square footprint for a spot light, no depth splits, so
+// every shadow ray lies in exactly one cell. Closed meshes insert only the triangles whose back
+// faces the light (front-face culling); two-sided meshes insert both sides. Each cell stores a
+// lower bound of the distance from the light to any triangle listed in it.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "gnomon/light.h"
+#include "gnomon/task_scheduler.h"
+#include "gnomon/triangle_input.h"
+#include "grid/bin_sort.h"
+#include "grid/spot_cone.h"
+
+namespace gnomon::detail {
+
+/// A face's frame: face coordinates of a light-relative vector q are (u.q, v.q, w.q); the face
+/// covers directions with |u.q / w.q| <= extent and |v.q / w.q| <= extent.
+struct LightFace {
+    glm::vec3 u, v, w;
+};
+
+/// Light-relative setup of an inserted triangle: for a ray q (from the light to the shading
+/// point, unnormalised) edge i gives q . edge[i]; the ray's line hits the triangle iff all three
+/// are >= 0, at t = det / sum along q. Edge normals are pre-multiplied by the sign of det.
+struct LightTriangle {
+    glm::vec3 edge[3];
+    float det;          ///< |a . (b x c)| with a, b, c relative to the light, > 0
+    float minDistance;  ///< lower bound of the distance from the light to the triangle
+};
+
+/// Per-triangle, per-face inclusive cell rectangle (x0 > x1 when the face is not touched).
+struct FaceRect {
+    std::uint16_t x0, y0, x1, y1;
+};
+
+/// Relative end of the shadow segment: occluders with t >= kShadowSegmentEnd (the hit point is
+/// at t = 1) are ignored, which keeps triangles that share an edge or vertex with the shading
+/// triangle from shadowing it through rounding. Issue 4 replaces this by an error bound.
+inline constexpr float kShadowSegmentEnd = 1.0f - 1e-4f;
+
+class LightGrid {
+public:
+    static constexpr std::uint32_t kMaxFaces = 6;
+
+    /// Rebuilds the grid. `resolution` is the cells per face edge, in [1, 4096].
+    void build(const TriangleInput& triangles, const Light& light, std::uint32_t resolution,
+               TaskScheduler& scheduler);
+
+    std::uint32_t faceCount() const { return faceCount_; }
+    std::uint32_t resolution() const { return resolution_; }
+    const glm::vec3& position() const { return position_; }
+    const LightFace& face(std::uint32_t f) const { return faces_[f]; }
+    float extent() const { return extent_; }
+
+    /// The face and cell (row-major within the face) of the ray from the light along q. Returns
+    /// false when q is zero or, for a spot light, outside the cone. A direction on an edge or
+    /// corner of the cube belongs to exactly one face: ties go to x, then y, then z.
+    bool locate(const glm::vec3& q, std::uint32_t& face, std::uint32_t& cell) const;
+    /// World-space direction through continuous cell coordinates (fx, fy) in [0, resolution] of
+    /// a face (inverse of locate, for tests and debug views).
+    glm::vec3 cellDirection(std::uint32_t face, float fx, float fy) const;
+
+    std::span<const std::uint32_t> cellTriangles(std::uint32_t face, std::uint32_t cell) const {
+        return bins_.cell(face * cellsPerFace() + cell);
+    }
+    float cellMinDistance(std::uint32_t face, std::uint32_t cell) const {
+        return cellMin_[face * cellsPerFace() + cell];
+    }
+    /// Setup of a source triangle; valid only for triangles listed in some cell.
+    const LightTriangle& triangle(std::uint32_t id) const { return setup_[id]; }
+
+    /// Any-hit: is the segment from the light to light + q (t in (0, kShadowSegmentEnd)) blocked
+    /// by a triangle of the cell other than `exclude`?
+    bool occluded(const glm::vec3& q, std::uint32_t face, std::uint32_t cell,
+                  std::uint32_t exclude) const;
+
+    std::uint32_t cellsPerFace() const { return resolution_ * resolution_; }
+    std::uint64_t references() const { return bins_.references(); }
+    std::size_t memoryBytes() const;
+
+private:
+    std::uint32_t faceCount_ = 0, resolution_ = 0;
+    float extent_ = 1.0f;  // tan of the half-angle a face covers
+    SpotCone cone_;        // spot lights only
+    glm::vec3 position_{0.0f};
+    LightFace faces_[kMaxFaces]{};
+    std::vector<LightTriangle> setup_;  // indexed by source triangle id
+    std::vector<FaceRect> rects_;       // kMaxFaces per source triangle
+    std::vector<std::uint32_t> refCount_;
+    std::vector<float> cellMin_;
+    BinSort bins_;
+};
+
+}  // namespace gnomon::detail

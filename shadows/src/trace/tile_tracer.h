@@ -1,0 +1,66 @@
+#pragma once
+// The per-tile pass (paper 5.1-5.2): eye rays in object order into the tile's hit buffers,
+// then one shadow query per hit and light, then shading and tone mapping into the output.
+// The three steps are separate functions so their times can be reported separately.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "gnomon/frame_output.h"
+#include "gnomon/light.h"
+#include "gnomon/options.h"
+#include "gnomon/triangle_input.h"
+#include "grid/eye_grid.h"
+#include "grid/eye_view.h"
+#include "grid/light_grid.h"
+#include "shade/tone_map.h"
+
+namespace gnomon::detail {
+
+/// A worker's buffers for one tile (tileSize^2 pixels, tile-local rows), plus its share of the
+/// frame's counters. Sized once per tile size and light count, reused every frame.
+struct TileScratch {
+    std::vector<float> t;            ///< hit parameter along the unnormalised pixel ray; inf: none
+    std::vector<std::uint32_t> tri;  ///< hit triangle id
+    std::vector<glm::vec3> point;    ///< world-space hit point (from barycentrics)
+    std::vector<glm::vec3> normal;   ///< unit geometric normal turned towards the eye
+    std::vector<glm::vec2> bary;     ///< barycentrics of v1 and v2
+    std::vector<std::uint8_t> lit;   ///< light-major: 255 lit, 0 shadowed
+
+    double eyeSeconds = 0.0, shadowSeconds = 0.0, shadeSeconds = 0.0;
+    std::uint64_t shadowQueries = 0, shadowTraced = 0, shadowEarlyLit = 0, shadowBackFacing = 0;
+    float minIntensity = 0.0f, maxIntensity = 0.0f;
+
+    void resize(std::uint32_t tileSize, std::size_t lightCount);
+    void resetCounters();
+};
+
+/// What every tile of a frame reads.
+struct TileFrame {
+    const TriangleInput* triangles = nullptr;
+    const EyeView* view = nullptr;
+    const EyeGrid* eyeGrid = nullptr;
+    std::span<const Light> lights;
+    const LightGrid* lightGrids = nullptr;  ///< one per light when shadows are on
+    const Options* options = nullptr;
+    ToneRange range;
+    const SrgbEncoder* srgb = nullptr;
+    const FrameOutput* output = nullptr;
+};
+
+/// Pixel rectangle [x0, x1) x [y0, y1) of a tile.
+struct TileRect {
+    std::uint32_t tile;  ///< row-major tile index
+    std::uint32_t x0, y0, x1, y1;
+};
+TileRect tileRect(const TileFrame& frame, std::uint32_t tile);
+
+void traceEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& scratch);
+void traceShadowTile(const TileFrame& frame, const TileRect& rect, TileScratch& scratch);
+void shadeTile(const TileFrame& frame, const TileRect& rect, TileScratch& scratch);
+
+}  // namespace gnomon::detail
