@@ -34,21 +34,18 @@ void traceEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) 
             const float r2 = et.c0[2] + py * et.cy[2];
             float* tRow = s.t.data() + (std::uint32_t(y) - rect.y0) * stride - rect.x0;
             std::uint32_t* idRow = s.tri.data() + (std::uint32_t(y) - rect.y0) * stride - rect.x0;
+            // Branch-free body so the compiler vectorises it across pixels of the row.
             for (int x = x0; x <= x1; ++x) {
                 const float px = float(x) + 0.5f;
                 const float e0 = r0 + px * et.cx[0];
                 const float e1 = r1 + px * et.cx[1];
                 const float e2 = r2 + px * et.cx[2];
-                if (e0 >= 0.0f && e1 >= 0.0f && e2 >= 0.0f) {
-                    const float sum = e0 + e1 + e2;
-                    if (sum > 0.0f) {
-                        const float t = et.det / sum;
-                        if (t < tRow[x]) {
-                            tRow[x] = t;
-                            idRow[x] = id;
-                        }
-                    }
-                }
+                const float sum = e0 + e1 + e2;
+                const float t = et.det / sum;
+                const bool hit =
+                    (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) & (sum > 0.0f) & (t < tRow[x]);
+                tRow[x] = hit ? t : tRow[x];
+                idRow[x] = hit ? id : idRow[x];
             }
         }
     }
