@@ -8,7 +8,8 @@ namespace gnomon {
 
 /// Caller-owned output buffers for one frame, row 0 at the top, width x height pixels.
 struct FrameOutput {
-    /// width * height * 4 bytes: sRGB-encoded RGBA8, alpha 255 on surfaces, 0 on background.
+    /// width * height * 4 bytes: sRGB-encoded RGBA8, opaque (alpha 255) everywhere; background
+    /// pixels hold a constant dark blue-grey.
     std::uint8_t* color = nullptr;
     /// width * height floats: distance from the eye along the normalised pixel ray to the
     /// visible hit, +inf where the ray hits nothing.

@@ -16,7 +16,9 @@ using RangeTask = FunctionRef<void(std::size_t begin, std::size_t end, std::uint
 /// Implementer's guide:
 /// - parallelFor calls `task` on disjoint subranges that together cover [0, count) exactly
 ///   once, each at most `grain` long (grain 0 means 1), and returns only when all are done;
-/// - two calls running at once never see the same worker index;
+/// - two subranges running at the same moment never see the same worker index (a thread
+///   that waits inside a task may run other subranges under its own index meanwhile, so a
+///   task must not hold per-worker scratch across a nested parallelFor);
 /// - the calling thread may (and should) run subranges itself while it waits;
 /// - tasks passed by Gnomon never throw.
 class TaskScheduler {

@@ -8,23 +8,41 @@
 
 namespace gnomon::detail {
 
-/// Edge normals of triangle (a, b, c) given relative to the centre of projection, paired with
-/// the vertex opposite each edge: n[0] = b x c, n[1] = c x a, n[2] = a x b, and det = a . n[0].
-/// A ray r(t) = t q meets the triangle's plane at t = det / (q . (n0 + n1 + n2)) with
-/// barycentrics proportional to q . n[i]. Two triangles sharing an edge compute exactly
-/// negated normals for it (the cross product is antisymmetric in IEEE arithmetic, with
-/// contraction off), which is what makes the inclusive edge test free of cracks.
+/// Normal of the plane through the centre of projection and the directed edge p -> q, equal
+/// to p x q. It is evaluated as base x (other - base) from the lexicographically smaller end:
+/// p x q itself cancels catastrophically when p and q are long and nearly parallel (a 1 mm
+/// triangle seen from 0.6 m lost 3e-5 of relative accuracy, enough to flip edge decisions
+/// against the double-precision reference), while the short edge vector keeps a few ulps. The
+/// canonical base makes the two triangles sharing an edge compute exactly negated normals,
+/// which is what keeps the inclusive edge test free of cracks (contraction must be off).
+inline glm::vec3 edgeNormal(const glm::vec3& p, const glm::vec3& q) {
+    const bool pFirst = p.x != q.x ? p.x < q.x : (p.y != q.y ? p.y < q.y : p.z < q.z);
+    return pFirst ? glm::cross(p, q - p) : -glm::cross(q, p - q);
+}
+
+/// Setup of triangle (a, b, c) given relative to the centre of projection. Edge normals are
+/// paired with the vertex opposite each edge: n[0] for b -> c, n[1] for c -> a, n[2] for
+/// a -> b. A ray r(t) = t q crosses the triangle iff the q . n[i] share one sign; they are
+/// proportional to its barycentrics.
+///
+/// The plane is kept separately: normal = (b - a) x (c - a) and det = a . normal, so the hit
+/// is at t = det / (q . normal). Mathematically normal = n0 + n1 + n2 and det = a . (b x c),
+/// but far from the centre those forms cancel catastrophically (relative depth errors of 1e-4
+/// at 30 m for 1 m triangles were measured against the double-precision reference); the edge
+/// vectors are short, so this form stays accurate to a few ulps.
 struct EdgeSetup {
     glm::vec3 n[3];
+    glm::vec3 normal;
     float det;
 };
 
 inline EdgeSetup edgeSetup(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
     EdgeSetup s;
-    s.n[0] = glm::cross(b, c);
-    s.n[1] = glm::cross(c, a);
-    s.n[2] = glm::cross(a, b);
-    s.det = glm::dot(a, s.n[0]);
+    s.n[0] = edgeNormal(b, c);
+    s.n[1] = edgeNormal(c, a);
+    s.n[2] = edgeNormal(a, b);
+    s.normal = glm::cross(b - a, c - a);
+    s.det = glm::dot(a, s.normal);
     return s;
 }
 

@@ -71,8 +71,8 @@ bool setupTriangle(const glm::vec3* v, bool closed, const EyeView& view, EyeTria
     if (out.x0 > out.x1 || out.y0 > out.y1) return false;
 
     // e_i(px, py) = E_i . direction(px, py), expanded so the per-pixel work is two multiply-adds.
-    for (int i = 0; i < 3; ++i) {
-        const glm::vec3 e = sign * s.n[i];
+    for (int i = 0; i < 4; ++i) {
+        const glm::vec3 e = sign * (i < 3 ? s.n[i] : s.normal);
         out.cx[i] = view.pixelSize * glm::dot(e, view.right);
         out.cy[i] = -view.pixelSize * glm::dot(e, view.up);
         out.c0[i] =

@@ -16,13 +16,13 @@
 namespace gnomon::detail {
 
 /// Per-triangle setup for eye rays, camera-relative. For the pixel-centre coordinate (px, py)
-/// edge function i is e_i = c0[i] + px * cx[i] + py * cy[i]; the ray hits the triangle iff
-/// every e_i >= 0 (inclusive, so a shared edge is covered by both neighbours: no cracks), and
-/// then the hit is at t = det / (e_0 + e_1 + e_2) along the unnormalised pixel direction, with
-/// barycentrics (e_0, e_1, e_2) / sum for (v0, v1, v2). Edge normals are pre-multiplied by the
-/// sign of det, so two-sided triangles seen from the back need no second code path.
+/// edge function i is e_i = c0[i] + px * cx[i] + py * cy[i] (i = 3: the plane function); the
+/// ray hits the triangle iff e_0..e_2 >= 0 (inclusive, so a shared edge is covered by both
+/// neighbours: no cracks) and e_3 > 0, at t = det / e_3 along the unnormalised pixel direction,
+/// with barycentrics e_i / e_3 for (v0, v1, v2). Everything is pre-multiplied by the sign of
+/// det, so two-sided triangles seen from the back need no second code path.
 struct EyeTriangle {
-    float c0[3], cx[3], cy[3];
+    float c0[4], cx[4], cy[4];
     float det;                    ///< |(v0 - eye) . ((v1 - eye) x (v2 - eye))|, > 0
     std::int32_t x0, y0, x1, y1;  ///< inclusive pixel rectangle that may be covered
     bool backFacing;              ///< seen from its back side (only for two-sided triangles)

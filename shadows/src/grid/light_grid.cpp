@@ -121,6 +121,7 @@ void LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
             LightTriangle& t = setup_[i];
             for (int k = 0; k < 3; ++k)
                 t.edge[k] = sign * s.n[k];
+            t.normal = sign * s.normal;
             t.det = std::fabs(s.det);
             // Shrunk by a bound on its own rounding (relative to the coordinates' size, since the
             // closest point is computed from them), so the stored value stays a lower bound.
@@ -184,10 +185,10 @@ bool LightGrid::occluded(const glm::vec3& q, std::uint32_t face, std::uint32_t c
         const float e0 = glm::dot(q, t.edge[0]);
         const float e1 = glm::dot(q, t.edge[1]);
         const float e2 = glm::dot(q, t.edge[2]);
-        if (e0 >= 0.0f && e1 >= 0.0f && e2 >= 0.0f) {
-            // t = det / sum < kShadowSegmentEnd, without the division.
-            if (t.det < kShadowSegmentEnd * (e0 + e1 + e2)) return true;
-        }
+        // t = det / (q . normal) < kShadowSegmentEnd, without the division.
+        if (e0 >= 0.0f && e1 >= 0.0f && e2 >= 0.0f &&
+            t.det < kShadowSegmentEnd * glm::dot(q, t.normal))
+            return true;
     }
     return false;
 }

@@ -27,9 +27,11 @@ struct LightFace {
 
 /// Light-relative setup of an inserted triangle: for a ray q (from the light to the shading
 /// point, unnormalised) edge i gives q . edge[i]; the ray's line hits the triangle iff all three
-/// are >= 0, at t = det / sum along q. Edge normals are pre-multiplied by the sign of det.
+/// are >= 0 and q . normal > 0, at t = det / (q . normal). Pre-multiplied by the sign of det
+/// (geometry/triangle_setup.h explains the separate plane).
 struct LightTriangle {
     glm::vec3 edge[3];
+    glm::vec3 normal;
     float det;          ///< |a . (b x c)| with a, b, c relative to the light, > 0
     float minDistance;  ///< lower bound of the distance from the light to the triangle
 };

@@ -32,6 +32,7 @@ void traceEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) 
             const float r0 = et.c0[0] + py * et.cy[0];
             const float r1 = et.c0[1] + py * et.cy[1];
             const float r2 = et.c0[2] + py * et.cy[2];
+            const float r3 = et.c0[3] + py * et.cy[3];
             float* tRow = s.t.data() + (std::uint32_t(y) - rect.y0) * stride - rect.x0;
             std::uint32_t* idRow = s.tri.data() + (std::uint32_t(y) - rect.y0) * stride - rect.x0;
             // Branch-free body so the compiler vectorises it across pixels of the row.
@@ -40,10 +41,10 @@ void traceEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) 
                 const float e0 = r0 + px * et.cx[0];
                 const float e1 = r1 + px * et.cx[1];
                 const float e2 = r2 + px * et.cx[2];
-                const float sum = e0 + e1 + e2;
-                const float t = et.det / sum;
+                const float plane = r3 + px * et.cx[3];
+                const float t = et.det / plane;
                 const bool hit =
-                    (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) & (sum > 0.0f) & (t < tRow[x]);
+                    (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) & (plane > 0.0f) & (t < tRow[x]);
                 tRow[x] = hit ? t : tRow[x];
                 idRow[x] = hit ? id : idRow[x];
             }
