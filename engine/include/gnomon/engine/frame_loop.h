@@ -28,7 +28,8 @@ public:
 
     /// Update hook, called first each frame with the frame's time in seconds (animation later).
     std::function<void(Scene&, double seconds)> onUpdate;
-    /// Output hook, called last each frame (write files, present).
+    /// Output hook, called last each frame (write files, present); skipped when the module
+    /// rejects the frame, whose buffers then hold nothing defined.
     std::function<void(const gnomon::FrameOutput&)> onOutput;
 
     /// Runs one frame. Returns the module's result; timings of the frame in `timings`.

@@ -18,7 +18,10 @@ class WorldTriangles {
 public:
     /// Writes every mesh instance's triangles, transformed by its node's world matrix (normals
     /// by the inverse transpose), in node order then index order — deterministic. Runs in
-    /// parallel over triangles. Meshes without colours get white; without normals, none.
+    /// parallel over triangles. If any instanced mesh has normals, every triangle gets them
+    /// (the geometric normal for meshes without); if none has, view().normals is null.
+    /// Likewise colours: white for meshes without, view().colors null when no mesh has any.
+    /// A mirroring transform (det < 0) swaps two corners so front faces stay counter-clockwise.
     void flatten(const Scene& scene, const std::vector<glm::mat4>& worldMatrices, JobSystem& jobs);
 
     gnomon::TriangleInput view() const;
