@@ -1,0 +1,198 @@
+#include "cli_options.h"
+
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "number_parse.h"
+
+namespace gnomon::demo {
+namespace {
+
+constexpr const char* kProgram = "gnomon-render";
+
+std::string badValue(const std::string& flag, const std::string& value, const std::string& why) {
+    return std::string(kProgram) + ": " + flag + " " + value + ": " + why;
+}
+
+// The raw strings CLI11 collects; converted and checked afterwards so every message has the
+// same "flag value: reason" shape.
+struct RawOptions {
+    std::string scene, width, height, eye, target, up, fov, shadows, samples, threads, frames;
+    std::vector<std::string> lights;
+    std::string outColor, outDepth, outMask;
+    bool json = false;
+};
+
+std::string oneLine(std::string text) {
+    for (char& c : text) {
+        if (c == '\n' || c == '\r') c = ' ';
+    }
+    while (!text.empty() && text.back() == ' ')
+        text.pop_back();
+    return text;
+}
+
+// Converts each given raw value; returns the first error line or "".
+std::string convert(const RawOptions& raw, const CLI::App& app, RenderOptions& out) {
+    auto given = [&app](const char* flag) { return app.count(flag) > 0; };
+    auto unsignedFlag = [&](const char* flag, const std::string& text, std::uint32_t lo,
+                            std::uint32_t hi, std::uint32_t& value) -> std::string {
+        if (!given(flag)) return {};
+        std::string error = parseUnsigned(text, lo, hi, value);
+        return error.empty() ? error : badValue(flag, text, error);
+    };
+    auto vecFlag = [&](const char* flag, const std::string& text,
+                       std::optional<glm::vec3>& value) -> std::string {
+        if (!given(flag)) return {};
+        glm::vec3 v(0.0f);
+        if (std::string error = parseVec3(text, v); !error.empty()) {
+            return badValue(flag, text, error);
+        }
+        value = v;
+        return {};
+    };
+    auto pathFlag = [&](const char* flag, const std::string& text,
+                        std::filesystem::path& value) -> std::string {
+        if (!given(flag)) return {};
+        if (text.empty()) return std::string(kProgram) + ": " + flag + ": empty file name";
+        value = text;
+        return {};
+    };
+
+    std::string error;
+    if (given("--scene")) {
+        if (raw.scene.empty()) return std::string(kProgram) + ": --scene: empty file name";
+        out.scene = raw.scene;
+    }
+    if (!(error = unsignedFlag("--width", raw.width, 1, kMaxImageEdge, out.width)).empty()) {
+        return error;
+    }
+    if (!(error = unsignedFlag("--height", raw.height, 1, kMaxImageEdge, out.height)).empty()) {
+        return error;
+    }
+    if (!(error = vecFlag("--eye", raw.eye, out.eye)).empty()) return error;
+    if (!(error = vecFlag("--target", raw.target, out.target)).empty()) return error;
+    if (!(error = vecFlag("--up", raw.up, out.up)).empty()) return error;
+    if (out.up && out.up->x == 0.0f && out.up->y == 0.0f && out.up->z == 0.0f) {
+        return badValue("--up", raw.up, "the up vector is zero");
+    }
+    if (out.eye && out.target && *out.eye == *out.target) {
+        return badValue("--eye", raw.eye, "same point as --target " + raw.target);
+    }
+    if (given("--fov")) {
+        float fov = 0.0f;
+        if (std::string why = parseFloat(raw.fov, fov); !why.empty()) {
+            return badValue("--fov", raw.fov, why);
+        }
+        if (!(fov > 0.0f && fov < 180.0f)) {
+            return badValue("--fov", raw.fov, "expected degrees in (0, 180)");
+        }
+        out.fovYDegrees = fov;
+    }
+    for (const std::string& text : raw.lights) {
+        LightSpec spec;
+        if (std::string why = parseLightSpec(text, spec); !why.empty()) {
+            return badValue("--light", text, why);
+        }
+        out.lightTexts.push_back(text);
+        out.lights.push_back(spec);
+    }
+    if (given("--shadows")) {
+        if (raw.shadows == "off") {
+            out.shadows = ShadowRequest::kOff;
+        } else if (raw.shadows == "hard") {
+            out.shadows = ShadowRequest::kHard;
+        } else if (raw.shadows == "soft") {
+            out.shadows = ShadowRequest::kSoft;
+        } else {
+            return badValue("--shadows", raw.shadows, "expected off, hard or soft");
+        }
+    }
+    if (!(error = unsignedFlag("--samples", raw.samples, 1, 65536, out.samples)).empty()) {
+        return error;
+    }
+    if (!(error = unsignedFlag("--threads", raw.threads, 1, kMaxThreads, out.threads)).empty()) {
+        return error;
+    }
+    if (!(error = unsignedFlag("--frames", raw.frames, 1, 1000000, out.frames)).empty()) {
+        return error;
+    }
+    if (!(error = pathFlag("--out-color", raw.outColor, out.outColor)).empty()) return error;
+    if (!(error = pathFlag("--out-depth", raw.outDepth, out.outDepth)).empty()) return error;
+    if (!(error = pathFlag("--out-mask", raw.outMask, out.outMask)).empty()) return error;
+    out.json = raw.json;
+    return {};
+}
+
+}  // namespace
+
+ParseOutcome parseCommandLine(int argc, const char* const* argv) {
+    ParseOutcome outcome;
+    RawOptions raw;
+    CLI::App app{
+        "Gnomon: exact hard shadows by ray tracing perspective grids (one headless frame, "
+        "or many for timing).",
+        kProgram};
+    app.add_option("--scene", raw.scene, ".glb, .gltf or .obj (default: assets/courtyard.glb)");
+    app.add_option("--width", raw.width, "image width in pixels (default 1920)");
+    app.add_option("--height", raw.height, "image height in pixels (default 1200)");
+    app.add_option("--eye", raw.eye, "camera position X,Y,Z (default: scene camera or bounds)");
+    app.add_option("--target", raw.target, "point the camera looks at, X,Y,Z");
+    app.add_option("--up", raw.up, "image up direction X,Y,Z");
+    app.add_option("--fov", raw.fov, "vertical field of view in degrees");
+    app.add_option("--light", raw.lights,
+                   "repeatable: point:X,Y,Z | spot:X,Y,Z:DX,DY,DZ:ANGLE_DEG | dir:DX,DY,DZ | "
+                   "rect:X,Y,Z:UX,UY,UZ:VX,VY,VZ | disk:X,Y,Z:NX,NY,NZ:RADIUS, each optionally "
+                   "ending :R,G,B (default: one point light above the scene)")
+        ->allow_extra_args(false);
+    app.add_option("--shadows", raw.shadows, "off | hard | soft (default hard)");
+    app.add_option("--samples", raw.samples, "soft-shadow rays per pixel (default 8)");
+    app.add_option("--threads", raw.threads, "worker threads (default: hardware threads)");
+    app.add_option("--frames", raw.frames, "frames to render; outputs hold the last (default 1)");
+    app.add_option("--out-color", raw.outColor, "8-bit RGBA PNG");
+    app.add_option("--out-depth", raw.outDepth, "one-channel PFM of eye distances");
+    app.add_option("--out-mask", raw.outMask,
+                   "binary PGM of light 0's shadow mask (light i: F_i.pgm beside it)");
+    app.add_flag("--json", raw.json, "print one JSON object on the last stdout line");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        outcome.action = ParseOutcome::Action::kExit;
+        outcome.exitCode = 0;
+        outcome.helpText = app.help();
+        return outcome;
+    } catch (const CLI::ParseError& e) {
+        outcome.action = ParseOutcome::Action::kExit;
+        outcome.exitCode = kExitBadInput;
+        outcome.message = oneLine(std::string(kProgram) + ": " + e.what());
+        return outcome;
+    } catch (const std::exception& e) {
+        outcome.action = ParseOutcome::Action::kExit;
+        outcome.exitCode = kExitBadInput;
+        outcome.message = oneLine(std::string(kProgram) + ": " + e.what());
+        return outcome;
+    }
+    if (std::string error = convert(raw, app, outcome.options); !error.empty()) {
+        outcome.action = ParseOutcome::Action::kExit;
+        outcome.exitCode = kExitBadInput;
+        outcome.message = oneLine(error);
+    }
+    return outcome;
+}
+
+std::string unsupportedRequest(const RenderOptions& options) {
+    for (std::size_t i = 0; i < options.lights.size(); ++i) {
+        gnomon::Light light;
+        if (std::string why = toModuleLight(options.lights[i], light); !why.empty()) {
+            return std::string(kProgram) + ": --light " + options.lightTexts[i] + ": " + why;
+        }
+    }
+    if (options.shadows == ShadowRequest::kSoft) {
+        return std::string(kProgram) + ": --shadows soft: soft shadows are not yet supported";
+    }
+    return {};
+}
+
+}  // namespace gnomon::demo
