@@ -1,0 +1,12 @@
+# The test suite: GoogleTest under ctest, mirroring the source tree.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(reference)
+add_subdirectory(shadows)
+if(TARGET gnomon::engine)
+  add_subdirectory(engine)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/demo/CMakeLists.txt AND TARGET gnomon::engine)
+  add_subdirectory(demo)
+endif()

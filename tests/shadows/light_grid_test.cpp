@@ -1,0 +1,197 @@
+// Test 3b: light grid invariants. For sampled directions in every cell (interior points and
+// corners), every triangle the ray from the light crosses (both sides for open meshes, only
+// back faces for closed ones) is listed in the cell `locate` returns, and no crossing is nearer
+// than the cell's minimum distance; every listed triangle is at least that far from the light.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include "brute_force_tracer.h"
+#include "grid/light_grid.h"
+#include "test_scenes.h"
+#include "tie_policy.h"
+
+namespace gnomon::testing {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Counts {
+    std::size_t rays = 0, crossings = 0, edgeTies = 0, failures = 0;
+};
+
+// Reports the first few failures of a grid in full, counts all of them.
+#define GNOMON_GRID_FAILURE(counts, what)                     \
+    do {                                                      \
+        if (++(counts).failures <= 10) ADD_FAILURE() << what; \
+    } while (0)
+
+Counts checkGrid(const TestScene& scene, std::size_t lightIndex, std::uint32_t resolution,
+                 std::uint32_t sampledCellsPerFace) {
+    const Light& light = scene.lights[lightIndex];
+    const reference::Triangles tris = reference::toDouble(scene.input());
+    SerialScheduler serial;
+    detail::LightGrid grid;
+    grid.build(scene.input(), light, resolution, serial);
+    const bool spot = light.type == LightType::kSpot;
+    Counts n;
+    EXPECT_EQ(grid.faceCount(), spot ? 1u : 6u);
+    EXPECT_EQ(grid.resolution(), resolution);
+    if (grid.faceCount() != (spot ? 1u : 6u) || grid.resolution() != resolution) return n;
+    const glm::dvec3 l(light.position);
+    const reference::OriginView fromLight(tris, l);
+    const std::string where = scene.name + " light " + std::to_string(lightIndex) + " resolution " +
+                              std::to_string(resolution);
+
+    std::vector<double> distance(tris.size());
+    for (std::size_t i = 0; i < tris.size(); ++i)
+        distance[i] = reference::pointTriangleDistance(l, tris.vertex(i, 0), tris.vertex(i, 1),
+                                                       tris.vertex(i, 2));
+    // Every list: ascending, and its triangles no nearer than the cell's bound.
+    for (std::uint32_t f = 0; f < grid.faceCount(); ++f)
+        for (std::uint32_t c = 0; c < grid.cellsPerFace(); ++c) {
+            const auto list = grid.cellTriangles(f, c);
+            const double bound = grid.cellMinDistance(f, c);
+            for (std::size_t k = 0; k < list.size(); ++k) {
+                const std::uint32_t id = list[k];
+                if (id >= tris.size()) {
+                    GNOMON_GRID_FAILURE(n, where << ": face " << f << " cell " << c
+                                                 << " lists triangle " << id << " of "
+                                                 << tris.size());
+                    return n;
+                }
+                if (k > 0 && !(list[k - 1] < id))
+                    GNOMON_GRID_FAILURE(
+                        n, where << ": face " << f << " cell " << c << " not ascending");
+                if (distance[id] < bound)
+                    GNOMON_GRID_FAILURE(n, where << ": face " << f << " cell " << c
+                                                 << " lists triangle " << id << " at distance "
+                                                 << distance[id] << " below the cell minimum "
+                                                 << bound);
+                if (distance[id] < grid.triangle(id).minDistance)
+                    GNOMON_GRID_FAILURE(n, where << ": triangle " << id << " minDistance "
+                                                 << grid.triangle(id).minDistance
+                                                 << " exceeds its true distance " << distance[id]);
+            }
+        }
+
+    // Every crossing of the ray must be listed in its cell, and no nearer than the cell bound.
+    auto checkRay = [&](const glm::dvec3& dd, std::uint32_t face, std::uint32_t located) {
+        ++n.rays;
+        const auto list = grid.cellTriangles(face, located);
+        const double bound = grid.cellMinDistance(face, located);
+        for (const reference::Crossing& c :
+             reference::crossings(fromLight, tris, dd, reference::Culling::kCasterBack)) {
+            ++n.crossings;
+            const double at = c.t * glm::length(dd);
+            if (!std::binary_search(list.begin(), list.end(), c.triangle)) {
+                if (c.edge < kGridTie) {
+                    ++n.edgeTies;
+                    continue;
+                }
+                GNOMON_GRID_FAILURE(n, where << ": the ray (" << dd.x << ", " << dd.y << ", "
+                                             << dd.z << ") crosses triangle " << c.triangle
+                                             << " at distance " << at << " (edge margin " << c.edge
+                                             << ") but face " << face << " cell " << located
+                                             << " does not list it");
+            } else if (at < bound) {
+                GNOMON_GRID_FAILURE(n, where << ": crossing of triangle " << c.triangle
+                                             << " at distance " << at
+                                             << " is nearer than the cell minimum " << bound);
+            }
+        }
+    };
+    std::mt19937 rng(1234u + resolution * 7u + std::uint32_t(lightIndex));
+    std::uniform_real_distribution<float> unit(0.02f, 0.98f);
+    std::uniform_int_distribution<std::uint32_t> pick(0, grid.cellsPerFace() - 1);
+    const double half = 0.5 * double(light.coneAngleDegrees) * kPi / 180.0;
+    const glm::dvec3 axis = glm::normalize(glm::dvec3(light.direction));
+    for (std::uint32_t f = 0; f < grid.faceCount(); ++f) {
+        const bool all = sampledCellsPerFace >= grid.cellsPerFace();
+        const std::uint32_t cells = all ? grid.cellsPerFace() : sampledCellsPerFace;
+        for (std::uint32_t k = 0; k < cells; ++k) {
+            const std::uint32_t cell = all ? k : pick(rng);
+            const float cx = float(cell % resolution), cy = float(cell / resolution);
+            const float samples[7][2] = {{cx, cy},
+                                         {cx + 1, cy},
+                                         {cx, cy + 1},
+                                         {cx + 1, cy + 1},
+                                         {cx + unit(rng), cy + unit(rng)},
+                                         {cx + unit(rng), cy + unit(rng)},
+                                         {cx + unit(rng), cy + unit(rng)}};
+            for (int s = 0; s < 7; ++s) {
+                const bool interior = s >= 4;
+                const glm::vec3 d = grid.cellDirection(f, samples[s][0], samples[s][1]);
+                std::uint32_t face = 0, located = 0;
+                const bool ok = grid.locate(d, face, located);
+                const glm::dvec3 dd(d);
+                if (spot) {
+                    const double angle =
+                        std::acos(std::clamp(glm::dot(axis, glm::normalize(dd)), -1.0, 1.0));
+                    if (std::abs(angle - half) < 1e-6) continue;  // on the cone: either answer
+                    if (ok != (angle < half))
+                        GNOMON_GRID_FAILURE(n, where << ": locate says "
+                                                     << (ok ? "inside" : "outside")
+                                                     << " the cone for a direction " << angle - half
+                                                     << " rad from its boundary");
+                }
+                if (!ok) continue;
+                if (interior && (face != f || located != cell))
+                    GNOMON_GRID_FAILURE(n, where << ": cellDirection(" << f << ", " << samples[s][0]
+                                                 << ", " << samples[s][1] << ") locates to face "
+                                                 << face << " cell " << located << ", not " << f
+                                                 << "/" << cell);
+                checkRay(dd, face, located);
+            }
+        }
+    }
+    // Rays aimed at points of every triangle the grid must hold: random interior points and
+    // the corners (a corner ray touches its own triangle only at the boundary: an edge tie).
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+        const glm::dvec3 a = tris.vertex(i, 0), b = tris.vertex(i, 1), c = tris.vertex(i, 2);
+        for (int k = 0; k < 6; ++k) {
+            glm::dvec3 w;
+            if (k < 3) {
+                w = glm::dvec3(0.0);
+                w[k] = 1.0;
+            } else {
+                w = glm::dvec3(unit(rng), unit(rng), unit(rng));
+                w /= w.x + w.y + w.z;
+            }
+            const glm::vec3 d(w.x * a + w.y * b + w.z * c - l);
+            std::uint32_t face = 0, located = 0;
+            if (!grid.locate(d, face, located)) continue;
+            checkRay(glm::dvec3(d), face, located);
+        }
+    }
+    std::printf(
+        "[light grid] %s: %zu rays, %zu crossings, %zu missing at edge ties, %zu failures\n",
+        where.c_str(), n.rays, n.crossings, n.edgeTies, n.failures);
+    EXPECT_EQ(n.failures, 0u) << where;
+    return n;
+}
+
+class LightGridInvariant : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LightGridInvariant, ListsCoverRaysAndBoundDistances) {
+    const TestScene scene = generatedScene(GetParam());
+    for (std::size_t l = 0; l < scene.lights.size(); ++l) {
+        std::size_t crossings = 0;
+        for (std::uint32_t res : {1u, 7u, 32u, 200u})  // 200: the default, cells sampled
+            crossings += checkGrid(scene, l, res, res == 200 ? 600 : res * res).crossings;
+        EXPECT_GT(crossings, 1000u) << "light " << l << " should see the scene";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Generated, LightGridInvariant, ::testing::ValuesIn(generatedSceneNames()),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace gnomon::testing
