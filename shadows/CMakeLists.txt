@@ -1,6 +1,7 @@
 # gnomon::shadows — the module. GLM and the standard library only; never the engine.
 add_library(gnomon_shadows
   src/frame/shadow_system.cpp
+  src/grid/bin_sort.cpp
   src/grid/eye_grid.cpp
   src/grid/light_grid.cpp
   src/trace/tile_scratch.cpp
