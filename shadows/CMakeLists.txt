@@ -21,3 +21,23 @@ target_compile_features(gnomon_shadows PUBLIC cxx_std_20)
 # evaluated with exactly negated results in its two triangles (geometry/triangle_setup.h).
 target_compile_options(gnomon_shadows PRIVATE -ffp-contract=off)
 set_target_properties(gnomon_shadows PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# --- Installation (package files: cmake/GnomonInstall.cmake) ---------------------------------
+if(GNOMON_INSTALL)
+  set_target_properties(gnomon_shadows PROPERTIES
+    EXPORT_NAME shadows
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR})
+  # A static library lists its private dependencies in its link interface as $<LINK_ONLY:...>;
+  # gnomon_warnings only carries this build's warning flags, so keep it out of the export.
+  get_target_property(_gnomon_link_interface gnomon_shadows INTERFACE_LINK_LIBRARIES)
+  list(TRANSFORM _gnomon_link_interface REPLACE "^\\$<LINK_ONLY:gnomon_warnings>$"
+       "$<LINK_ONLY:$<BUILD_INTERFACE:gnomon_warnings>>")
+  set_property(TARGET gnomon_shadows PROPERTY INTERFACE_LINK_LIBRARIES ${_gnomon_link_interface})
+  install(TARGETS gnomon_shadows EXPORT gnomonTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY include/gnomon DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          FILES_MATCHING PATTERN "*.h")
+endif()

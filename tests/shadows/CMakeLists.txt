@@ -17,7 +17,7 @@ endif()
 set(_gnomon_shadow_tests eye_visibility hard_shadow eye_grid light_grid light_grid_locate
                          mesh_closure)
 if(TARGET gnomon::engine)
-  list(APPEND _gnomon_shadow_tests determinism)
+  list(APPEND _gnomon_shadow_tests determinism steady_state_alloc)
 endif()
 foreach(t IN LISTS _gnomon_shadow_tests)
   add_executable(${t}_test ${t}_test.cpp)

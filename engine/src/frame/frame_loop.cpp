@@ -27,7 +27,7 @@ gnomon::RenderResult FrameLoop::runFrame(double seconds, const gnomon::Camera& c
     const Clock::time_point updated = Clock::now();
 
     // World matrices are part of posing the scene, so they count as flattening.
-    scene_.computeWorldMatrices(worldMatrices_);
+    scene_.computeWorldMatrices(worldMatrices_, traversal_);
     world_.flatten(scene_, worldMatrices_, jobs_);
     const Clock::time_point flattened = Clock::now();
 

@@ -28,8 +28,13 @@ void Bounds::extend(const glm::vec3& p) {
 }
 
 void Scene::computeWorldMatrices(std::vector<glm::mat4>& out) const {
+    NodeTraversalScratch scratch;
+    computeWorldMatrices(out, scratch);
+}
+
+void Scene::computeWorldMatrices(std::vector<glm::mat4>& out, NodeTraversalScratch& scratch) const {
     out.assign(nodes.size(), glm::mat4(1.0f));
-    detail::visitNodesDepthFirst(*this, [&](int node, int parent) {
+    detail::visitNodesDepthFirst(*this, scratch, [&](int node, int parent) {
         const glm::mat4 local = nodes[node].localMatrix();
         out[node] = parent < 0 ? local : out[parent] * local;
     });

@@ -57,7 +57,7 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
     instances_.clear();
     std::size_t total = 0;
     bool anyNormals = false, anyColors = false;
-    detail::visitMeshInstances(scene, [&](int node, int mesh) {
+    detail::visitMeshInstances(scene, traversal_, [&](int node, int mesh) {
         const Mesh& m = scene.meshes[mesh];
         if (m.triangleCount() == 0) return;
         instances_.push_back({mesh, node, total});

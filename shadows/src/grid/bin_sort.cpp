@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "grid/grow.h"
+
 namespace gnomon::detail {
 namespace {
 
@@ -29,7 +31,7 @@ void BinSort::prepare(std::span<const std::uint32_t> refCount, std::uint32_t cel
     }
     offset_[n] = total;
     total_ = total;
-    pairCell_.resize(total);
+    resizeWithHeadroom(pairCell_, total);
 }
 
 void BinSort::sortByCell(TaskScheduler& scheduler) {
@@ -60,8 +62,8 @@ void BinSort::sortByCell(TaskScheduler& scheduler) {
     }
     bandStart_[bands] = running;
     // Level 1c: scatter into bands.
-    bandedCell_.resize(total_);
-    bandedTri_.resize(total_);
+    resizeWithHeadroom(bandedCell_, total_);
+    resizeWithHeadroom(bandedTri_, total_);
     scheduler.parallelFor(kChunks, 1, [&](std::size_t b, std::size_t e, std::uint32_t) {
         for (std::size_t k = b; k < e; ++k) {
             std::uint32_t* cursor = chunkBand_.data() + k * bands;
@@ -77,7 +79,7 @@ void BinSort::sortByCell(TaskScheduler& scheduler) {
 
     // Level 2: each band sorted by cell, independently. start_[c] is first used as a count.
     start_.resize(std::size_t(cellCount_) + 1);
-    items_.resize(total_);
+    resizeWithHeadroom(items_, total_);
     scheduler.parallelFor(bands, 1, [&](std::size_t b, std::size_t e, std::uint32_t) {
         for (std::size_t band = b; band < e; ++band) {
             const std::uint32_t c0 = std::uint32_t(band) << bandShift_;

@@ -47,6 +47,7 @@ private:
     gnomon::ShadowSystem shadows_;
     WorldTriangles world_;
     std::vector<glm::mat4> worldMatrices_;
+    NodeTraversalScratch traversal_;
 };
 
 }  // namespace gnomon::engine

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
@@ -14,19 +15,19 @@ namespace gnomon::engine {
 
 /// How a mesh's "closed" flag was decided.
 enum class ClosureOverride {
-    kAuto,        ///< edge-manifold check at load time (gnomon::isEdgeManifold)
-    kForceClosed, ///< trust the asset: closed
-    kForceOpen,   ///< trust the asset: two-sided
+    kAuto,         ///< edge-manifold check at load time (gnomon::isEdgeManifold)
+    kForceClosed,  ///< trust the asset: closed
+    kForceOpen,    ///< trust the asset: two-sided
 };
 
 /// One renderable mesh: every triangle primitive of a glTF mesh, concatenated.
 struct Mesh {
     std::string name;
-    std::vector<glm::vec3> positions;  ///< object space
-    std::vector<glm::vec3> normals;    ///< empty, or one per position
-    std::vector<glm::vec3> colors;     ///< empty, or one linear RGB per position
-    std::vector<std::uint32_t> indices;///< 3 per triangle, each < positions.size()
-    bool closed = false;               ///< decided at load (see ClosureOverride)
+    std::vector<glm::vec3> positions;    ///< object space
+    std::vector<glm::vec3> normals;      ///< empty, or one per position
+    std::vector<glm::vec3> colors;       ///< empty, or one linear RGB per position
+    std::vector<std::uint32_t> indices;  ///< 3 per triangle, each < positions.size()
+    bool closed = false;                 ///< decided at load (see ClosureOverride)
     std::size_t triangleCount() const { return indices.size() / 3; }
 };
 
@@ -58,6 +59,13 @@ struct Bounds {
     glm::vec3 extent() const { return max - min; }
 };
 
+/// Reusable buffers of a node-hierarchy traversal, so that per-frame traversals (world
+/// matrices, flattening) allocate nothing once they have seen the largest hierarchy.
+struct NodeTraversalScratch {
+    std::vector<std::uint8_t> seen;
+    std::vector<std::pair<int, int>> stack;  ///< (node, parent)
+};
+
 struct Scene {
     std::vector<Mesh> meshes;
     std::vector<Node> nodes;
@@ -67,6 +75,8 @@ struct Scene {
     /// World matrix of every node (parents before children), written into `out`
     /// (resized to nodes.size()). Nodes not reachable from roots get identity.
     void computeWorldMatrices(std::vector<glm::mat4>& out) const;
+    /// The same, reusing `scratch` (the per-frame form).
+    void computeWorldMatrices(std::vector<glm::mat4>& out, NodeTraversalScratch& scratch) const;
     /// World-space bounds of every mesh instance.
     Bounds worldBounds() const;
     std::size_t instancedTriangleCount() const;

@@ -31,8 +31,13 @@ private:
     std::vector<glm::vec3> positions_, normals_, colors_;
     std::vector<std::uint8_t> flags_;
     bool hasNormals_ = false;
-    struct Instance { int mesh; int node; std::size_t firstTriangle; };
+    struct Instance {
+        int mesh;
+        int node;
+        std::size_t firstTriangle;
+    };
     std::vector<Instance> instances_;
+    NodeTraversalScratch traversal_;
 };
 
 }  // namespace gnomon::engine
