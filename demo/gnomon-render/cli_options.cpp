@@ -19,6 +19,7 @@ std::string badValue(const std::string& flag, const std::string& value, const st
 // same "flag value: reason" shape.
 struct RawOptions {
     std::string scene, width, height, eye, target, up, fov, shadows, samples, threads, frames;
+    std::string tileSize, cubeResolution, spotResolution;
     std::vector<std::string> lights;
     std::string outColor, outDepth, outMask;
     bool json = false;
@@ -118,6 +119,21 @@ std::string convert(const RawOptions& raw, const CLI::App& app, RenderOptions& o
     if (!(error = unsignedFlag("--frames", raw.frames, 1, 1000000, out.frames)).empty()) {
         return error;
     }
+    // Grid settings: an extension of the CONTRACT, for measuring cell sizes.
+    const struct {
+        const char* flag;
+        const std::string& raw;
+        std::uint32_t lo, hi;
+        std::optional<std::uint32_t>& out;
+    } grids[] = {{"--tile-size", raw.tileSize, 4, 512, out.tileSize},
+                 {"--light-res", raw.cubeResolution, 1, 4096, out.cubeResolution},
+                 {"--spot-res", raw.spotResolution, 1, 4096, out.spotResolution}};
+    for (const auto& g : grids) {
+        if (!given(g.flag)) continue;
+        std::uint32_t value = 0;
+        if (!(error = unsignedFlag(g.flag, g.raw, g.lo, g.hi, value)).empty()) return error;
+        g.out = value;
+    }
     if (!(error = pathFlag("--out-color", raw.outColor, out.outColor)).empty()) return error;
     if (!(error = pathFlag("--out-depth", raw.outDepth, out.outDepth)).empty()) return error;
     if (!(error = pathFlag("--out-mask", raw.outMask, out.outMask)).empty()) return error;
@@ -150,6 +166,11 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
     app.add_option("--samples", raw.samples, "soft-shadow rays per pixel (default 8)");
     app.add_option("--threads", raw.threads, "worker threads (default: hardware threads)");
     app.add_option("--frames", raw.frames, "frames to render; outputs hold the last (default 1)");
+    app.add_option("--tile-size", raw.tileSize, "eye grid tile edge in pixels, 4..512");
+    app.add_option("--light-res", raw.cubeResolution,
+                   "cells per cube-face edge of point-light grids, 1..4096 (default 200)");
+    app.add_option("--spot-res", raw.spotResolution,
+                   "cells per edge of spot-light grids, 1..4096 (default 200)");
     app.add_option("--out-color", raw.outColor, "8-bit RGBA PNG");
     app.add_option("--out-depth", raw.outDepth, "one-channel PFM of eye distances");
     app.add_option("--out-mask", raw.outMask,

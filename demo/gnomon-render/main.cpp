@@ -137,6 +137,9 @@ int run(int argc, char** argv) {
     gnomon::Options moduleOptions;
     moduleOptions.shadows = options.shadows == ShadowRequest::kOff ? gnomon::ShadowMode::kOff
                                                                    : gnomon::ShadowMode::kHard;
+    if (options.tileSize) moduleOptions.eyeTileSize = *options.tileSize;
+    if (options.cubeResolution) moduleOptions.cubeFaceResolution = *options.cubeResolution;
+    if (options.spotResolution) moduleOptions.spotResolution = *options.spotResolution;
     engine::FrameLoop loop(scene, jobs, moduleOptions);
 
     const std::size_t pixels = std::size_t{options.width} * options.height;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <glm/geometric.hpp>
 
@@ -24,6 +25,9 @@ void shadeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
     const float lo = frame.range.min;
     const float scale = 1.0f / std::max(frame.range.max - frame.range.min, 1e-12f);
     std::uint8_t* color = frame.output->color;
+    // Locals, not the scratch fields: stores through `s` may alias the output bytes, which
+    // keeps the compiler from holding the range in registers.
+    float minIntensity = s.minIntensity, maxIntensity = s.maxIntensity;
 
     for (std::uint32_t y = 0; y < h; ++y) {
         for (std::uint32_t x = 0; x < w; ++x) {
@@ -57,16 +61,18 @@ void shadeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                 irradiance += frame.lights[l].color * std::max(0.0f, glm::dot(n, toLight));
             }
             const glm::vec3 c = albedo * irradiance;
-            s.minIntensity = std::min(s.minIntensity, std::min(c.r, std::min(c.g, c.b)));
-            s.maxIntensity = std::max(s.maxIntensity, std::max(c.r, std::max(c.g, c.b)));
+            minIntensity = std::min(minIntensity, std::min(c.r, std::min(c.g, c.b)));
+            maxIntensity = std::max(maxIntensity, std::max(c.r, std::max(c.g, c.b)));
             if (o) {
-                o[0] = frame.srgb->encode((c.r - lo) * scale);
-                o[1] = frame.srgb->encode((c.g - lo) * scale);
-                o[2] = frame.srgb->encode((c.b - lo) * scale);
-                o[3] = 255;
+                const std::uint8_t rgba[4] = {frame.srgb->encode((c.r - lo) * scale),
+                                              frame.srgb->encode((c.g - lo) * scale),
+                                              frame.srgb->encode((c.b - lo) * scale), 255};
+                std::memcpy(o, rgba, 4);  // one store instead of four
             }
         }
     }
+    s.minIntensity = minIntensity;
+    s.maxIntensity = maxIntensity;
 }
 
 }  // namespace gnomon::detail
