@@ -77,6 +77,7 @@ nlohmann::ordered_json jsonReport(const RunReport& report) {
     j["eye_triangle_refs"] = last.eyeTriangleRefs;
     j["light_triangle_refs"] = last.lightTriangleRefs;
     j["skipped_triangles"] = last.skippedTriangles;
+    j["kernel_path"] = last.kernelPath ? last.kernelPath : "";
     j["tile_size"] = report.tileSize;
     j["light_grid_resolution"] = report.lightGridResolution;
     j["spot_grid_resolution"] = report.spotGridResolution;

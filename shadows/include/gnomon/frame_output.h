@@ -39,6 +39,7 @@ struct FrameStats {
     std::uint64_t lightTriangleRefs = 0;  ///< triangle references in all light grids
     std::uint64_t skippedTriangles = 0;   ///< degenerate or non-finite input triangles
     std::size_t gridBytes = 0;            ///< memory held by all grids after this frame
+    const char* kernelPath = "";          ///< ISA of the kernels that ran ("avx512", ...)
 };
 
 }  // namespace gnomon

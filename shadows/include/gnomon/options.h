@@ -9,6 +9,15 @@ enum class ShadowMode {
     kHard,  ///< exact hard shadows: one any-hit ray per pixel and light (paper 5.2)
 };
 
+/// Instruction set of the tracing kernels.
+enum class SimdPath {
+    kAuto,    ///< the widest this CPU runs (chosen once, at creation)
+    kScalar,  ///< one lane: the reference the SIMD paths are tested against
+    kSse2,    ///< 4 lanes
+    kAvx2,    ///< 8 lanes
+    kAvx512,  ///< 16 lanes
+};
+
 /// Settings of a ShadowSystem. Every default is valid; out-of-range values are clamped and
 /// reported once through RenderResult::message.
 struct Options {
@@ -19,6 +28,8 @@ struct Options {
     std::uint32_t cubeFaceResolution = 200;
     /// Cells per edge of a spot light's grid.
     std::uint32_t spotResolution = 200;
+    /// Kernel instruction set; a path the CPU cannot run falls back to the widest it can.
+    SimdPath simd = SimdPath::kAuto;
     /// Ambient term added to every lit or shadowed surface (linear, times the albedo).
     float ambient = 0.08f;
 };

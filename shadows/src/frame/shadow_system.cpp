@@ -9,6 +9,7 @@
 
 #include "frame/shadow_system_impl.h"
 #include "geometry/triangle_setup.h"
+#include "trace/eye_raster.h"
 
 namespace gnomon {
 namespace detail {
@@ -43,6 +44,32 @@ std::string clampOptions(Options& o) {
     return note;
 }
 
+// The requested kernel ISA, or the widest this CPU runs when it asks for more (noted).
+KernelIsa chooseIsa(SimdPath requested, std::string& note) {
+    const KernelIsa best = detectKernelIsa();
+    KernelIsa want = best;
+    switch (requested) {
+        case SimdPath::kAuto:
+            return best;
+        case SimdPath::kScalar:
+            want = KernelIsa::kScalar;
+            break;
+        case SimdPath::kSse2:
+            want = KernelIsa::kSse2;
+            break;
+        case SimdPath::kAvx2:
+            want = KernelIsa::kAvx2;
+            break;
+        case SimdPath::kAvx512:
+            want = KernelIsa::kAvx512;
+            break;
+    }
+    if (want <= best) return want;
+    note += std::string(note.empty() ? "" : "; ") + "options.simd " + kernelIsaName(want) +
+            " is not supported by this CPU; using " + kernelIsaName(best);
+    return best;
+}
+
 RenderResult invalid(std::string message) {
     return {Status::kInvalidArgument, std::move(message)};
 }
@@ -67,13 +94,14 @@ RenderResult validateLights(std::span<const Light> lights) {
 
 }  // namespace
 
-ShadowSystemImpl::ShadowSystemImpl(const Options& o) : options(o) {
-    pendingNote_ = clampOptions(options);
+ShadowSystemImpl::ShadowSystemImpl(const Options& o) {
+    setOptions(o);
 }
 
 void ShadowSystemImpl::setOptions(const Options& o) {
     options = o;
     pendingNote_ = clampOptions(options);
+    isa_ = chooseIsa(options.simd, pendingNote_);
 }
 
 RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskScheduler& scheduler,
@@ -129,6 +157,7 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     frame.options = &options;
     frame.srgb = &srgb_;
     frame.output = &output;
+    frame.eyeRaster = eyeRasterFor(isa_);
     if (history.valid) {
         frame.range = history;
     } else {
@@ -184,6 +213,7 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     st.shadowMs = passMs * shadowS / busy;
     st.shadeMs = passMs * shadeS / busy;
     st.eyeRays = std::uint64_t(view_.width) * view_.height;
+    st.kernelPath = kernelIsaName(isa_);
     st.eyeTriangleRefs = eyeGrid_.references();
     st.skippedTriangles = eyeGrid_.skippedTriangles();
     st.gridBytes = eyeGrid_.memoryBytes();

@@ -11,6 +11,7 @@
 #include "grid/eye_view.h"
 #include "grid/light_grid.h"
 #include "shade/tone_map.h"
+#include "simd/kernel_isa.h"
 #include "trace/tile_tracer.h"
 
 namespace gnomon::detail {
@@ -26,6 +27,7 @@ public:
     std::size_t lightGridCount() const { return lightGridsUsed_; }
     const LightGrid& lightGrid(std::size_t i) const { return lightGrids_[i]; }
     const EyeView& eyeView() const { return view_; }
+    KernelIsa kernelIsa() const { return isa_; }
 
     void setOptions(const Options& options);
 
@@ -33,7 +35,8 @@ public:
     ToneRange history;  ///< previous frame's range; invalid before the first frame
 
 private:
-    std::string pendingNote_;  // clamping note, reported once by the next frame
+    std::string pendingNote_;             // clamping note, reported once by the next frame
+    KernelIsa isa_ = KernelIsa::kScalar;  // chosen when the options are set
     SrgbEncoder srgb_;
     EyeView view_;
     EyeGrid eyeGrid_;

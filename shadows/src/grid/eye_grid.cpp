@@ -80,6 +80,8 @@ bool setupTriangle(const glm::vec3* v, bool closed, const EyeView& view, EyeTria
     }
     out.det = std::fabs(s.det);
     out.backFacing = backFacing;
+    // Turned towards the eye: det < 0 means the normal already faces it (front face).
+    out.normal = glm::normalize(backFacing ? -s.normal : s.normal);
     return true;
 }
 

@@ -8,6 +8,8 @@
 #include <span>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "gnomon/task_scheduler.h"
 #include "gnomon/triangle_input.h"
 #include "grid/bin_sort.h"
@@ -24,6 +26,7 @@ namespace gnomon::detail {
 struct EyeTriangle {
     float c0[4], cx[4], cy[4];
     float det;                    ///< |(v0 - eye) . ((v1 - eye) x (v2 - eye))|, > 0
+    glm::vec3 normal;             ///< unit geometric normal, turned towards the eye
     std::int32_t x0, y0, x1, y1;  ///< inclusive pixel rectangle that may be covered
     bool backFacing;              ///< seen from its back side (only for two-sided triangles)
 };

@@ -17,8 +17,8 @@ constexpr std::uint8_t kBackground[4] = {26, 30, 40, 255};
 }  // namespace
 
 void shadeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
-    const std::uint32_t stride = frame.eyeGrid->tileSize();
-    const std::size_t tilePixels = std::size_t(stride) * stride;
+    const std::uint32_t stride = s.stride;
+    const std::size_t tilePixels = std::size_t(stride) * frame.eyeGrid->tileSize();
     const std::uint32_t w = rect.x1 - rect.x0, h = rect.y1 - rect.y0;
     const TriangleInput& in = *frame.triangles;
     const float ambient = frame.options->ambient;

@@ -13,8 +13,8 @@ constexpr std::uint8_t kLit = 255, kShadowed = 0, kBackground = 128;
 }
 
 void traceShadowTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
-    const std::uint32_t stride = frame.eyeGrid->tileSize();
-    const std::size_t tilePixels = std::size_t(stride) * stride;
+    const std::uint32_t stride = s.stride;
+    const std::size_t tilePixels = std::size_t(stride) * frame.eyeGrid->tileSize();
     const std::uint32_t w = rect.x1 - rect.x0, h = rect.y1 - rect.y0;
     const bool hard = frame.options->shadows == ShadowMode::kHard;
     const FrameOutput& out = *frame.output;

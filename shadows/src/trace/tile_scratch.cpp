@@ -5,7 +5,8 @@
 namespace gnomon::detail {
 
 void TileScratch::resize(std::uint32_t tileSize, std::size_t lightCount) {
-    const std::size_t pixels = std::size_t(tileSize) * tileSize;
+    stride = (tileSize + 15u) & ~15u;
+    const std::size_t pixels = std::size_t(stride) * tileSize;
     t.resize(pixels);
     tri.resize(pixels);
     point.resize(pixels);

@@ -30,6 +30,9 @@ struct TileScratch {
     std::vector<glm::vec3> normal;   ///< unit geometric normal turned towards the eye
     std::vector<glm::vec2> bary;     ///< barycentrics of v1 and v2
     std::vector<std::uint8_t> lit;   ///< light-major: 255 lit, 0 shadowed
+    /// Row length of every buffer above: the tile edge rounded up to 16, so that a kernel
+    /// vector of up to 16 lanes never leaves its row.
+    std::uint32_t stride = 0;
 
     double eyeSeconds = 0.0, shadowSeconds = 0.0, shadeSeconds = 0.0;
     std::uint64_t shadowQueries = 0, shadowTraced = 0, shadowEarlyLit = 0, shadowBackFacing = 0;
@@ -38,6 +41,18 @@ struct TileScratch {
     void resize(std::uint32_t tileSize, std::size_t lightCount);
     void resetCounters();
 };
+
+/// Pixel rectangle [x0, x1) x [y0, y1) of a tile.
+struct TileRect {
+    std::uint32_t tile;  ///< row-major tile index
+    std::uint32_t x0, y0, x1, y1;
+};
+
+/// The eye kernel (trace/eye_raster.h): one triangle into a tile's hit buffers t and tri, rows
+/// `stride` long. Only pixels of the triangle's rectangle inside `rect` change, and only where
+/// the triangle is strictly nearer.
+using EyeRasterFn = void (*)(const EyeTriangle& et, std::uint32_t id, const TileRect& rect,
+                             std::uint32_t stride, float* t, std::uint32_t* tri);
 
 /// What every tile of a frame reads.
 struct TileFrame {
@@ -50,13 +65,9 @@ struct TileFrame {
     ToneRange range;
     const SrgbEncoder* srgb = nullptr;
     const FrameOutput* output = nullptr;
+    EyeRasterFn eyeRaster = nullptr;  ///< for this CPU, chosen once per ShadowSystem
 };
 
-/// Pixel rectangle [x0, x1) x [y0, y1) of a tile.
-struct TileRect {
-    std::uint32_t tile;  ///< row-major tile index
-    std::uint32_t x0, y0, x1, y1;
-};
 TileRect tileRect(const TileFrame& frame, std::uint32_t tile);
 
 void traceEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& scratch);

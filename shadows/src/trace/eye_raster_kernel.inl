@@ -1,0 +1,48 @@
+// Included inside an ISA namespace by trace/eye_raster_isa.cpp; no includes of its own.
+// The lanes run the scalar code's exact IEEE operations in the same order, (c0 + py * cy) +
+// px * cx and det / plane (contraction off), so every width gives bit-identical hits — and a
+// shared edge still evaluates to exactly opposite values in its two triangles (no cracks).
+
+template <int N>
+void rasterizeRows(const EyeTriangle& et, std::uint32_t id, const TileRect& rect,
+                   std::uint32_t stride, float* t, std::uint32_t* tri) {
+    using S = Simd<N>;
+    using F = typename S::F;
+    using I = typename S::I;
+    const int x0 = et.x0 > int(rect.x0) ? et.x0 : int(rect.x0);
+    const int x1 = et.x1 < int(rect.x1) - 1 ? et.x1 : int(rect.x1) - 1;
+    const int y0 = et.y0 > int(rect.y0) ? et.y0 : int(rect.y0);
+    const int y1 = et.y1 < int(rect.y1) - 1 ? et.y1 : int(rect.y1) - 1;
+    if (x0 > x1 || y0 > y1) return;
+    // Tile-local columns; vectors start at a multiple of N so they stay inside the padded row.
+    const int lx0 = x0 - int(rect.x0), lx1 = x1 - int(rect.x0);
+    const int ax0 = lx0 & ~(N - 1);
+    const I lane = S::laneIndex();
+    const F laneF = S::toFloat(lane);
+    const typename S::U idv = S::splat(id);
+    for (int y = y0; y <= y1; ++y) {
+        const float py = float(y) + 0.5f;
+        const float r0 = et.c0[0] + py * et.cy[0];
+        const float r1 = et.c0[1] + py * et.cy[1];
+        const float r2 = et.c0[2] + py * et.cy[2];
+        const float r3 = et.c0[3] + py * et.cy[3];
+        float* tRow = t + std::size_t(y - int(rect.y0)) * stride;
+        std::uint32_t* idRow = tri + std::size_t(y - int(rect.y0)) * stride;
+        for (int lx = ax0; lx <= lx1; lx += N) {
+            // float(x) + 0.5f per lane: integers below 2^24 add exactly.
+            const F px = (S::splat(float(lx + int(rect.x0))) + laneF) + 0.5f;
+            const F e0 = r0 + px * et.cx[0];
+            const F e1 = r1 + px * et.cx[1];
+            const F e2 = r2 + px * et.cx[2];
+            const F plane = r3 + px * et.cx[3];
+            const F tt = et.det / plane;
+            const F old = S::load(tRow + lx);
+            const I col = lane + lx;
+            const I hit = (col >= lx0) & (col <= lx1) & (e0 >= 0.0f) & (e1 >= 0.0f) &
+                          (e2 >= 0.0f) & (plane > 0.0f) & (tt < old);
+            S::store(tRow + lx, hit ? tt : old);
+            const typename S::U oldId = S::load(idRow + lx);
+            S::store(idRow + lx, hit ? idv : oldId);
+        }
+    }
+}
