@@ -32,6 +32,12 @@ if(GNOMON_BUILD_TESTS)
   enable_testing()
 endif()
 
+# Install rules for the module (headers, library, CMake package, pkg-config file).
+option(GNOMON_INSTALL "Generate install rules for gnomon::shadows" ON)
+if(GNOMON_INSTALL)
+  include(${PROJECT_SOURCE_DIR}/cmake/GnomonInstall.cmake)
+endif()
+
 add_subdirectory(shadows)
 if(GNOMON_BUILD_ENGINE)
   add_subdirectory(engine)

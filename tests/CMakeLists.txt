@@ -10,3 +10,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/demo/CMakeLists.txt AND TARGET gnomon::engine)
   add_subdirectory(demo)
 endif()
+# Installs the module and builds examples/consumer against the installed tree.
+if(GNOMON_INSTALL)
+  add_subdirectory(packaging)
+endif()
