@@ -19,7 +19,7 @@ std::string badValue(const std::string& flag, const std::string& value, const st
 // same "flag value: reason" shape.
 struct RawOptions {
     std::string scene, width, height, eye, target, up, fov, shadows, samples, threads, frames;
-    std::string tileSize, cubeResolution, spotResolution;
+    std::string tileSize, cubeResolution, spotResolution, closure;
     std::vector<std::string> lights;
     std::string outColor, outDepth, outMask;
     bool json = false;
@@ -137,6 +137,17 @@ std::string convert(const RawOptions& raw, const CLI::App& app, RenderOptions& o
     if (!(error = pathFlag("--out-color", raw.outColor, out.outColor)).empty()) return error;
     if (!(error = pathFlag("--out-depth", raw.outDepth, out.outDepth)).empty()) return error;
     if (!(error = pathFlag("--out-mask", raw.outMask, out.outMask)).empty()) return error;
+    if (given("--closed")) {
+        if (raw.closure == "auto") {
+            out.closure = engine::ClosureOverride::kAuto;
+        } else if (raw.closure == "all") {
+            out.closure = engine::ClosureOverride::kForceClosed;
+        } else if (raw.closure == "none") {
+            out.closure = engine::ClosureOverride::kForceOpen;
+        } else {
+            return badValue("--closed", raw.closure, "expected auto, all or none");
+        }
+    }
     out.json = raw.json;
     return {};
 }
@@ -171,6 +182,9 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
                    "cells per cube-face edge of point-light grids, 1..4096 (default 200)");
     app.add_option("--spot-res", raw.spotResolution,
                    "cells per edge of spot-light grids, 1..4096 (default 200)");
+    app.add_option("--closed", raw.closure,
+                   "auto | all | none: meshes treated as closed (front-face culled shadow "
+                   "casters, back-face culled for eye rays); auto = edge-manifold check");
     app.add_option("--out-color", raw.outColor, "8-bit RGBA PNG");
     app.add_option("--out-depth", raw.outDepth, "one-channel PFM of eye distances");
     app.add_option("--out-mask", raw.outMask,

@@ -10,6 +10,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "gnomon/engine/scene.h"
 #include "light_spec.h"
 
 namespace gnomon::demo {
@@ -29,9 +30,11 @@ struct RenderOptions {
     std::uint32_t samples = 8;  ///< soft-shadow rays per pixel
     std::uint32_t threads = 0;  ///< 0: hardware threads
     std::uint32_t frames = 1;
-    std::optional<std::uint32_t> tileSize;              ///< eye tile edge, pixels
-    std::optional<std::uint32_t> cubeResolution;        ///< cells per cube-face edge (point lights)
-    std::optional<std::uint32_t> spotResolution;        ///< cells per edge of a spot light's grid
+    std::optional<std::uint32_t> tileSize;        ///< eye tile edge, pixels
+    std::optional<std::uint32_t> cubeResolution;  ///< cells per cube-face edge (point lights)
+    std::optional<std::uint32_t> spotResolution;  ///< cells per edge of a spot light's grid
+    /// Which meshes count as closed: the edge-manifold check (auto) or forced for all.
+    engine::ClosureOverride closure = engine::ClosureOverride::kAuto;
     std::filesystem::path outColor, outDepth, outMask;  ///< empty: not written
     bool json = false;
 };

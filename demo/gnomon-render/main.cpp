@@ -102,7 +102,9 @@ int run(int argc, char** argv) {
                                        ": default scene not found (looked at " + where +
                                        "); pass --scene FILE");
     }
-    engine::LoadResult loaded = engine::loadScene(scenePath);
+    engine::LoadOptions loadOptions;
+    loadOptions.closure = options.closure;
+    engine::LoadResult loaded = engine::loadScene(scenePath, loadOptions);
     if (!loaded.ok) return fail(kExitBadInput, loaded.error);
     engine::Scene& scene = loaded.scene;
     if (scene.instancedTriangleCount() == 0) {

@@ -133,6 +133,22 @@ TEST(CliOptions, BadValuesNameTheFlagAndTheValue) {
     expectBad({"--light", "point:0,5,0", "--light", "tube:1,2,3"}, "--light tube:1,2,3");
     expectBad({"--out-color", ""}, "--out-color");
     expectBad({"--scene", ""}, "--scene");
+    expectBad({"--tile-size", "3"}, "--tile-size 3");
+    expectBad({"--light-res", "0"}, "--light-res 0");
+    expectBad({"--spot-res", "x"}, "--spot-res x");
+    expectBad({"--closed", "maybe"}, "--closed maybe");
+}
+
+TEST(CliOptions, GridAndClosureExtensionsAreRead) {
+    const ParseOutcome out =
+        parse({"--tile-size", "32", "--light-res", "150", "--spot-res", "90", "--closed", "none"});
+    ASSERT_EQ(out.action, ParseOutcome::Action::kRun) << out.message;
+    EXPECT_EQ(out.options.tileSize, 32u);
+    EXPECT_EQ(out.options.cubeResolution, 150u);
+    EXPECT_EQ(out.options.spotResolution, 90u);
+    EXPECT_EQ(out.options.closure, engine::ClosureOverride::kForceOpen);
+    EXPECT_EQ(parse({}).options.closure, engine::ClosureOverride::kAuto);
+    EXPECT_FALSE(parse({}).options.tileSize.has_value());
 }
 
 TEST(CliOptions, UnknownFlagsAndMissingValuesAreRejected) {
