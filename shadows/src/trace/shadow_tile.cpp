@@ -44,7 +44,8 @@ void traceShadowTile(const TileFrame& frame, const TileRect& rect, TileScratch& 
                         std::uint32_t face, cell;
                         if (!grid->locate(q, face, cell)) {
                             value = kShadowed;  // outside the spot cone
-                        } else if (glm::length(q) < grid->cellMinDistance(face, cell)) {
+                        } else if (const float m = grid->cellMinDistance(face, cell);
+                                   glm::dot(q, q) < m * m) {  // |q| < m without the sqrt
                             value = kLit;
                             ++s.shadowEarlyLit;
                         } else {
