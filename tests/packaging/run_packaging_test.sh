@@ -88,11 +88,14 @@ for linkage in static shared; do
     "$work/$linkage/consumer-pkg-config"
   LD_LIBRARY_PATH="$prefix/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
     "$work/$linkage/consumer-pkg-config"
+  # ldd into a file first: `ldd | grep -q` under pipefail fails at random when grep exits
+  # early and ldd dies of SIGPIPE.
+  ldd "$work/$linkage/consumer-pkg-config" > "$work/$linkage/ldd.txt"
   if [[ $linkage == static ]]; then
-    ! ldd "$work/$linkage/consumer-pkg-config" | grep -q gnomon ||
+    ! grep -q gnomon "$work/$linkage/ldd.txt" ||
       fail "the static consumer links a shared libgnomon_shadows"
   else
-    ldd "$work/$linkage/consumer-pkg-config" | grep -q "libgnomon_shadows.so.0" ||
+    grep -q "libgnomon_shadows.so.0" "$work/$linkage/ldd.txt" ||
       fail "the shared consumer does not link libgnomon_shadows.so.0"
   fi
 done
