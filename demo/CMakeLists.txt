@@ -22,3 +22,10 @@ add_executable(gnomon-render gnomon-render/main.cpp)
 # Lets the default scene be found from build/ as well as from the repository root.
 target_compile_definitions(gnomon-render PRIVATE GNOMON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(gnomon-render PRIVATE gnomon_render_lib gnomon_warnings)
+
+# courtyard, the walkthrough demo: needs the presenters (GLFW, OSMesa, Dear ImGui).
+if(TARGET gnomon::present)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/courtyard/courtyard.cmake)
+else()
+  message(STATUS "courtyard demo: not built (gnomon::present is not available)")
+endif()

@@ -20,3 +20,6 @@ target_include_directories(gnomon_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(gnomon_engine
   PUBLIC gnomon::shadows Threads::Threads
   PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::STB gnomon_warnings)
+
+# The presenters (OpenGL): their own target, gnomon::present, so gnomon::engine needs no GL.
+add_subdirectory(src/present)

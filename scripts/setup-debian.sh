@@ -9,6 +9,8 @@ packages=(
   cmake g++ make pkg-config
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev
   libgtest-dev libcli11-dev
+  libglfw3-dev libosmesa6-dev libimgui-dev libgl-dev xvfb  # presenters, courtyard demo
+  libembree-dev libosmesa6-dev libmeshoptimizer-dev
   "$@"
 )
 

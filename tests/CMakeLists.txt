@@ -14,3 +14,7 @@ endif()
 if(GNOMON_INSTALL)
   add_subdirectory(packaging)
 endif()
+# Presenters (OSMesa, headless) and the courtyard demo; only when they are built.
+if(TARGET gnomon_present)
+  add_subdirectory(present)
+endif()

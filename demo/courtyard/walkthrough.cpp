@@ -1,0 +1,173 @@
+#include "walkthrough.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "demo_panel.h"
+
+namespace gnomon::walkthrough {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msBetween(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+gnomon::Options moduleOptions(const Settings& s) {
+    gnomon::Options options;
+    options.shadows = s.shadows ? gnomon::ShadowMode::kHard : gnomon::ShadowMode::kOff;
+    options.cubeFaceResolution = static_cast<std::uint32_t>(std::max(s.cubeResolution, 1));
+    options.spotResolution = static_cast<std::uint32_t>(std::max(s.spotResolution, 1));
+    options.eyeTileSize = static_cast<std::uint32_t>(std::max(s.tileSize, 1));
+    return options;
+}
+
+bool sameOptions(const gnomon::Options& a, const gnomon::Options& b) {
+    return a.shadows == b.shadows && a.cubeFaceResolution == b.cubeFaceResolution &&
+           a.spotResolution == b.spotResolution && a.eyeTileSize == b.eyeTileSize;
+}
+
+std::uint32_t scaled(std::uint32_t size, float scale) {
+    return size == 0
+               ? 0
+               : std::max<std::uint32_t>(
+                     1, static_cast<std::uint32_t>(std::lround(static_cast<double>(size) * scale)));
+}
+
+}  // namespace
+
+Walkthrough::Walkthrough(engine::Scene& scene, const WalkthroughConfig& config)
+    : config_(config),
+      settings_(config.settings),
+      props_(scene, courtyardMotions()),
+      session_(scene, static_cast<std::uint32_t>(std::max(config.settings.threads, 1)),
+               moduleOptions(config.settings),
+               [this](engine::Scene& s, double seconds) { props_.apply(s, seconds); }),
+      rig_(LightRig::courtyard()),
+      path_(courtyardWaypoints(), kWalkSpeed, kCourtyardFocus, kCourtyardFocusWeight),
+      walkSeconds_(config.startSeconds),
+      animSeconds_(config.startSeconds) {}
+
+void Walkthrough::advance(double seconds) {
+    lastStep_ = seconds;
+    if (settings_.paused) return;
+    animSeconds_ += seconds;
+    if (mode_ == CameraMode::kPath) walkSeconds_ += seconds;
+}
+
+void Walkthrough::handleInput(const engine::InputState& input) {
+    using engine::Key;
+    if (input.wasPressed(Key::kEscape)) quit_ = true;
+    if (input.wasPressed(Key::kF1)) settings_.showUi = !settings_.showUi;
+    const bool keyboard = !input.uiWantsKeyboard;
+    const bool mouse = !input.uiWantsMouse || input.rightButton;
+    if (keyboard && input.wasPressed(Key::kP)) {
+        mode_ = CameraMode::kPath;
+        return;
+    }
+    // Any other key, or turning with the mouse, takes over from the walkthrough where it is.
+    const bool otherKey = input.anyKeyPressed && !input.wasPressed(Key::kEscape) &&
+                          !input.wasPressed(Key::kF1) && !input.wasPressed(Key::kP);
+    if (mode_ == CameraMode::kPath && ((keyboard && otherKey) || (mouse && input.rightButton))) {
+        const gnomon::Camera at = path_.camera(walkSeconds_, config_.fovYDegrees, 1, 1);
+        fly_.lookAt(at.eye, at.target);
+        mode_ = CameraMode::kFly;
+    }
+    if (mode_ != CameraMode::kFly) return;
+    FlyInput fly;
+    if (keyboard) {
+        const auto axis = [&](Key plus, Key minus) {
+            return (input.isDown(plus) ? 1.0f : 0.0f) - (input.isDown(minus) ? 1.0f : 0.0f);
+        };
+        fly.forward = axis(Key::kW, Key::kS);
+        fly.right = axis(Key::kD, Key::kA);
+        fly.up = std::clamp(axis(Key::kE, Key::kQ) + (input.isDown(Key::kSpace) ? 1.0f : 0.0f),
+                            -1.0f, 1.0f);
+        fly.fast = input.isDown(Key::kShift);
+    }
+    if (mouse && input.rightButton) fly.look = input.mouseDelta;
+    fly_.update(fly, static_cast<float>(std::min(lastStep_, 0.25)));
+}
+
+void Walkthrough::applySettings() {
+    settings_.threads = std::clamp(settings_.threads, 1, 8);
+    settings_.renderScale = std::clamp(settings_.renderScale, 0.25f, 1.0f);
+    session_.setThreads(static_cast<std::uint32_t>(settings_.threads));
+    const gnomon::Options wanted = moduleOptions(settings_);
+    if (!sameOptions(wanted, session_.options())) session_.setOptions(wanted);
+}
+
+gnomon::RenderResult Walkthrough::frame(engine::Presenter& presenter,
+                                        const std::function<void(engine::Presenter&)>& capture) {
+    const Clock::time_point start = Clock::now();
+    presenter.beginFrame();
+    handleInput(presenter.input());
+    applySettings();
+
+    FrameRecord record;
+    const engine::FramebufferSize framebuffer = presenter.framebufferSize();
+    const float scale = config_.window ? settings_.renderScale : 1.0f;
+    const std::uint32_t width = scaled(framebuffer.width, scale);
+    const std::uint32_t height = scaled(framebuffer.height, scale);
+    const gnomon::Camera camera =
+        mode_ == CameraMode::kPath ? path_.camera(walkSeconds_, config_.fovYDegrees, width, height)
+                                   : fly_.camera(config_.fovYDegrees, width, height);
+    gnomon::RenderResult result;
+    Clock::time_point traced = start;
+    const bool trace = width > 0 && height > 0;  // 0 x 0 while a window is minimised
+    if (trace) {
+        rig_.animate(animSeconds_);
+        const std::vector<gnomon::Light>& lights = rig_.enabledLights();
+        result = session_.render(animSeconds_, camera, lights, settings_.view,
+                                 static_cast<std::size_t>(std::max(settings_.maskLight, 0)),
+                                 record.trace);
+        moduleMessage_ = result.message;
+        traced = Clock::now();
+        if (result.ok()) presenter.uploadImage(session_.image(), width, height);
+        record.width = width;
+        record.height = height;
+        record.lights = lights.size();
+    }
+    const Clock::time_point uploaded = Clock::now();
+    if (settings_.showUi) {
+        presenter.drawUi([&] { drawPanel(presenter, camera); });
+    }
+    presenter.endFrame();
+    const Clock::time_point composed = Clock::now();
+    if (capture) capture(presenter);
+    const Clock::time_point captured = Clock::now();
+    presenter.present();
+    const Clock::time_point presented = Clock::now();
+
+    record.uploadMs = msBetween(traced, uploaded);
+    record.uiMs = msBetween(uploaded, composed);
+    record.presentMs = msBetween(captured, presented);
+    record.frameMs = msBetween(start, composed) + record.presentMs;
+    if (!trace) return result;  // nothing measured worth keeping
+    history_.push(record);
+    if (config_.keepRecords && records_.size() < kMaxRecords) records_.push_back(record);
+    return result;
+}
+
+void Walkthrough::drawPanel(const engine::Presenter& presenter, const gnomon::Camera& camera) {
+    PanelModel model{.settings = settings_,
+                     .rig = rig_,
+                     .mode = mode_,
+                     .history = history_,
+                     .options = session_.options(),
+                     .threadsInUse = session_.threads(),
+                     .triangles = session_.triangleCount(),
+                     .animatedProps = props_.animatedCount(),
+                     .camera = camera,
+                     .walkSeconds = std::fmod(walkSeconds_, path_.period()),
+                     .walkPeriod = path_.period(),
+                     .scene = config_.sceneName,
+                     .presenter = presenter.description(),
+                     .moduleMessage = moduleMessage_,
+                     .window = config_.window};
+    walkthrough::drawPanel(model);
+}
+
+}  // namespace gnomon::walkthrough

@@ -1,0 +1,78 @@
+#pragma once
+// One walkthrough frame, the same in a window and headless: input -> camera (path or free
+// flight) -> lights and props at the frame's time -> trace -> upload -> panel -> compose ->
+// present. The settings the panel edits are applied between frames.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "camera_path.h"
+#include "debug_view.h"
+#include "demo_settings.h"
+#include "fly_camera.h"
+#include "frame_record.h"
+#include "gnomon/engine/presenter.h"
+#include "gnomon/engine/scene.h"
+#include "light_rig.h"
+#include "prop_animation.h"
+#include "trace_session.h"
+
+namespace gnomon::walkthrough {
+
+struct WalkthroughConfig {
+    Settings settings;
+    double startSeconds = 0.0;  ///< time of the first frame on the walk and for the lights
+    float fovYDegrees = 60.0f;
+    bool window = false;       ///< window-only controls and the key help in the panel
+    bool keepRecords = false;  ///< keep each frame's record (up to kMaxRecords) for the report
+    std::string sceneName;
+};
+
+class Walkthrough {
+public:
+    static constexpr std::size_t kMaxRecords = 1 << 20;
+
+    Walkthrough(engine::Scene& scene, const WalkthroughConfig& config);
+
+    /// Moves time on by `seconds` (walk, lights, props; not while paused).
+    void advance(double seconds);
+
+    /// Runs one frame on `presenter`. `capture`, if set, runs after the frame is composed and
+    /// before it is presented (readPixels there sees this frame); its time is not in the
+    /// frame's record. Returns the module's result (on failure nothing new is shown).
+    gnomon::RenderResult frame(engine::Presenter& presenter,
+                               const std::function<void(engine::Presenter&)>& capture = {});
+
+    bool quitRequested() const { return quit_; }
+    const FrameHistory& history() const { return history_; }
+    const std::vector<FrameRecord>& records() const { return records_; }
+    std::size_t triangleCount() const { return session_.triangleCount(); }
+    const TraceSession& session() const { return session_; }
+    const PropAnimator& props() const { return props_; }
+    const LightRig& lights() const { return rig_; }
+    CameraMode mode() const { return mode_; }
+
+private:
+    void handleInput(const engine::InputState& input);
+    void applySettings();
+    void drawPanel(const engine::Presenter& presenter, const gnomon::Camera& camera);
+
+    WalkthroughConfig config_;
+    Settings settings_;
+    PropAnimator props_;
+    TraceSession session_;
+    LightRig rig_;
+    CameraPath path_;
+    FlyCamera fly_;
+    CameraMode mode_ = CameraMode::kPath;
+    double walkSeconds_, animSeconds_;
+    double lastStep_ = 0.0;
+    bool quit_ = false;
+    FrameHistory history_;
+    std::vector<FrameRecord> records_;
+    std::string moduleMessage_;
+};
+
+}  // namespace gnomon::walkthrough

@@ -1,0 +1,61 @@
+# Tests of the presenters (headless, through OSMesa: no display needed) and of the courtyard
+# walkthrough demo: its parts (path, cameras, lights, props, debug views, options) and the
+# built binary end to end. Every test carries the label "present".
+if(NOT TARGET GTest::gtest_main)
+  find_package(GTest REQUIRED)
+endif()
+include(GoogleTest)
+find_package(PkgConfig REQUIRED)
+if(NOT TARGET PkgConfig::STB)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+endif()
+find_package(nlohmann_json REQUIRED)
+
+add_executable(osmesa_presenter_test osmesa_presenter_test.cpp)
+target_link_libraries(osmesa_presenter_test PRIVATE gnomon::present GTest::gtest_main
+                                                    gnomon_warnings)
+gtest_discover_tests(osmesa_presenter_test PROPERTIES LABELS present)
+
+# shader_source.cpp again, told to look in a directory that does not exist.
+add_executable(shader_source_test shader_source_test.cpp
+                                  ${PROJECT_SOURCE_DIR}/engine/src/present/shader_source.cpp)
+target_include_directories(shader_source_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/engine/src/present
+  $<TARGET_PROPERTY:gnomon_present,BINARY_DIR>/generated)
+target_compile_definitions(shader_source_test PRIVATE
+  GNOMON_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/no-such-directory"
+  GNOMON_REPO_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+target_link_libraries(shader_source_test PRIVATE GTest::gtest_main gnomon_warnings)
+add_dependencies(shader_source_test gnomon_present)
+gtest_discover_tests(shader_source_test PROPERTIES LABELS present)
+
+if(NOT TARGET courtyard)
+  message(STATUS "tests/present: the courtyard demo is not built; skipping its tests")
+  return()
+endif()
+
+add_executable(courtyard_unit_test
+  camera_path_test.cpp
+  courtyard_cli_test.cpp
+  debug_view_test.cpp
+  fly_camera_test.cpp
+  light_rig_test.cpp
+  prop_animation_test.cpp
+  trace_session_test.cpp
+)
+target_compile_definitions(courtyard_unit_test PRIVATE
+  GNOMON_COURTYARD_ASSET="${PROJECT_SOURCE_DIR}/assets/courtyard.glb")
+target_link_libraries(courtyard_unit_test PRIVATE courtyard_lib GTest::gtest_main gnomon_warnings)
+gtest_discover_tests(courtyard_unit_test PROPERTIES LABELS present)
+
+# Runs the binary (tests/demo's process helper).
+add_executable(courtyard_demo_test courtyard_demo_test.cpp
+                                   ${CMAKE_CURRENT_SOURCE_DIR}/../demo/run_process.cpp)
+target_include_directories(courtyard_demo_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../demo)
+target_compile_definitions(courtyard_demo_test PRIVATE
+  GNOMON_COURTYARD_EXE="$<TARGET_FILE:courtyard>")
+target_link_libraries(courtyard_demo_test PRIVATE courtyard_lib nlohmann_json::nlohmann_json
+                                                  PkgConfig::STB GTest::gtest_main
+                                                  gnomon_warnings)
+add_dependencies(courtyard_demo_test courtyard)
+gtest_discover_tests(courtyard_demo_test PROPERTIES LABELS present)
