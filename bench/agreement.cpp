@@ -1,0 +1,41 @@
+#include "agreement.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gnomon::bench {
+
+Agreement compareFrames(const FrameImages& reference, const FrameImages& other) {
+    Agreement a;
+    if (reference.triangleIds.size() != other.triangleIds.size()) return a;
+    a.measured = true;
+    a.pixels = reference.triangleIds.size();
+    for (std::size_t i = 0; i < a.pixels; ++i) {
+        const bool id = reference.triangleIds[i] != other.triangleIds[i];
+        const bool mask = reference.mask[i] != other.mask[i];
+        a.triangleDiffers += id;
+        if (id) {
+            const float d0 = reference.depth[i], d1 = other.depth[i];
+            a.triangleTies += std::isfinite(d0) && std::isfinite(d1) &&
+                              std::fabs(d0 - d1) <= 1e-4f * std::max(d0, d1);
+        }
+        a.maskDiffers += mask;
+        a.eitherDiffers += id || mask;
+    }
+    return a;
+}
+
+Agreement compareMasks(const FrameImages& reference, const std::vector<std::uint8_t>& mask) {
+    Agreement a;
+    if (reference.mask.size() != mask.size()) return a;
+    a.measured = true;
+    a.pixels = mask.size();
+    for (std::size_t i = 0; i < a.pixels; ++i) {
+        const bool differs = reference.mask[i] != mask[i];
+        a.maskDiffers += differs;
+        a.eitherDiffers += differs;
+    }
+    return a;
+}
+
+}  // namespace gnomon::bench

@@ -1,0 +1,15 @@
+#pragma once
+// The Markdown report gnomon-bench prints on stdout.
+
+#include <iosfwd>
+#include <vector>
+
+#include "bench_run.h"
+#include "targets.h"
+
+namespace gnomon::bench {
+
+void writeMarkdownReport(std::ostream& out, const BenchResults& results,
+                         const std::vector<TargetResult>& targets);
+
+}  // namespace gnomon::bench
