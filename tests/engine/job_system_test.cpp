@@ -21,41 +21,9 @@
 #include <utility>
 #include <vector>
 
-// Heap allocations made by any thread while counting is on: the parallelFor path must make none.
-// Sanitizer runtimes own operator new (clang's static ones clash with a replacement at link
-// time), so sanitizer builds do not count.
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-#define GNOMON_TEST_COUNT_ALLOCATIONS 0
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer) || __has_feature(address_sanitizer)
-#define GNOMON_TEST_COUNT_ALLOCATIONS 0
-#endif
-#endif
-#ifndef GNOMON_TEST_COUNT_ALLOCATIONS
-#define GNOMON_TEST_COUNT_ALLOCATIONS 1
-#endif
-
-namespace {
-std::atomic<bool> gCountAllocations{false};
-std::atomic<std::size_t> gAllocations{0};
-}  // namespace
-
-#if GNOMON_TEST_COUNT_ALLOCATIONS
-// Not inlined: GCC would otherwise see malloc paired with `delete` (or new with free) across
-// inlined callers and report -Wmismatched-new-delete.
-[[gnu::noinline]] void* operator new(std::size_t size) {
-    if (gCountAllocations.load(std::memory_order_relaxed))
-        gAllocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-    throw std::bad_alloc();
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept {
-    std::free(p);
-}
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-#endif
+// Heap allocations made by any thread while counting is on: the parallelFor path must make
+// none (the counter replaces operator new for this binary).
+#include "count_allocations.h"
 
 namespace gnomon::engine {
 namespace {
@@ -427,7 +395,7 @@ TEST_P(JobSystemTest, WorkerIdentityIsScopedToItsPool) {
 }
 
 TEST_P(JobSystemTest, SteadyStateParallelForDoesNotAllocate) {
-    if (!GNOMON_TEST_COUNT_ALLOCATIONS) GTEST_SKIP() << "sanitizer build: operator new not counted";
+    if (!testing::kCountsAllocations) GTEST_SKIP() << "sanitizer build: operator new not counted";
     withWatchdog([&] {
         JobSystem jobs(threads());
         std::vector<std::atomic<int>> hits(10'000);
@@ -436,12 +404,10 @@ TEST_P(JobSystemTest, SteadyStateParallelForDoesNotAllocate) {
                 hits[i].fetch_add(1, std::memory_order_relaxed);
         };
         jobs.parallelFor(hits.size(), 64, body);  // warm-up
-        gAllocations = 0;
-        gCountAllocations = true;
+        testing::AllocationCount::begin();
         for (int round = 0; round < 50; ++round)
             jobs.parallelFor(hits.size(), 64, body);
-        gCountAllocations = false;
-        EXPECT_EQ(gAllocations.load(), 0u);
+        EXPECT_EQ(testing::AllocationCount::end(), 0u);
         EXPECT_EQ(hits[0].load(), 51);
         EXPECT_EQ(hits.back().load(), 51);
     });

@@ -3,7 +3,8 @@
 
 add_library(gnomon_shadows_test_support STATIC test_scenes.cpp frame_compare.cpp)
 target_include_directories(gnomon_shadows_test_support
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shadows/src)
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shadows/src
+         ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(gnomon_shadows_test_support
   PUBLIC gnomon::shadows gnomon_reference GTest::gtest PRIVATE gnomon_warnings)
 if(TARGET gnomon::engine)

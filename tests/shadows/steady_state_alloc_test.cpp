@@ -3,9 +3,6 @@
 // heap allocation at all, in the engine's frame loop or the module (issue: frames without
 // allocation). Counted by replacing the global operator new of this test binary.
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -15,52 +12,13 @@
 #include "gnomon/engine/job_system.h"
 #include "gnomon/engine/scene_loader.h"
 
-// Sanitizer runtimes own operator new, so sanitizer builds do not count.
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-#define GNOMON_TEST_COUNT_ALLOCATIONS 0
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer) || __has_feature(address_sanitizer)
-#define GNOMON_TEST_COUNT_ALLOCATIONS 0
-#endif
-#endif
-#ifndef GNOMON_TEST_COUNT_ALLOCATIONS
-#define GNOMON_TEST_COUNT_ALLOCATIONS 1
-#endif
-
-namespace {
-std::atomic<long> gAllocations{0};
-}
-
-#if GNOMON_TEST_COUNT_ALLOCATIONS
-// Not inlined: GCC would otherwise pair malloc with delete across inlined callers and report
-// -Wmismatched-new-delete.
-[[gnu::noinline]] void* operator new(std::size_t size) {
-    gAllocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-[[gnu::noinline]] void* operator new[](std::size_t size) {
-    return operator new(size);
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept {
-    std::free(p);
-}
-[[gnu::noinline]] void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
-#endif
+#include "count_allocations.h"
 
 namespace gnomon::testing {
 namespace {
 
 TEST(SteadyStateFrame, MakesNoHeapAllocation) {
-    if (!GNOMON_TEST_COUNT_ALLOCATIONS) GTEST_SKIP() << "sanitizer build: operator new not counted";
+    if (!kCountsAllocations) GTEST_SKIP() << "sanitizer build: operator new not counted";
     const std::filesystem::path path = sourcePath("assets/courtyard.glb");
     engine::LoadResult loaded = engine::loadScene(path);
     ASSERT_TRUE(loaded.ok) << loaded.error;
@@ -93,12 +51,12 @@ TEST(SteadyStateFrame, MakesNoHeapAllocation) {
         for (int frame = 0; frame < 3; ++frame)
             ASSERT_TRUE(loop.runFrame(frame, camera, lights, out, timings).ok());
 
-        const long before = gAllocations.load();
+        AllocationCount::begin();
         for (int frame = 3; frame < 8; ++frame) {
             lights[0].position.x = 0.2f * float(frame);  // lights move too
             ASSERT_TRUE(loop.runFrame(frame, camera, lights, out, timings).ok());
         }
-        EXPECT_EQ(gAllocations.load() - before, 0) << "at " << threads << " threads";
+        EXPECT_EQ(AllocationCount::end(), 0u) << "at " << threads << " threads";
     }
 }
 
