@@ -198,12 +198,7 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
         outcome.exitCode = 0;
         outcome.helpText = app.help();
         return outcome;
-    } catch (const CLI::ParseError& e) {
-        outcome.action = ParseOutcome::Action::kExit;
-        outcome.exitCode = kExitBadInput;
-        outcome.message = oneLine(std::string(kProgram) + ": " + e.what());
-        return outcome;
-    } catch (const std::exception& e) {
+    } catch (const std::exception& e) {  // CLI11's parse errors and anything else
         outcome.action = ParseOutcome::Action::kExit;
         outcome.exitCode = kExitBadInput;
         outcome.message = oneLine(std::string(kProgram) + ": " + e.what());

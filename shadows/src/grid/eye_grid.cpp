@@ -79,7 +79,6 @@ bool setupTriangle(const glm::vec3* v, bool closed, const EyeView& view, EyeTria
             glm::dot(e, view.forward) - view.halfWidth * out.cx[i] - view.halfHeight * out.cy[i];
     }
     out.det = std::fabs(s.det);
-    out.backFacing = backFacing;
     // Turned towards the eye: det < 0 means the normal already faces it (front face).
     out.normal = glm::normalize(backFacing ? -s.normal : s.normal);
     return true;
@@ -95,7 +94,7 @@ void EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32
     const std::size_t n = input.count;
     setup_.resize(n);
     refCount_.resize(n);
-    chunkSkipped_.assign(scheduler.workerCount(), 0);
+    workerSkipped_.assign(scheduler.workerCount(), 0);
 
     scheduler.parallelFor(n, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t worker) {
         std::uint64_t skipped = 0;
@@ -114,10 +113,10 @@ void EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32
             }
             skipped += unusable;
         }
-        chunkSkipped_[worker] += skipped;
+        workerSkipped_[worker] += skipped;
     });
     skipped_ = 0;
-    for (std::uint64_t s : chunkSkipped_)
+    for (std::uint64_t s : workerSkipped_)
         skipped_ += s;
 
     bins_.build(refCount_, tilesX_ * tilesY_, scheduler, [&](std::size_t i, std::uint32_t* out) {
@@ -132,7 +131,7 @@ void EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32
 
 std::size_t EyeGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(EyeTriangle) + refCount_.capacity() * sizeof(std::uint32_t) +
-           chunkSkipped_.capacity() * sizeof(std::uint64_t) + bins_.memoryBytes();
+           workerSkipped_.capacity() * sizeof(std::uint64_t) + bins_.memoryBytes();
 }
 
 }  // namespace gnomon::detail

@@ -28,7 +28,6 @@ struct EyeTriangle {
     float det;                    ///< |(v0 - eye) . ((v1 - eye) x (v2 - eye))|, > 0
     glm::vec3 normal;             ///< unit geometric normal, turned towards the eye
     std::int32_t x0, y0, x1, y1;  ///< inclusive pixel rectangle that may be covered
-    bool backFacing;              ///< seen from its back side (only for two-sided triangles)
 };
 
 class EyeGrid {
@@ -54,9 +53,9 @@ public:
 
 private:
     std::uint32_t tileSize_ = 0, tilesX_ = 0, tilesY_ = 0;
-    std::vector<EyeTriangle> setup_;           // indexed by source triangle id
-    std::vector<std::uint32_t> refCount_;      // per source triangle: tiles it is listed in
-    std::vector<std::uint64_t> chunkSkipped_;  // per worker
+    std::vector<EyeTriangle> setup_;       // indexed by source triangle id
+    std::vector<std::uint32_t> refCount_;  // per source triangle: tiles it is listed in
+    std::vector<std::uint64_t> workerSkipped_;
     BinSort bins_;
     std::uint64_t skipped_ = 0;
 };
