@@ -4,6 +4,9 @@ add_library(gnomon_shadows
   src/grid/bin_sort.cpp
   src/grid/eye_grid.cpp
   src/grid/light_grid.cpp
+  src/grid/directional_grid.cpp
+  src/grid/receiver_bounds.cpp
+  src/frame/light_plan.cpp
   src/trace/tile_scratch.cpp
   src/trace/eye_tile.cpp
   src/trace/shadow_tile.cpp

@@ -136,7 +136,11 @@ std::string toModuleLight(const LightSpec& spec, gnomon::Light& out) {
             out.color = spec.color;
             return {};
         case LightForm::kDirectional:
-            return "directional lights are not yet supported";
+            out = gnomon::Light{};
+            out.type = gnomon::LightType::kDirectional;
+            out.direction = spec.direction;
+            out.color = spec.color;
+            return {};
         case LightForm::kRect:
             return "rectangular area lights are not yet supported";
         case LightForm::kDisk:

@@ -169,8 +169,7 @@ TEST(CliOptions, UnsupportedRequestsAreNamed) {
                   parse({"--light", "point:0,1,0", "--light", "spot:0,1,0:0,-1,0:40"}).options),
               "");
     EXPECT_EQ(
-        unsupportedRequest(parse({"--light", "point:0,1,0", "--light", "dir:0,-1,0"}).options),
-        "gnomon-render: --light dir:0,-1,0: directional lights are not yet supported");
+        unsupportedRequest(parse({"--light", "point:0,1,0", "--light", "dir:0,-1,0"}).options), "");
     EXPECT_NE(unsupportedRequest(parse({"--light", "rect:0,1,0:1,0,0:0,0,1"}).options)
                   .find("--light rect:0,1,0:1,0,0:0,0,1: "),
               std::string::npos);

@@ -107,8 +107,10 @@ TEST(LightSpec, OnlyPointAndSpotMapToTheModuleSoFar) {
     EXPECT_EQ(light.direction, glm::vec3(0.0f, 0.0f, -3.0f));
     EXPECT_EQ(light.coneAngleDegrees, 30.0f);
 
-    EXPECT_EQ(toModuleLight(parsed("dir:0,-1,0"), light),
-              "directional lights are not yet supported");
+    EXPECT_EQ(toModuleLight(parsed("dir:0,-2,1:0.5,0.5,0.5"), light), "");
+    EXPECT_EQ(light.type, gnomon::LightType::kDirectional);
+    EXPECT_EQ(light.direction, glm::vec3(0.0f, -2.0f, 1.0f));
+    EXPECT_EQ(light.color, glm::vec3(0.5f));
     EXPECT_NE(toModuleLight(parsed("rect:0,4,0:1,0,0:0,0,1"), light), "");
     EXPECT_NE(toModuleLight(parsed("disk:0,4,0:0,-1,0:1"), light), "");
 }

@@ -44,9 +44,37 @@ Triangles toDouble(const TriangleInput& input) {
     out.closed.resize(input.count);
     for (std::size_t i = 0; i < 3 * input.count; ++i)
         out.vertices[i] = glm::dvec3(input.positions[i]);
+    if (input.alphaMask) {
+        out.alpha.resize(input.count, nullptr);
+        out.uvs.resize(3 * input.count);
+        for (std::size_t i = 0; i < input.count; ++i)
+            if (input.alphaMask[i] != kOpaque) out.alpha[i] = &input.alphaMasks[input.alphaMask[i]];
+        for (std::size_t i = 0; i < 3 * input.count; ++i)
+            out.uvs[i] = glm::dvec2(input.uvs[i]);
+    }
     for (std::size_t i = 0; i < input.count; ++i)
-        out.closed[i] = input.flags != nullptr && (input.flags[i] & kTriangleClosed) != 0;
+        out.closed[i] = input.flags != nullptr && (input.flags[i] & kTriangleClosed) != 0 &&
+                        out.mask(i) == nullptr;
     return out;
+}
+
+bool alphaSolid(const Triangles& triangles, std::size_t tri, const glm::dvec3& w, double& margin) {
+    const AlphaMask& m = *triangles.mask(tri);
+    const glm::dvec2 uv = w.x * triangles.uvs[3 * tri] + w.y * triangles.uvs[3 * tri + 1] +
+                          w.z * triangles.uvs[3 * tri + 2];
+    if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) {
+        margin = kMarginCap;
+        return true;
+    }
+    const double x = uv.x * m.width, y = uv.y * m.height;
+    const double fx = std::floor(x), fy = std::floor(y);
+    margin = std::min(std::min(x - fx, fx + 1.0 - x), std::min(y - fy, fy + 1.0 - y));
+    auto wrap = [](double v, std::uint32_t n) {
+        const double r = v - double(n) * std::floor(v / double(n));
+        return std::min<std::uint32_t>(std::uint32_t(r), n - 1);
+    };
+    const std::uint8_t a = m.alpha[std::size_t(wrap(fy, m.height)) * m.width + wrap(fx, m.width)];
+    return double(a) >= double(m.cutoff) * 255.0;
 }
 
 glm::dvec3 PixelCamera::direction(std::uint32_t x, std::uint32_t y) const {
@@ -156,6 +184,87 @@ glm::dvec3 OriginView::barycentric(std::size_t tri, const glm::dvec3& d) const {
     return w / (w.x + w.y + w.z);
 }
 
+ParallelView::ParallelView(const Triangles& triangles, const glm::dvec3& travel, double scale)
+    : triangles_(&triangles), u_(-glm::normalize(travel)), scale_(scale) {
+    entries_.resize(triangles.size());
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+        Entry& e = entries_[i];
+        const glm::dvec3 v[3] = {triangles.vertex(i, 0), triangles.vertex(i, 1),
+                                 triangles.vertex(i, 2)};
+        const glm::dvec3 n = glm::cross(v[1] - v[0], v[2] - v[0]);
+        const double nl = glm::length(n);
+        e.degenerate = !(nl > 0.0) || !std::isfinite(nl) || glm::dot(n, u_) == 0.0;
+        if (e.degenerate) continue;
+        e.normal = n / nl;
+        const glm::dvec3 centroid = (v[0] + v[1] + v[2]) / 3.0;
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec3& a = v[(k + 1) % 3];
+            const glm::dvec3 m = glm::cross(v[(k + 2) % 3] - a, u_);
+            const double l = glm::length(m);
+            e.edgePlane[k] = l > 0.0 ? m / l : glm::dvec3(0.0);
+            e.edgeOffset[k] = glm::dot(e.edgePlane[k], a);
+            if (glm::dot(e.edgePlane[k], centroid) - e.edgeOffset[k] < 0.0) {
+                e.edgePlane[k] = -e.edgePlane[k];
+                e.edgeOffset[k] = -e.edgeOffset[k];
+            }
+        }
+    }
+}
+
+LineTest ParallelView::test(std::size_t tri, const glm::dvec3& p) const {
+    const Entry& e = entries_[tri];
+    LineTest r;
+    if (e.degenerate) return r;
+    r.edge = kInf;
+    for (int k = 0; k < 3; ++k) {
+        r.edge = std::min(r.edge, (glm::dot(e.edgePlane[k], p) - e.edgeOffset[k]) / scale_);
+        if (r.edge < -kMarginCap) return r;
+    }
+    const double nu = glm::dot(e.normal, u_);
+    r.cosine = -nu;  // along the light's travel, as OriginView's light-to-point rays
+    const double s = glm::dot(e.normal, triangles_->vertex(tri, 0) - p) / nu;
+    const double x = 1.0 + s / scale_;
+    r.t = x > 0.0 ? 1.0 / x : -1.0;
+    return r;
+}
+
+double ParallelView::missDistance(std::size_t tri, const glm::dvec3& p, int ignoreEdge) const {
+    const Entry& e = entries_[tri];
+    if (e.degenerate) return 1.0;
+    double best = 0.0;
+    bool outside = false;
+    for (int k = 0; k < 3; ++k) {
+        const double d = (glm::dot(e.edgePlane[k], p) - e.edgeOffset[k]) / scale_;
+        if (d >= 0.0 || k == ignoreEdge) continue;
+        outside = true;
+        best = std::max(best, -d);  // each violated half-space bounds the distance from below
+    }
+    if (!outside) return ignoreEdge < 0 ? 0.0 : 1.0;
+    return best;
+}
+
+glm::dvec3 ParallelView::barycentric(std::size_t tri, const glm::dvec3& p) const {
+    const glm::dvec3 v[3] = {triangles_->vertex(tri, 0), triangles_->vertex(tri, 1),
+                             triangles_->vertex(tri, 2)};
+    const glm::dvec3 n = glm::cross(v[1] - v[0], v[2] - v[0]);
+    const glm::dvec3 x = p + (glm::dot(n, v[0] - p) / glm::dot(n, u_)) * u_;
+    glm::dvec3 w;
+    for (int k = 0; k < 3; ++k)
+        w[k] = glm::dot(n, glm::cross(v[(k + 2) % 3] - v[(k + 1) % 3], x - v[(k + 1) % 3]));
+    return w / (w.x + w.y + w.z);
+}
+
+double sceneScale(const Triangles& triangles) {
+    glm::dvec3 lo(kInf), hi(-kInf);
+    for (const glm::dvec3& v : triangles.vertices) {
+        if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) continue;
+        lo = glm::min(lo, v);
+        hi = glm::max(hi, v);
+    }
+    const double d = lo.x <= hi.x ? glm::length(hi - lo) : 0.0;
+    return d > 0.0 ? d : 1.0;
+}
+
 std::vector<Crossing> crossings(const OriginView& view, const Triangles& triangles,
                                 const glm::dvec3& d, Culling culling) {
     std::vector<Crossing> out;
@@ -186,11 +295,18 @@ struct EyeSearch {
     double second = kInf;
     LineTest best, runnerUp;
     std::vector<Candidate> near;
+    std::vector<std::pair<double, double>> alphaTests;  // (t, margin) of alpha-tested hits
 };
 
-void visitEye(EyeSearch& r, std::uint32_t i, const LineTest& lt, bool closed) {
+void visitEye(EyeSearch& r, const OriginView& fromEye, const Triangles& triangles, std::uint32_t i,
+              const LineTest& lt, bool closed) {
     if (!(lt.t > 0.0)) return;
-    const bool accepted = lt.hits() && !(closed && !(lt.cosine < 0.0));
+    bool accepted = lt.hits() && !(closed && !(lt.cosine < 0.0));
+    if (accepted && triangles.mask(i)) {
+        double margin = kMarginCap;
+        accepted = alphaSolid(triangles, i, fromEye.barycentric(i, r.dir), margin);
+        r.alphaTests.emplace_back(lt.t, margin);
+    }
     if (accepted) {
         // Strict '<' in ascending id order: equal distances go to the lower id.
         if (lt.t < r.hit.distance) {
@@ -226,6 +342,8 @@ EyeHit finishEye(EyeSearch& r, const OriginView& fromEye, const Triangles& trian
             }
         }
     }
+    for (const auto& [t, margin] : r.alphaTests)
+        if (t <= hit.distance) hit.alphaMargin = std::min(hit.alphaMargin, capped(margin));
     if (!hit.hit()) return hit;
     if (std::isfinite(r.second)) hit.depthGap = capped((r.second - hit.distance) / hit.distance);
     hit.grazing = std::abs(r.best.cosine);
@@ -265,12 +383,35 @@ struct ShadowSearch {
     } decisive, frontOfSolid;
     // Lit: the nearest near miss, and the nearest crossing just behind P.
     double missEdge = kInf, behindP = kInf;
+    // Alpha: the most robust solid occluder's margin, and the least robust hole crossed.
+    double occluderAlpha = -1.0, holeAlpha = kInf;
     ShadowHit s;
 };
 
-void visitShadow(ShadowSearch& r, const OriginView& view, const Triangles& triangles,
-                 std::uint32_t i, const LineTest& lt) {
+// The ray argument of a view's tests: the light-to-point vector for a point light, the point
+// itself for a directional light.
+const glm::dvec3& rayOf(const ShadowSearch& r, const OriginView&) {
+    return r.q;
+}
+glm::dvec3 rayOf(const ShadowSearch& r, const ParallelView&) {
+    return r.q;
+}
+
+template <class View>
+void visitShadow(ShadowSearch& r, const View& view, const Triangles& triangles, std::uint32_t i,
+                 const LineTest& lt) {
     if (i == r.exclude || !(lt.t > 0.0)) return;
+    if (lt.hits() && lt.t < 1.0 && triangles.mask(i)) {
+        double margin = kMarginCap;
+        const bool solid = alphaSolid(triangles, i, view.barycentric(i, rayOf(r, view)), margin);
+        if (!solid) {
+            r.holeAlpha = std::min(r.holeAlpha, margin);
+            return;
+        }
+        r.occluderAlpha = std::max(r.occluderAlpha, margin);
+    } else if (lt.hits() && lt.t < 1.0) {
+        r.occluderAlpha = kMarginCap;
+    }
     if (lt.hits()) {
         if (lt.t < 1.0) {
             r.s.occluded = true;
@@ -292,8 +433,9 @@ void visitShadow(ShadowSearch& r, const OriginView& view, const Triangles& trian
             r.behindP = std::min(r.behindP, lt.t - 1.0);
         }
     } else if (lt.t < 1.0 && std::abs(lt.edge) < kMarginCap) {
-        r.missEdge = std::min(r.missEdge,
-                              view.missDistance(i, r.q, sharedEdge(triangles, i, r.hitVertices)));
+        r.missEdge =
+            std::min(r.missEdge,
+                     view.missDistance(i, rayOf(r, view), sharedEdge(triangles, i, r.hitVertices)));
     }
 }
 
@@ -309,16 +451,20 @@ ShadowHit finishShadow(ShadowSearch& r) {
             r.s.edgeMargin = capped(o.anyEdge);
             r.s.endMargin = capped(o.end);
         }
+        r.s.alphaMargin = capped(r.occluderAlpha);
     } else {
         r.s.edgeMargin = capped(r.missEdge);
         r.s.endMargin = capped(r.behindP);
+        r.s.alphaMargin = capped(r.holeAlpha);
     }
     return r.s;
 }
 
 // The facing and cone parts of a shadow query, and the segment to trace.
+// `l` is the light's position, or for a directional light (scale > 0) the unit vector towards
+// it; the search's ray is then the point itself (ParallelView's argument).
 ShadowSearch startShadow(const glm::dvec3& l, const Triangles& triangles, const Light& light,
-                         const glm::dvec3& eye, const EyeHit& hit) {
+                         const glm::dvec3& eye, const EyeHit& hit, double scale = 0.0) {
     ShadowSearch r;
     ShadowHit& s = r.s;
     const glm::dvec3 p = hit.point;
@@ -326,11 +472,27 @@ ShadowSearch startShadow(const glm::dvec3& l, const Triangles& triangles, const 
     glm::dvec3 n = glm::normalize(
         glm::cross(triangles.vertex(hit.triangle, 1) - v0, triangles.vertex(hit.triangle, 2) - v0));
     if (glm::dot(n, eye - p) < 0.0) n = -n;
+    r.exclude = hit.triangle;
+    for (int k = 0; k < 3; ++k)
+        r.hitVertices[k] = triangles.vertex(hit.triangle, k);
+    if (light.type == LightType::kDirectional) {
+        s.lightDistance = scale;
+        const double facing = glm::dot(n, l);
+        s.facingAway = facing <= 0.0;
+        s.facingMargin = capped(facing);
+        r.q = p;
+        r.inv = 1.0;
+        return r;
+    }
     const glm::dvec3 toLight = l - p;
     s.lightDistance = glm::length(toLight);
     const double facing = s.lightDistance > 0.0 ? glm::dot(n, toLight) / s.lightDistance : 0.0;
     s.facingAway = facing <= 0.0;
     s.facingMargin = capped(facing);
+    if (light.range > 0.0f) {
+        s.outsideRange = s.lightDistance > double(light.range);
+        s.rangeMargin = capped((s.lightDistance - double(light.range)) / s.lightDistance);
+    }
     if (light.type == LightType::kSpot) {
         const glm::dvec3 axis = glm::normalize(glm::dvec3(light.direction));
         const double c = std::clamp(glm::dot(axis, -toLight) / s.lightDistance, -1.0, 1.0);
@@ -341,9 +503,6 @@ ShadowSearch startShadow(const glm::dvec3& l, const Triangles& triangles, const 
     }
     r.q = -toLight;
     r.inv = 1.0 / s.lightDistance;
-    r.exclude = hit.triangle;
-    for (int k = 0; k < 3; ++k)
-        r.hitVertices[k] = triangles.vertex(hit.triangle, k);
     return r;
 }
 
@@ -358,7 +517,8 @@ EyeHit traceEye(const OriginView& fromEye, const Triangles& triangles, const glm
     r.dir = dir;
     r.inv = 1.0 / glm::length(dir);
     for (std::size_t i = 0; i < fromEye.size(); ++i)
-        visitEye(r, std::uint32_t(i), fromEye.test(i, dir, r.inv), triangles.closed[i] != 0);
+        visitEye(r, fromEye, triangles, std::uint32_t(i), fromEye.test(i, dir, r.inv),
+                 triangles.closed[i] != 0);
     return finishEye(r, fromEye, triangles);
 }
 
@@ -375,8 +535,8 @@ void traceEyeBatch(const OriginView& fromEye, const Triangles& triangles,
         for (std::size_t i = 0; i < fromEye.size(); ++i) {
             const bool closed = triangles.closed[i] != 0;
             for (std::size_t k = 0; k < n; ++k)
-                visitEye(rays[k], std::uint32_t(i), fromEye.test(i, rays[k].dir, rays[k].inv),
-                         closed);
+                visitEye(rays[k], fromEye, triangles, std::uint32_t(i),
+                         fromEye.test(i, rays[k].dir, rays[k].inv), closed);
         }
         for (std::size_t k = 0; k < n; ++k)
             out[b + k] = finishEye(rays[k], fromEye, triangles);
@@ -418,6 +578,42 @@ void traceShadowBatch(const OriginView& fromLight, const Triangles& triangles, c
     }
 }
 
+ShadowHit traceShadow(const ParallelView& fromLight, const Triangles& triangles, const Light& light,
+                      const glm::dvec3& eye, const EyeHit& hit) {
+    if (!hit.hit()) return {};
+    ShadowSearch r =
+        startShadow(fromLight.towardLight(), triangles, light, eye, hit, fromLight.scale());
+    for (std::size_t i = 0; i < fromLight.size(); ++i)
+        visitShadow(r, fromLight, triangles, std::uint32_t(i), fromLight.test(i, r.q));
+    return finishShadow(r);
+}
+
+void traceShadowBatch(const ParallelView& fromLight, const Triangles& triangles, const Light& light,
+                      const glm::dvec3& eye, std::span<const EyeHit> hits,
+                      std::span<ShadowHit> out) {
+    std::vector<ShadowSearch> rays;
+    std::vector<std::size_t> slot;
+    for (std::size_t b = 0; b < hits.size(); b += kBatch) {
+        const std::size_t n = std::min(kBatch, hits.size() - b);
+        rays.clear();
+        slot.clear();
+        for (std::size_t k = 0; k < n; ++k) {
+            if (!hits[b + k].hit()) {
+                out[b + k] = ShadowHit{};
+                continue;
+            }
+            rays.push_back(startShadow(fromLight.towardLight(), triangles, light, eye, hits[b + k],
+                                       fromLight.scale()));
+            slot.push_back(b + k);
+        }
+        for (std::size_t i = 0; i < fromLight.size(); ++i)
+            for (ShadowSearch& r : rays)
+                visitShadow(r, fromLight, triangles, std::uint32_t(i), fromLight.test(i, r.q));
+        for (std::size_t k = 0; k < rays.size(); ++k)
+            out[slot[k]] = finishShadow(rays[k]);
+    }
+}
+
 std::uint8_t maskValue(const EyeHit& hit, const ShadowHit& shadow) {
     if (!hit.hit()) return 128;
     return shadow.shadowed() ? 0 : 255;
@@ -441,13 +637,18 @@ Frame renderFrame(const Triangles& triangles, const Camera& camera, std::span<co
     });
     for (const Light& light : lights) {
         std::vector<ShadowHit>& out = frame.shadows.emplace_back(frame.eye.size());
-        const OriginView fromLight(triangles, glm::dvec3(light.position));
-        forEachRow(h, threads, [&](std::uint32_t y) {
-            const std::size_t row = std::size_t(y) * w;
-            traceShadowBatch(fromLight, triangles, light, pc->eye,
-                             std::span<const EyeHit>(frame.eye.data() + row, w),
-                             std::span<ShadowHit>(out.data() + row, w));
-        });
+        auto trace = [&](const auto& fromLight) {
+            forEachRow(h, threads, [&](std::uint32_t y) {
+                const std::size_t row = std::size_t(y) * w;
+                traceShadowBatch(fromLight, triangles, light, pc->eye,
+                                 std::span<const EyeHit>(frame.eye.data() + row, w),
+                                 std::span<ShadowHit>(out.data() + row, w));
+            });
+        };
+        if (light.type == LightType::kDirectional)
+            trace(ParallelView(triangles, glm::dvec3(light.direction), sceneScale(triangles)));
+        else
+            trace(OriginView(triangles, glm::dvec3(light.position)));
     }
     return frame;
 }

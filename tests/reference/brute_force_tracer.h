@@ -16,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "gnomon/camera.h"
@@ -30,15 +31,25 @@ inline constexpr double kInf = std::numeric_limits<double>::infinity();
 /// (about a tenth of a pixel at the test resolutions, far above any tie threshold).
 inline constexpr double kMarginCap = 1e-3;
 
-/// The frame's triangles in double: 3 vertices per triangle and the closed flag.
+/// The frame's triangles in double: 3 vertices per triangle, the closed flag (never set on an
+/// alpha-tested triangle: a cut-out has no inside) and the alpha masks.
 struct Triangles {
     std::vector<glm::dvec3> vertices;
     std::vector<std::uint8_t> closed;
+    std::vector<glm::dvec2> uvs;          ///< 3 per triangle, or empty
+    std::vector<const AlphaMask*> alpha;  ///< per triangle (null: opaque), or empty
     std::size_t size() const { return closed.size(); }
     const glm::dvec3& vertex(std::size_t tri, int k) const { return vertices[3 * tri + k]; }
+    const AlphaMask* mask(std::size_t tri) const { return alpha.empty() ? nullptr : alpha[tri]; }
 };
+/// Copies the input. The masks are referenced, not copied: they must outlive the result.
 Triangles toDouble(const TriangleInput& input);
 
+/// CONTRACT.md's alpha test at barycentric weights w (summing to 1) of an alpha-tested
+/// triangle: the nearest texel with wrap-around, solid where alpha >= cutoff * 255. `margin`
+/// receives the distance, in texels, from the sample to the nearest texel boundary (the
+/// decision may flip within float rounding of it).
+bool alphaSolid(const Triangles& triangles, std::size_t tri, const glm::dvec3& w, double& margin);
 /// The pixel rays of CONTRACT.md, basis built in double from the float camera.
 struct PixelCamera {
     glm::dvec3 eye{0.0}, right{1.0, 0.0, 0.0}, up{0.0, 1.0, 0.0}, forward{0.0, 0.0, -1.0};
@@ -104,6 +115,39 @@ private:
     std::vector<Entry> entries_;
 };
 
+/// Triangles as seen by a directional light: rays from a point p towards the light,
+/// p + s u with u the unit direction towards the light and s > 0. The same tests as
+/// OriginView in parallel projection, with distances measured in units of `scale` (the
+/// scene's size) so that margins and t stay dimensionless: LineTest::edge is the signed
+/// distance from the ray to the nearest edge plane (the plane through an edge along u) over
+/// scale, and LineTest::t = 1 / (1 + s / scale), so t < 1 is upstream of p (between p and the
+/// light, which is at t = 0) and t - 1 ~ -s / scale near p.
+class ParallelView {
+public:
+    ParallelView(const Triangles& triangles, const glm::dvec3& travel, double scale);
+    LineTest test(std::size_t tri, const glm::dvec3& p) const;
+    /// A lower bound of the distance (over scale) from the ray to the triangle's prism along
+    /// u, for a ray that misses; ignoreEdge as in OriginView::missDistance.
+    double missDistance(std::size_t tri, const glm::dvec3& p, int ignoreEdge = -1) const;
+    /// Barycentric weights of the ray's crossing of the triangle's plane.
+    glm::dvec3 barycentric(std::size_t tri, const glm::dvec3& p) const;
+    const glm::dvec3& towardLight() const { return u_; }
+    double scale() const { return scale_; }
+    std::size_t size() const { return entries_.size(); }
+
+private:
+    struct Entry {
+        glm::dvec3 edgePlane[3];  // unit, pointing inside; zero when degenerate
+        double edgeOffset[3];
+        glm::dvec3 normal;  // unit CCW geometric normal
+        bool degenerate;
+    };
+    const Triangles* triangles_;
+    glm::dvec3 u_;
+    double scale_;
+    std::vector<Entry> entries_;
+};
+
 /// Which closed triangles a ray ignores.
 enum class Culling {
     kNone,        ///< the truth: every triangle, both sides
@@ -136,6 +180,9 @@ struct EyeHit {
     /// |cos| of the closed triangles whose culling decision matters: the hit one, and the
     /// culled ones the ray passes through in front of it.
     double cullMargin = kMarginCap;
+    /// Distance in texels from an alpha test that decides the hit (of the hit triangle, or of
+    /// a nearer alpha-tested triangle the ray passes through a hole of) to a texel boundary.
+    double alphaMargin = kMarginCap;
     /// |cos| between the ray and the hit triangle's normal (1 = head-on); not a tie by itself,
     /// but depth and the hit point are less precise at grazing angles.
     double grazing = 1.0;
@@ -150,10 +197,15 @@ void traceEyeBatch(const OriginView& fromEye, const Triangles& triangles,
 struct ShadowHit {
     bool facingAway = false;           ///< N.(L - P) <= 0 with N the eye-side geometric normal
     bool outsideCone = false;          ///< spot only: angle(P - L, axis) > half the full cone angle
+    bool outsideRange = false;         ///< |L - P| > Light::range (range > 0, point and spot)
     bool occluded = false;             ///< some other triangle crosses the open segment (P, L)
     std::uint32_t occluder = kNoHit;   ///< the occluder nearest to P, if occluded
     double facingMargin = kMarginCap;  ///< |cos| between that normal and P -> L
     double coneMargin = kMarginCap;    ///< |angle - half angle|, radians
+    double rangeMargin = kMarginCap;   ///< ||L - P| - range| / |L - P|
+    /// Texels from the alpha test that decides the answer (the occluder's, or a hole the
+    /// segment passes through) to a texel boundary.
+    double alphaMargin = kMarginCap;
     /// How far the occlusion answer is from flipping, as an angle (sine, seen from the light).
     /// Occluded: the edge margin of the most robust occluder (one is enough); a closed solid
     /// counts by the faces it shows its back to the light, which decide whether the segment
@@ -165,8 +217,8 @@ struct ShadowHit {
     /// The same along the segment, in units of its length: occluded, how far the most robust
     /// occluder is from the light or from P; lit, how far behind P the nearest crossing is.
     double endMargin = kMarginCap;
-    double lightDistance = 0.0;  ///< |L - P|
-    bool shadowed() const { return facingAway || outsideCone || occluded; }
+    double lightDistance = 0.0;  ///< |L - P|; for a directional light, the view's scale
+    bool shadowed() const { return facingAway || outsideCone || outsideRange || occluded; }
 };
 /// Nothing (a default ShadowHit) for a background hit.
 ShadowHit traceShadow(const OriginView& fromLight, const Triangles& triangles, const Light& light,
@@ -175,6 +227,14 @@ ShadowHit traceShadow(const OriginView& fromLight, const Triangles& triangles, c
 void traceShadowBatch(const OriginView& fromLight, const Triangles& triangles, const Light& light,
                       const glm::dvec3& eye, std::span<const EyeHit> hits,
                       std::span<ShadowHit> out);
+/// The same for a directional light.
+ShadowHit traceShadow(const ParallelView& fromLight, const Triangles& triangles, const Light& light,
+                      const glm::dvec3& eye, const EyeHit& hit);
+void traceShadowBatch(const ParallelView& fromLight, const Triangles& triangles, const Light& light,
+                      const glm::dvec3& eye, std::span<const EyeHit> hits,
+                      std::span<ShadowHit> out);
+/// The scale a directional light's view of these triangles uses: their bounding box diagonal.
+double sceneScale(const Triangles& triangles);
 
 /// Mask byte of CONTRACT.md: 128 background, 0 shadowed, 255 lit.
 std::uint8_t maskValue(const EyeHit& hit, const ShadowHit& shadow);

@@ -15,7 +15,8 @@ if(TARGET gnomon::engine)
     PUBLIC GNOMON_TESTS_HAVE_ENGINE=1 PRIVATE GNOMON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
-set(_gnomon_shadow_tests eye_visibility hard_shadow eye_grid light_grid light_grid_locate kernel_paths
+set(_gnomon_shadow_tests eye_visibility hard_shadow eye_grid light_grid light_grid_locate
+                         directional_grid kernel_paths
                          mesh_closure)
 if(TARGET gnomon::engine)
   list(APPEND _gnomon_shadow_tests determinism steady_state_alloc)

@@ -85,7 +85,8 @@ std::optional<TestScene> courtyardScene(std::string& why) {
                            c - glm::vec3(0.0f, 0.4f * e.y, 0.0f), 60.0f));
     s.lights = {pointLight({c.x + 0.05f * e.x, l->bounds.min.y + 0.9f * e.y, c.z + 0.04f * e.z}),
                 spotLight(c + glm::vec3(-0.3f * e.x, 0.45f * e.y, 0.3f * e.z),
-                          glm::vec3(0.3f * e.x, -0.45f * e.y - 0.5f * e.y, -0.3f * e.z), 70.0f)};
+                          glm::vec3(0.3f * e.x, -0.45f * e.y - 0.5f * e.y, -0.3f * e.z), 70.0f),
+                sunLight({0.45f, -1.0f, 0.3f})};
     return s;
 }
 
@@ -103,7 +104,8 @@ std::optional<TestScene> bunnyScene(std::string& why) {
                view(c + glm::vec3(-1.6f * e.x, 0.8f * e.y, -1.6f * e.z), c, 40.0f)};
     s.lights = {pointLight({0.3f, 0.5f, 0.5f}),
                 spotLight(c + glm::vec3(-2.0f * e.x, 2.5f * e.y, 1.0f * e.z),
-                          glm::vec3(2.0f * e.x, -2.5f * e.y, -1.0f * e.z), 40.0f)};
+                          glm::vec3(2.0f * e.x, -2.5f * e.y, -1.0f * e.z), 40.0f),
+                sunLight({-0.3f, -1.0f, -0.5f})};
     return s;
 }
 

@@ -172,7 +172,10 @@ Tally compareMask(const reference::Frame& ref, const ModuleFrame& module, std::s
         if (sh.occluded) s << " by " << sh.occluder;
         s << "; edge margin " << sh.edgeMargin << "; end margin " << sh.endMargin
           << "; tie threshold "
-          << kShadowTie * shadowUncertainty(h, sh, ref.camera.eye, glm::dvec3(light.position))
+          << kShadowTie * shadowUncertainty(h, sh, ref.camera.eye,
+                                            light.type == LightType::kDirectional
+                                                ? glm::dvec3(0.0)
+                                                : glm::dvec3(light.position))
           << "]";
         report(t, s.str());
     }
@@ -222,7 +225,9 @@ void expectMatches(const TestScene& scene, std::uint32_t width, std::uint32_t he
                     tallies.push_back(compareMask(ref, m, l, lights[l]));
                     tallies.back().label =
                         "[mask] " + where + " light " + std::to_string(l) +
-                        (lights[l].type == LightType::kSpot ? " (spot)" : " (point)");
+                        (lights[l].type == LightType::kSpot          ? " (spot)"
+                         : lights[l].type == LightType::kDirectional ? " (directional)"
+                                                                     : " (point)");
                 }
             }
             for (const Tally& t : tallies) {

@@ -188,7 +188,7 @@ TEST(LightGridLocate, OcclusionAlongExactEdgeAndCornerRays) {
                             << "test geometry should keep rays off triangle edges";
                         blocked = blocked || c.t < 1.0;
                     }
-                    EXPECT_EQ(grid.occluded(q, face, cell, kNoTriangle), blocked)
+                    EXPECT_EQ(grid.occluded(q, face, cell, kNoTriangle, scene.input()), blocked)
                         << (light.type == LightType::kSpot ? "spot" : "point") << " resolution "
                         << res << " q = (" << q.x << ", " << q.y << ", " << q.z << ")";
                     ++checked;

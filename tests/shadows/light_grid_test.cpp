@@ -183,6 +183,8 @@ class LightGridInvariant : public ::testing::TestWithParam<std::string> {};
 TEST_P(LightGridInvariant, ListsCoverRaysAndBoundDistances) {
     const TestScene scene = generatedScene(GetParam());
     for (std::size_t l = 0; l < scene.lights.size(); ++l) {
+        // Directional grids have their own invariant test (directional_grid_test.cpp).
+        if (scene.lights[l].type == LightType::kDirectional) continue;
         std::size_t crossings = 0;
         for (std::uint32_t res : {1u, 7u, 32u, 200u})  // 200: the default, cells sampled
             crossings += checkGrid(scene, l, res, res == 200 ? 600 : res * res).crossings;

@@ -41,7 +41,8 @@ TestScene blobScene() {
     s.views = {view({2.6f, 1.6f, 3.4f}, {0.0f, -0.3f, 0.0f}, 45.0f),
                view({-3.0f, -0.6f, 2.5f}, {0.0f, 0.0f, 0.0f}, 50.0f)};
     s.lights = {pointLight({2.5f, 4.0f, 1.5f}),
-                spotLight({-2.5f, 3.0f, 2.0f}, {2.5f, -3.5f, -2.0f}, 50.0f)};
+                spotLight({-2.5f, 3.0f, 2.0f}, {2.5f, -3.5f, -2.0f}, 50.0f),
+                sunLight({-0.4f, -1.0f, -0.3f})};
     return s;
 }
 
@@ -58,7 +59,8 @@ TestScene openPlaneScene() {
     s.views = {view({0.8f, 0.6f, 4.5f}, {0, 0, 0}, 50.0f),
                view({-0.6f, -0.5f, -4.5f}, {0, 0, 0}, 50.0f)};
     s.lights = {pointLight({1.2f, 1.5f, 3.0f}),
-                spotLight({-1.0f, 1.0f, -3.0f}, {1.0f, -1.0f, 3.0f}, 60.0f)};
+                spotLight({-1.0f, 1.0f, -3.0f}, {1.0f, -1.0f, 3.0f}, 60.0f),
+                sunLight({-0.3f, -0.4f, -1.0f})};
     return s;
 }
 
@@ -74,7 +76,8 @@ TestScene boxesScene() {
     s.views = {view({3.5f, 2.5f, 4.0f}, {0.0f, 0.2f, 0.0f}, 45.0f),
                view({-3.0f, 1.0f, -3.5f}, {0.0f, 0.2f, 0.0f}, 50.0f)};
     s.lights = {pointLight({2.0f, 3.5f, 1.0f}),
-                spotLight({-3.0f, 4.0f, 2.0f}, {3.0f, -4.0f, -2.0f}, 45.0f)};
+                spotLight({-3.0f, 4.0f, 2.0f}, {3.0f, -4.0f, -2.0f}, 45.0f),
+                sunLight({-0.5f, -1.0f, 0.2f})};
     return s;
 }
 
@@ -91,7 +94,8 @@ TestScene roomScene() {
     s.views = {view({-4.0f, 3.0f, 4.0f}, {1.0f, 0.5f, -1.0f}, 70.0f),
                view({4.2f, 1.0f, -4.0f}, {-1.0f, 1.5f, 1.0f}, 80.0f)};
     s.lights = {pointLight({0.2f, 3.5f, 0.1f}),
-                spotLight({3.0f, 3.8f, -3.0f}, {-0.5f, -1.0f, 0.5f}, 80.0f)};
+                spotLight({3.0f, 3.8f, -3.0f}, {-0.5f, -1.0f, 0.5f}, 80.0f),
+                sunLight({0.2f, -1.0f, 0.1f})};
     return s;
 }
 
@@ -107,7 +111,8 @@ TestScene grazingScene() {
           true);
     // A light 0.3 above the ground, 25 away, and a spot 0.15 above it aimed along the ground.
     s.lights = {pointLight({-25.0f, 0.3f, 0.4f}),
-                spotLight({22.0f, 0.15f, -3.0f}, {-1.0f, -0.004f, 0.1f}, 30.0f)};
+                spotLight({22.0f, 0.15f, -3.0f}, {-1.0f, -0.004f, 0.1f}, 30.0f),
+                sunLight({1.0f, -0.02f, 0.1f})};
     s.views = {view({0.0f, 8.0f, 14.0f}, {0, 0, 0}, 60.0f),
                view({1.0f, 0.35f, 19.0f}, {0.0f, 0.1f, 0.0f}, 40.0f)};
     return s;
@@ -145,7 +150,8 @@ TestScene cubeEdgeScene() {
     // A spot of 90 degrees around -y: its cone boundary passes through the cube's edge
     // directions (1, -1, 0) and friends.
     s.lights = {pointLight({0.0f, 0.0f, 0.0f}),
-                spotLight({0.0f, 0.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 90.0f)};
+                spotLight({0.0f, 0.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 90.0f),
+                sunLight({0.3f, -1.0f, 0.2f})};
     return s;
 }
 
@@ -272,6 +278,13 @@ Light spotLight(const glm::vec3& position, const glm::vec3& direction, float con
     l.position = position;
     l.direction = direction;
     l.coneAngleDegrees = coneDegrees;
+    return l;
+}
+
+Light sunLight(const glm::vec3& direction) {
+    Light l;
+    l.type = LightType::kDirectional;
+    l.direction = direction;
     return l;
 }
 

@@ -54,6 +54,8 @@ std::vector<std::string> generatedSceneNames();
 TestScene generatedScene(const std::string& name);
 
 Light pointLight(const glm::vec3& position);
+/// A directional light travelling along `direction`.
+Light sunLight(const glm::vec3& direction);
 Light spotLight(const glm::vec3& position, const glm::vec3& direction, float coneDegrees);
 Camera view(const glm::vec3& eye, const glm::vec3& target, float fovDegrees,
             const glm::vec3& up = {0.0f, 1.0f, 0.0f});

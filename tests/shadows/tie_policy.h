@@ -27,9 +27,14 @@ inline constexpr double kGrazingTie = 1e-2;
 /// from the light must each exceed kShadowTie * uncertainty to be decided.
 inline constexpr double kShadowTie = 2e-6;
 /// Occluders within this fraction of the segment from P (or from the light): the module
-/// ignores occluders beyond t = 1 - 1e-4 (kShadowSegmentEnd) to avoid self-shadowing through
-/// rounding, so twice that is a tie.
-inline constexpr double kEndTie = 2e-4;
+/// starts the ray at P moved off its surface by P's error bound and ignores crossings within
+/// the tests' rounding (shadows/src/geometry/hit_offset.h: ~32 ulps of the coordinates, i.e.
+/// ~2e-6 relative), so an occluder that near P is a tie; 1e-5 leaves a factor five.
+inline constexpr double kEndTie = 1e-5;
+/// Alpha tests within this many texels of a texel boundary: the module interpolates texture
+/// coordinates in float (~1e-7 relative, i.e. 1e-4 texel on a 1024 texture), the reference in
+/// double.
+inline constexpr double kAlphaTie = 1e-3;
 /// Ties may be at most this fraction of the compared pixels (a guard against a reference or a
 /// policy that names everything a tie). Edge ties are intrinsic to a scene's density: about
 /// (edge length per pixel) * 2 kEyeTie / (pixel angle). Measured: eye <= 0.3% on the generated
@@ -47,6 +52,7 @@ inline const char* eyeTieKind(const reference::EyeHit& h) {
     if (h.edgeMargin < kEyeTie) return "edge";
     if (h.depthGap * grazing < kEyeTie) return "depth";
     if (h.cullMargin < kEyeTie) return "cull";
+    if (h.alphaMargin < kAlphaTie) return "alpha";
     return nullptr;
 }
 inline bool isEyeTie(const reference::EyeHit& h) {
@@ -56,6 +62,8 @@ inline bool isEyeTie(const reference::EyeHit& h) {
 /// How far, relative to its distance from the light, the module's float shading point may sit
 /// from the true one: the depth error along the eye ray (~eps * distance / |cos|) plus the
 /// rounding of absolute coordinates of P, the eye and the light (~eps * |x|). Dimensionless.
+/// For a directional light pass the origin as `light` (it has no position) : its
+/// ShadowHit::lightDistance is the scene scale its margins are measured in.
 inline double shadowUncertainty(const reference::EyeHit& h, const reference::ShadowHit& s,
                                 const glm::dvec3& eye, const glm::dvec3& light) {
     const double scale = h.distance / std::max(h.grazing, 1e-12) + glm::length(h.point) +
@@ -66,15 +74,20 @@ inline double shadowUncertainty(const reference::EyeHit& h, const reference::Sha
 /// Why the shadow of a visible point is a tie ("facing", "cone", "edge", "end"), or nullptr.
 inline const char* shadowTieKind(const reference::EyeHit& h, const reference::ShadowHit& s,
                                  const glm::dvec3& eye, const Light& light) {
-    const double tie = kShadowTie * shadowUncertainty(h, s, eye, glm::dvec3(light.position));
+    const bool sun = light.type == LightType::kDirectional;
+    const glm::dvec3 l = sun ? glm::dvec3(0.0) : glm::dvec3(light.position);
+    const double tie = kShadowTie * shadowUncertainty(h, s, eye, l);
     const bool spot = light.type == LightType::kSpot;
-    // Shadowed beyond doubt by the facing or cone test: occlusion cannot change the answer.
-    if ((s.facingAway && s.facingMargin >= tie) || (spot && s.outsideCone && s.coneMargin >= tie))
+    // Shadowed beyond doubt by the facing, cone or range test: occlusion cannot change it.
+    if ((s.facingAway && s.facingMargin >= tie) || (spot && s.outsideCone && s.coneMargin >= tie) ||
+        (s.outsideRange && s.rangeMargin >= tie))
         return nullptr;
     if (s.facingMargin < tie) return "facing";
     if (spot && s.coneMargin < tie) return "cone";
+    if (s.rangeMargin < tie) return "range";
     if (s.edgeMargin < tie) return "edge";
     if (s.endMargin < kEndTie) return "end";
+    if (s.alphaMargin < kAlphaTie) return "alpha";
     return nullptr;
 }
 inline bool isShadowTie(const reference::EyeHit& h, const reference::ShadowHit& s,

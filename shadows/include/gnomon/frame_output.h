@@ -15,7 +15,8 @@ struct FrameOutput {
     /// visible hit, +inf where the ray hits nothing.
     float* depth = nullptr;
     /// lightCount * width * height bytes, light i at offset i * width * height:
-    /// 255 lit, 0 shadowed (or facing away, or outside a spot cone), 128 background.
+    /// 255 lit, 0 shadowed (or facing away, outside a spot cone or beyond the light's range),
+    /// 128 background.
     std::uint8_t* masks = nullptr;
     /// width * height triangle ids of the visible hit, kNoTriangle on background.
     std::uint32_t* triangleIds = nullptr;
@@ -38,6 +39,10 @@ struct FrameStats {
     std::uint64_t eyeTriangleRefs = 0;    ///< triangle references in the eye grid
     std::uint64_t lightTriangleRefs = 0;  ///< triangle references in all light grids
     std::uint64_t skippedTriangles = 0;   ///< degenerate or non-finite input triangles
+    std::uint64_t alphaTests = 0;         ///< mask lookups by eye rays on alpha-tested triangles
+    std::uint32_t lightsTraced = 0;       ///< lights whose shadows were traced
+    std::uint32_t lightsUnshadowed = 0;   ///< lights shaded without shadows (budget, or off)
+    std::uint32_t lightsCulled = 0;       ///< lights that reach no visible surface: no cost
     std::size_t gridBytes = 0;            ///< memory held by all grids after this frame
     const char* kernelPath = "";          ///< ISA of the kernels that ran ("avx512", ...)
 };

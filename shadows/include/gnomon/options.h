@@ -28,6 +28,12 @@ struct Options {
     std::uint32_t cubeFaceResolution = 200;
     /// Cells per edge of a spot light's grid.
     std::uint32_t spotResolution = 200;
+    /// Cells per edge of a directional light's grid, which spans what the eye sees this frame.
+    std::uint32_t directionalResolution = 512;
+    /// At most this many lights cast shadows per frame, the brightest first (largest colour
+    /// component; ties in light order); the others light the scene without shadows. 0: all.
+    /// For engines that need a bounded frame time with many lights.
+    std::uint32_t maxShadowedLights = 0;
     /// Kernel instruction set; a path the CPU cannot run falls back to the widest it can.
     SimdPath simd = SimdPath::kAuto;
     /// Ambient term added to every lit or shadowed surface (linear, times the albedo).

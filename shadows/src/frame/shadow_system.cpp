@@ -37,6 +37,7 @@ std::string clampOptions(Options& o) {
     clampU(o.eyeTileSize, 4, 512, "eyeTileSize");
     clampU(o.cubeFaceResolution, 1, 4096, "cubeFaceResolution");
     clampU(o.spotResolution, 1, 4096, "spotResolution");
+    clampU(o.directionalResolution, 1, 4096, "directionalResolution");
     if (!(o.ambient >= 0.0f) || !std::isfinite(o.ambient)) {
         note += std::string(note.empty() ? "" : "; ") + "options.ambient clamped to 0";
         o.ambient = 0.0f;
@@ -78,9 +79,15 @@ RenderResult validateLights(std::span<const Light> lights) {
     for (std::size_t i = 0; i < lights.size(); ++i) {
         const Light& l = lights[i];
         const std::string name = "lights[" + std::to_string(i) + "]";
-        if (!isFinite(l.position)) return invalid(name + ".position is not finite");
+        if (l.type != LightType::kDirectional && !isFinite(l.position))
+            return invalid(name + ".position is not finite");
         if (!isFinite(l.color) || l.color.r < 0.0f || l.color.g < 0.0f || l.color.b < 0.0f)
             return invalid(name + ".color must be finite and non-negative");
+        if (!(l.range >= 0.0f) || !std::isfinite(l.range))
+            return invalid(name + ".range must be finite and non-negative (0: unlimited)");
+        if (l.type == LightType::kDirectional &&
+            (!isFinite(l.direction) || !(glm::length(l.direction) > 0.0f)))
+            return invalid(name + ".direction must be finite and non-zero");
         if (l.type == LightType::kSpot) {
             if (!isFinite(l.direction) || glm::length(l.direction) == 0.0f)
                 return invalid(name + ".direction must be finite and non-zero");
@@ -89,6 +96,27 @@ RenderResult validateLights(std::span<const Light> lights) {
                                " is outside (0, 170]");
         }
     }
+    return {};
+}
+
+// Alpha masks are read at arbitrary texels by any worker, so every index and mask is checked
+// once here rather than trusted per lookup.
+RenderResult validateAlpha(const TriangleInput& in) {
+    if (!in.alphaMask) return {};
+    if (!in.uvs && in.count > 0)
+        return invalid("triangles.alphaMask is set but triangles.uvs is null");
+    for (std::size_t m = 0; m < in.alphaMasks.size(); ++m) {
+        const AlphaMask& a = in.alphaMasks[m];
+        const std::string name = "triangles.alphaMasks[" + std::to_string(m) + "]";
+        if (!a.alpha || a.width == 0 || a.height == 0)
+            return invalid(name + " has no texels (null alpha or a zero size)");
+        if (!std::isfinite(a.cutoff)) return invalid(name + ".cutoff is not finite");
+    }
+    for (std::size_t i = 0; i < in.count; ++i)
+        if (in.alphaMask[i] != kOpaque && in.alphaMask[i] >= in.alphaMasks.size())
+            return invalid("triangles.alphaMask[" + std::to_string(i) +
+                           "] = " + std::to_string(in.alphaMask[i]) + " but there are " +
+                           std::to_string(in.alphaMasks.size()) + " masks");
     return {};
 }
 
@@ -118,6 +146,7 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
             "camera is degenerate (eye == target, up parallel to the view, fov outside "
             "(0, 180) or a zero image size)");
     if (RenderResult r = validateLights(input.lights); !r.ok()) return r;
+    if (RenderResult r = validateAlpha(input.triangles); !r.ok()) return r;
     RenderResult result;
     result.message = std::move(pendingNote_);
     pendingNote_.clear();
@@ -125,20 +154,31 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     const bool hard = options.shadows == ShadowMode::kHard;
     const std::size_t lightCount = input.lights.size();
 
-    // Build: eye grid, then one grid per light. Each build is itself parallel over triangles.
+    // Build: the eye grid, where its triangles can be seen (the receivers), which lights
+    // reach them, then one grid per traced light. Each build is itself parallel over triangles.
     const Clock::time_point buildStart = Clock::now();
     eyeGrid_.build(input.triangles, view_, options.eyeTileSize, scheduler);
-    if (hard) {
-        if (lightGrids_.size() < lightCount) lightGrids_.resize(lightCount);
-        for (std::size_t i = 0; i < lightCount; ++i) {
-            const Light& l = input.lights[i];
-            lightGrids_[i].build(
+    receivers_.build(input.triangles, eyeGrid_, view_, scheduler);
+    planLights(input.lights, receivers_.box(), hard, options.maxShadowedLights, plans_, planOrder_);
+    lightGridsUsed_ = sunGridsUsed_ = 0;
+    for (std::size_t i = 0; i < lightCount; ++i) {
+        LightPlan& plan = plans_[i];
+        if (plan.cost != LightCost::kTraced) continue;
+        const Light& l = input.lights[i];
+        if (l.type == LightType::kDirectional) {
+            if (sunGrids_.size() <= sunGridsUsed_) sunGrids_.resize(sunGridsUsed_ + 1);
+            plan.grid = std::uint32_t(sunGridsUsed_++);
+            sunGrids_[plan.grid].build(input.triangles, l, receivers_.box(),
+                                       options.directionalResolution, scheduler);
+        } else {
+            if (lightGrids_.size() <= lightGridsUsed_) lightGrids_.resize(lightGridsUsed_ + 1);
+            plan.grid = std::uint32_t(lightGridsUsed_++);
+            lightGrids_[plan.grid].build(
                 input.triangles, l,
                 l.type == LightType::kPoint ? options.cubeFaceResolution : options.spotResolution,
                 scheduler);
         }
     }
-    lightGridsUsed_ = hard ? lightCount : 0;
     const double buildMs = msSince(buildStart);
 
     // Tile pass.
@@ -153,7 +193,9 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     frame.view = &view_;
     frame.eyeGrid = &eyeGrid_;
     frame.lights = input.lights;
+    frame.plans = plans_.data();
     frame.lightGrids = lightGrids_.data();
+    frame.sunGrids = sunGrids_.data();
     frame.options = &options;
     frame.srgb = &srgb_;
     frame.output = &output;
@@ -200,6 +242,7 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
         st.shadowRaysTraced += s.shadowTraced;
         st.shadowEarlyLit += s.shadowEarlyLit;
         st.shadowBackFacing += s.shadowBackFacing;
+        st.alphaTests += s.alphaTests;
         lo = std::min(lo, s.minIntensity);
         hi = std::max(hi, s.maxIntensity);
     }
@@ -220,6 +263,15 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     for (std::size_t i = 0; i < lightGrids_.size(); ++i) {
         if (i < lightGridsUsed_) st.lightTriangleRefs += lightGrids_[i].references();
         st.gridBytes += lightGrids_[i].memoryBytes();
+    }
+    for (std::size_t i = 0; i < sunGrids_.size(); ++i) {
+        if (i < sunGridsUsed_) st.lightTriangleRefs += sunGrids_[i].references();
+        st.gridBytes += sunGrids_[i].memoryBytes();
+    }
+    for (const LightPlan& plan : plans_) {
+        st.lightsTraced += plan.cost == LightCost::kTraced;
+        st.lightsUnshadowed += plan.cost == LightCost::kUnshadowed;
+        st.lightsCulled += plan.cost == LightCost::kCulled;
     }
     st.totalMs = msSince(frameStart);
     if (stats) *stats = st;

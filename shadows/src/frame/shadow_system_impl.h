@@ -6,10 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "frame/light_plan.h"
 #include "gnomon/shadow_system.h"
+#include "grid/directional_grid.h"
 #include "grid/eye_grid.h"
 #include "grid/eye_view.h"
 #include "grid/light_grid.h"
+#include "grid/receiver_bounds.h"
 #include "shade/tone_map.h"
 #include "simd/kernel_isa.h"
 #include "trace/tile_tracer.h"
@@ -24,8 +27,12 @@ public:
                              const FrameOutput& output, FrameStats* stats);
 
     const EyeGrid& eyeGrid() const { return eyeGrid_; }
-    std::size_t lightGridCount() const { return lightGridsUsed_; }
+    /// The plan of every light of the last frame; a traced light's grid is lightGrid(plan.grid)
+    /// (point, spot) or sunGrid(plan.grid) (directional).
+    std::span<const LightPlan> lightPlans() const { return plans_; }
     const LightGrid& lightGrid(std::size_t i) const { return lightGrids_[i]; }
+    const DirectionalGrid& sunGrid(std::size_t i) const { return sunGrids_[i]; }
+    const Box& receiverBox() const { return receivers_.box(); }
     const EyeView& eyeView() const { return view_; }
     KernelIsa kernelIsa() const { return isa_; }
 
@@ -40,8 +47,12 @@ private:
     SrgbEncoder srgb_;
     EyeView view_;
     EyeGrid eyeGrid_;
-    std::vector<LightGrid> lightGrids_;
-    std::size_t lightGridsUsed_ = 0;
+    ReceiverBounds receivers_;
+    std::vector<LightPlan> plans_;
+    std::vector<std::uint32_t> planOrder_;
+    std::vector<LightGrid> lightGrids_;  // grown, never shrunk: kept warm across frames
+    std::vector<DirectionalGrid> sunGrids_;
+    std::size_t lightGridsUsed_ = 0, sunGridsUsed_ = 0;
     std::vector<TileScratch> scratch_;  // one per worker
 };
 

@@ -44,6 +44,8 @@ public:
     std::span<const std::uint32_t> tileTriangles(std::uint32_t tile) const {
         return bins_.cell(tile);
     }
+    /// True when the triangle is listed in at least one tile this frame.
+    bool listed(std::uint32_t id) const { return refCount_[id] != 0; }
     /// Setup of a source triangle; valid only for triangles listed in some tile.
     const EyeTriangle& triangle(std::uint32_t id) const { return setup_[id]; }
     /// Input triangles skipped as non-finite or degenerate this frame.

@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "geometry/alpha_sample.h"
+#include "geometry/hit_offset.h"
 #include "geometry/near_clip.h"
 #include "geometry/point_triangle_distance.h"
 #include "geometry/triangle_setup.h"
@@ -82,7 +84,8 @@ void LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
             const EdgeSetup s = edgeSetup(rel[0], rel[1], rel[2]);
             if (!(s.det != 0.0f) || !std::isfinite(s.det)) continue;
             // det > 0: the light sees the back face. Closed meshes keep only those (paper 5.2).
-            const bool closed = input.flags && (input.flags[i] & kTriangleClosed);
+            const bool closed = input.flags && (input.flags[i] & kTriangleClosed) &&
+                                !hasAlpha(input, std::uint32_t(i));
             if (closed && s.det < 0.0f) continue;
             const float sign = s.det > 0.0f ? 1.0f : -1.0f;
 
@@ -122,7 +125,9 @@ void LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
             for (int k = 0; k < 3; ++k)
                 t.edge[k] = sign * s.n[k];
             t.normal = sign * s.normal;
-            t.det = std::fabs(s.det);
+            // det = a . normal rounds (with a's own rounding) by gamma(4) |a| |normal|; the
+            // test's other side, q . normal, is covered by the shading point's offset.
+            t.det = std::fabs(s.det) + kTestRounding * scale * glm::length(s.normal);
             // Shrunk by a bound on its own rounding (relative to the coordinates' size, since the
             // closest point is computed from them), so the stored value stays a lower bound.
             const float d = originTriangleDistance(rel[0], rel[1], rel[2]);
@@ -178,16 +183,16 @@ glm::vec3 LightGrid::cellDirection(std::uint32_t face, float fx, float fy) const
 }
 
 bool LightGrid::occluded(const glm::vec3& q, std::uint32_t face, std::uint32_t cell,
-                         std::uint32_t exclude) const {
+                         std::uint32_t exclude, const TriangleInput& in) const {
     for (std::uint32_t id : cellTriangles(face, cell)) {
         if (id == exclude) continue;
         const LightTriangle& t = setup_[id];
         const float e0 = glm::dot(q, t.edge[0]);
         const float e1 = glm::dot(q, t.edge[1]);
         const float e2 = glm::dot(q, t.edge[2]);
-        // t = det / (q . normal) < kShadowSegmentEnd, without the division.
-        if (e0 >= 0.0f && e1 >= 0.0f && e2 >= 0.0f &&
-            t.det < kShadowSegmentEnd * glm::dot(q, t.normal))
+        // t = det / (q . normal) < 1, without the division.
+        if (e0 >= 0.0f && e1 >= 0.0f && e2 >= 0.0f && t.det < glm::dot(q, t.normal) &&
+            (!hasAlpha(in, id) || alphaSolidAt(in, id, e0, e1, e2)))
             return true;
     }
     return false;

@@ -32,7 +32,9 @@ struct LightFace {
 struct LightTriangle {
     glm::vec3 edge[3];
     glm::vec3 normal;
-    float det;          ///< |a . (b x c)| with a, b, c relative to the light, > 0
+    /// |a . normal| with a relative to the light, > 0, plus a bound on the rounding of the
+    /// test (geometry/hit_offset.h): a crossing that close to the shading point is ignored.
+    float det;
     float minDistance;  ///< lower bound of the distance from the light to the triangle
 };
 
@@ -40,11 +42,6 @@ struct LightTriangle {
 struct FaceRect {
     std::uint16_t x0, y0, x1, y1;
 };
-
-/// Relative end of the shadow segment: occluders with t >= kShadowSegmentEnd (the hit point is
-/// at t = 1) are ignored, which keeps triangles that share an edge or vertex with the shading
-/// triangle from shadowing it through rounding. Issue 4 replaces this by an error bound.
-inline constexpr float kShadowSegmentEnd = 1.0f - 1e-4f;
 
 class LightGrid {
 public:
@@ -77,10 +74,11 @@ public:
     /// Setup of a source triangle; valid only for triangles listed in some cell.
     const LightTriangle& triangle(std::uint32_t id) const { return setup_[id]; }
 
-    /// Any-hit: is the segment from the light to light + q (t in (0, kShadowSegmentEnd)) blocked
-    /// by a triangle of the cell other than `exclude`?
-    bool occluded(const glm::vec3& q, std::uint32_t face, std::uint32_t cell,
-                  std::uint32_t exclude) const;
+    /// Any-hit: is the segment from the light to light + q (t in (0, 1)) blocked by a
+    /// triangle of the cell other than `exclude`? q ends at the offset shading point
+    /// (geometry/hit_offset.h); alpha-masked triangles are holes where their mask says so.
+    bool occluded(const glm::vec3& q, std::uint32_t face, std::uint32_t cell, std::uint32_t exclude,
+                  const TriangleInput& triangles) const;
 
     std::uint32_t cellsPerFace() const { return resolution_ * resolution_; }
     std::uint64_t references() const { return bins_.references(); }

@@ -57,7 +57,10 @@ void shadeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
             glm::vec3 irradiance(ambient);
             for (std::size_t l = 0; l < frame.lights.size(); ++l) {
                 if (s.lit[l * tilePixels + p] == 0) continue;
-                const glm::vec3 toLight = glm::normalize(frame.lights[l].position - s.point[p]);
+                const Light& light = frame.lights[l];
+                const glm::vec3 toLight = light.type == LightType::kDirectional
+                                              ? -glm::normalize(light.direction)
+                                              : glm::normalize(light.position - s.point[p]);
                 irradiance += frame.lights[l].color * std::max(0.0f, glm::dot(n, toLight));
             }
             const glm::vec3 c = albedo * irradiance;

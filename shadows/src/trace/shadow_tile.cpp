@@ -1,62 +1,165 @@
 // One shadow query per visible hit and light (paper 5.2): a surface facing away from the
 // light is shadowed without a ray; a point nearer the light than every triangle of its cell is
-// lit without a test; otherwise one any-hit ray against the cell's triangles.
+// lit without a test; otherwise one any-hit ray against the cell's triangles. The ray starts
+// at the hit moved off its surface by its error bound (geometry/hit_offset.h). Each light
+// kind and cost has its own pixel loop, so nothing branches per pixel on them.
 
 #include <glm/geometric.hpp>
 
+#include "geometry/hit_offset.h"
+#include "geometry/triangle_setup.h"
 #include "grid/spot_cone.h"
 #include "trace/tile_tracer.h"
 
 namespace gnomon::detail {
 namespace {
-constexpr std::uint8_t kLit = 255, kShadowed = 0, kBackground = 128;
-}
 
-void traceShadowTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
+constexpr std::uint8_t kLit = 255, kShadowed = 0, kBackground = 128;
+
+// Visits every pixel of the tile, writing what `query` answers for surface pixels.
+template <class Query>
+void forEachPixel(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l,
+                  Query&& query) {
     const std::uint32_t stride = s.stride;
     const std::size_t tilePixels = std::size_t(stride) * frame.eyeGrid->tileSize();
     const std::uint32_t w = rect.x1 - rect.x0, h = rect.y1 - rect.y0;
-    const bool hard = frame.options->shadows == ShadowMode::kHard;
-    const FrameOutput& out = *frame.output;
     const std::size_t imagePixels = std::size_t(frame.view->width) * frame.view->height;
-
-    for (std::size_t l = 0; l < frame.lights.size(); ++l) {
-        const Light& light = frame.lights[l];
-        const LightGrid* grid = hard ? &frame.lightGrids[l] : nullptr;
-        const SpotCone cone = spotCone(light);
-        const bool spot = light.type == LightType::kSpot;
-        std::uint8_t* lit = s.lit.data() + l * tilePixels;
-        std::uint8_t* mask = out.masks ? out.masks + l * imagePixels : nullptr;
-        for (std::uint32_t y = 0; y < h; ++y) {
-            for (std::uint32_t x = 0; x < w; ++x) {
-                const std::uint32_t p = y * stride + x;
-                const std::uint32_t id = s.tri[p];
-                std::uint8_t value = kBackground;
-                if (id != kNoTriangle) {
-                    ++s.shadowQueries;
-                    const glm::vec3 q = s.point[p] - light.position;  // light to surface
-                    if (!(glm::dot(s.normal[p], q) < 0.0f)) {
-                        value = kShadowed;  // faces away (or edge-on)
-                        ++s.shadowBackFacing;
-                    } else if (!hard) {
-                        value = (!spot || cone.contains(q)) ? kLit : kShadowed;
-                    } else {
-                        std::uint32_t face, cell;
-                        if (!grid->locate(q, face, cell)) {
-                            value = kShadowed;  // outside the spot cone
-                        } else if (const float m = grid->cellMinDistance(face, cell);
-                                   glm::dot(q, q) < m * m) {  // |q| < m without the sqrt
-                            value = kLit;
-                            ++s.shadowEarlyLit;
-                        } else {
-                            ++s.shadowTraced;
-                            value = grid->occluded(q, face, cell, id) ? kShadowed : kLit;
-                        }
-                    }
-                }
-                lit[p] = value;
-                if (mask) mask[std::size_t(rect.y0 + y) * frame.view->width + rect.x0 + x] = value;
+    std::uint8_t* lit = s.lit.data() + l * tilePixels;
+    std::uint8_t* mask = frame.output->masks ? frame.output->masks + l * imagePixels : nullptr;
+    for (std::uint32_t y = 0; y < h; ++y) {
+        for (std::uint32_t x = 0; x < w; ++x) {
+            const std::uint32_t p = y * stride + x;
+            std::uint8_t value = kBackground;
+            if (s.tri[p] != kNoTriangle) {
+                ++s.shadowQueries;
+                value = query(p);
             }
+            lit[p] = value;
+            if (mask) mask[std::size_t(rect.y0 + y) * frame.view->width + rect.x0 + x] = value;
+        }
+    }
+}
+
+// Point and spot lights: the facing, range and cone tests every cost shares. Returns true
+// when they decide (value set).
+struct LocalLight {
+    glm::vec3 position;
+    float range2;  // squared range, or +inf
+    SpotCone cone;
+    bool spot;
+
+    LocalLight(const Light& l)
+        : position(l.position),
+          range2(l.range > 0.0f ? l.range * l.range : INFINITY),
+          cone(spotCone(l)),
+          spot(l.type == LightType::kSpot) {}
+
+    bool decided(const TileScratch& s, std::uint32_t p, const glm::vec3& q,
+                 std::uint8_t& value) const {
+        if (!(glm::dot(s.normal[p], q) < 0.0f)) {
+            value = kShadowed;  // faces away (or edge-on)
+            return true;
+        }
+        if (!(glm::dot(q, q) <= range2) || (spot && !cone.contains(q))) {
+            value = kShadowed;
+            return true;
+        }
+        return false;
+    }
+};
+
+void traceLocal(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l,
+                const LightGrid& grid) {
+    const LocalLight light(frame.lights[l]);
+    const TriangleInput& in = *frame.triangles;
+    forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
+        std::uint8_t value;
+        const glm::vec3 q0 = s.point[p] - light.position;  // light to surface
+        if (light.decided(s, p, q0, value)) {
+            s.shadowBackFacing += glm::dot(s.normal[p], q0) >= 0.0f;
+            return value;
+        }
+        const float d = hitOffset(s.pointError[p], maxAbs(s.point[p]), maxAbs(q0));
+        const glm::vec3 q = (s.point[p] + d * s.normal[p]) - light.position;
+        std::uint32_t face, cell;
+        if (!grid.locate(q, face, cell)) return kShadowed;  // outside the spot cone
+        if (const float m = grid.cellMinDistance(face, cell); glm::dot(q, q) < m * m) {
+            ++s.shadowEarlyLit;  // |q| < m without the sqrt
+            return kLit;
+        }
+        ++s.shadowTraced;
+        return grid.occluded(q, face, cell, s.tri[p], in) ? kShadowed : kLit;
+    });
+}
+
+void unshadowedLocal(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l) {
+    const LocalLight light(frame.lights[l]);
+    forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
+        std::uint8_t value;
+        const glm::vec3 q = s.point[p] - light.position;
+        if (light.decided(s, p, q, value)) {
+            s.shadowBackFacing += glm::dot(s.normal[p], q) >= 0.0f;
+            return value;
+        }
+        return kLit;
+    });
+}
+
+void traceSun(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l,
+              const DirectionalGrid& grid) {
+    const glm::vec3 w = grid.direction();
+    const TriangleInput& in = *frame.triangles;
+    forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
+        if (!(glm::dot(s.normal[p], w) < 0.0f)) {
+            ++s.shadowBackFacing;
+            return kShadowed;
+        }
+        const float d = hitOffset(s.pointError[p], maxAbs(s.point[p]), grid.testScale());
+        const glm::vec3 x = s.point[p] + d * s.normal[p];
+        const float pu = grid.projectU(x), pv = grid.projectV(x);
+        const std::uint32_t cell = grid.locate(pu, pv);
+        if (glm::dot(w, x) <= grid.cellMinDepth(cell)) {
+            ++s.shadowEarlyLit;  // upstream of every triangle of the cell
+            return kLit;
+        }
+        ++s.shadowTraced;
+        return grid.occluded(x, pu, pv, cell, s.tri[p], in) ? kShadowed : kLit;
+    });
+}
+
+void unshadowedSun(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l) {
+    const glm::vec3 w = frame.lights[l].direction;
+    forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
+        if (!(glm::dot(s.normal[p], w) < 0.0f)) {
+            ++s.shadowBackFacing;
+            return kShadowed;
+        }
+        return kLit;
+    });
+}
+
+}  // namespace
+
+void traceShadowTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
+    for (std::size_t l = 0; l < frame.lights.size(); ++l) {
+        const LightPlan& plan = frame.plans[l];
+        const bool sun = frame.lights[l].type == LightType::kDirectional;
+        switch (plan.cost) {
+            case LightCost::kCulled:
+                forEachPixel(frame, rect, s, l, [](std::uint32_t) { return kShadowed; });
+                break;
+            case LightCost::kUnshadowed:
+                if (sun)
+                    unshadowedSun(frame, rect, s, l);
+                else
+                    unshadowedLocal(frame, rect, s, l);
+                break;
+            case LightCost::kTraced:
+                if (sun)
+                    traceSun(frame, rect, s, l, frame.sunGrids[plan.grid]);
+                else
+                    traceLocal(frame, rect, s, l, frame.lightGrids[plan.grid]);
+                break;
         }
     }
 }

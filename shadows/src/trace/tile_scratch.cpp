@@ -11,13 +11,14 @@ void TileScratch::resize(std::uint32_t tileSize, std::size_t lightCount) {
     tri.resize(pixels);
     point.resize(pixels);
     normal.resize(pixels);
+    pointError.resize(pixels);
     bary.resize(pixels);
     lit.resize(pixels * std::max<std::size_t>(1, lightCount));
 }
 
 void TileScratch::resetCounters() {
     eyeSeconds = shadowSeconds = shadeSeconds = 0.0;
-    shadowQueries = shadowTraced = shadowEarlyLit = shadowBackFacing = 0;
+    shadowQueries = shadowTraced = shadowEarlyLit = shadowBackFacing = alphaTests = 0;
     minIntensity = INFINITY;
     maxIntensity = -INFINITY;
 }

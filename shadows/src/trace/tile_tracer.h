@@ -10,10 +10,12 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "frame/light_plan.h"
 #include "gnomon/frame_output.h"
 #include "gnomon/light.h"
 #include "gnomon/options.h"
 #include "gnomon/triangle_input.h"
+#include "grid/directional_grid.h"
 #include "grid/eye_grid.h"
 #include "grid/eye_view.h"
 #include "grid/light_grid.h"
@@ -28,6 +30,7 @@ struct TileScratch {
     std::vector<std::uint32_t> tri;  ///< hit triangle id
     std::vector<glm::vec3> point;    ///< world-space hit point (from barycentrics)
     std::vector<glm::vec3> normal;   ///< unit geometric normal turned towards the eye
+    std::vector<float> pointError;   ///< bound of point's distance from its plane (hit_offset.h)
     std::vector<glm::vec2> bary;     ///< barycentrics of v1 and v2
     std::vector<std::uint8_t> lit;   ///< light-major: 255 lit, 0 shadowed
     /// Row length of every buffer above: the tile edge rounded up to 16, so that a kernel
@@ -36,6 +39,7 @@ struct TileScratch {
 
     double eyeSeconds = 0.0, shadowSeconds = 0.0, shadeSeconds = 0.0;
     std::uint64_t shadowQueries = 0, shadowTraced = 0, shadowEarlyLit = 0, shadowBackFacing = 0;
+    std::uint64_t alphaTests = 0;  ///< texel lookups of alpha-masked triangles (eye rays)
     float minIntensity = 0.0f, maxIntensity = 0.0f;
 
     void resize(std::uint32_t tileSize, std::size_t lightCount);
@@ -60,7 +64,9 @@ struct TileFrame {
     const EyeView* view = nullptr;
     const EyeGrid* eyeGrid = nullptr;
     std::span<const Light> lights;
-    const LightGrid* lightGrids = nullptr;  ///< one per light when shadows are on
+    const LightPlan* plans = nullptr;           ///< one per light
+    const LightGrid* lightGrids = nullptr;      ///< point and spot lights, by LightPlan::grid
+    const DirectionalGrid* sunGrids = nullptr;  ///< directional lights, by LightPlan::grid
     const Options* options = nullptr;
     ToneRange range;
     const SrgbEncoder* srgb = nullptr;

@@ -1,0 +1,44 @@
+#pragma once
+// Where a shadow ray starts: the visible hit moved off its surface by a bound on the
+// floating-point error of the point and of the occlusion tests, so that the triangles around
+// the hit (its neighbours in the same plane, the other side of a two-sided sheet) cannot
+// shadow it through rounding (issue 4: no bias knob for users). The originating triangle
+// itself is excluded by id. Error analysis in the style of Pharr, Jakob and Humphreys,
+// Physically Based Rendering, 3rd ed., 3.9: gamma(n) = n eps / (1 - n eps), eps = 2^-24.
+
+#include <cmath>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace gnomon::detail {
+
+inline constexpr float kUnitRoundoff = 0.5f * 1.1920929e-7f;  // 2^-24
+inline constexpr float gamma(int n) {
+    return float(n) * kUnitRoundoff / (1.0f - float(n) * kUnitRoundoff);
+}
+
+/// Bound of the distance, along the unit normal n, between the float point
+/// b0 v0 + b1 v1 + b2 v2 (b0 = 1 - b1 - b2) and the triangle's plane. The barycentrics' own
+/// errors move the point within the plane, except that their sum may miss 1 by a few ulps,
+/// which gamma(7) covers (PBRT 3.9.4's bound for this interpolation).
+inline float interpolationError(const glm::vec3& n, const glm::vec2& b, const glm::vec3& v0,
+                                const glm::vec3& v1, const glm::vec3& v2) {
+    const float b0 = std::fabs(1.0f - b.x - b.y), b1 = std::fabs(b.x), b2 = std::fabs(b.y);
+    const glm::vec3 e = gamma(7) * (b0 * glm::abs(v0) + b1 * glm::abs(v1) + b2 * glm::abs(v2));
+    return std::fabs(n.x) * e.x + std::fabs(n.y) * e.y + std::fabs(n.z) * e.z;
+}
+
+/// Relative rounding of an occlusion test (light-relative differences and dot products of
+/// three terms: below gamma(5) each side) with a factor two for the two sides of the
+/// comparison and sqrt(3) from max-norms to lengths, rounded up to a power of two.
+inline constexpr float kTestRounding = 32.0f * kUnitRoundoff;
+
+/// The offset distance for a hit with interpolation error `pointError`, coordinates of
+/// magnitude `pointScale` (max-norm of the point: the offset's own addition rounds by that
+/// much) and occlusion tests on vectors of magnitude `testScale`.
+inline float hitOffset(float pointError, float pointScale, float testScale) {
+    return pointError + 4.0f * kUnitRoundoff * pointScale + kTestRounding * testScale;
+}
+
+}  // namespace gnomon::detail

@@ -1,0 +1,184 @@
+#include "grid/directional_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+#include "geometry/alpha_sample.h"
+#include "geometry/hit_offset.h"
+#include "geometry/triangle_setup.h"
+
+namespace gnomon::detail {
+namespace {
+
+constexpr std::size_t kSetupGrain = 512;
+// The per-triangle depth bound is shrunk by this much relative to the coordinates' size: its
+// dot products round by a few ulps of that size (the stored value must stay a lower bound).
+constexpr float kDepthRounding = 1e-6f;
+
+bool lexLess(float au, float av, float bu, float bv) {
+    return au != bu ? au < bu : av < bv;
+}
+
+std::uint32_t cellCoord(float x, float lo, float scale, std::uint32_t res) {
+    const float c = (x - lo) * scale;
+    if (!(c > 0.0f)) return 0;
+    if (c >= float(res)) return res - 1;
+    return std::uint32_t(c);
+}
+
+}  // namespace
+
+float DirectionalGrid::projectU(const glm::vec3& p) const {
+    return glm::dot(u_, p);
+}
+float DirectionalGrid::projectV(const glm::vec3& p) const {
+    return glm::dot(v_, p);
+}
+
+std::uint32_t DirectionalGrid::locate(float pu, float pv) const {
+    return cellCoord(pv, minV_, scaleV_, resolution_) * resolution_ +
+           cellCoord(pu, minU_, scaleU_, resolution_);
+}
+
+void DirectionalGrid::build(const TriangleInput& input, const Light& light, const Box& receivers,
+                            std::uint32_t resolution, TaskScheduler& scheduler) {
+    resolution_ = std::clamp<std::uint32_t>(resolution, 1, 4096);
+    w_ = glm::normalize(light.direction);
+    const glm::vec3 helper = std::fabs(w_.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    u_ = glm::normalize(glm::cross(helper, w_));
+    v_ = glm::cross(w_, u_);
+
+    // The receivers' extent on the light plane and their farthest depth along the light.
+    empty_ = receivers.empty();
+    float maxU = -INFINITY, maxV = -INFINITY, maxDepth = -INFINITY;
+    minU_ = minV_ = INFINITY;
+    glm::vec3 centre(0.0f);
+    testScale_ = 0.0f;
+    if (!empty_) {
+        centre = 0.5f * (receivers.min + receivers.max);
+        testScale_ = maxAbs(receivers.max - receivers.min);
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec3 p((c & 1) ? receivers.max.x : receivers.min.x,
+                              (c & 2) ? receivers.max.y : receivers.min.y,
+                              (c & 4) ? receivers.max.z : receivers.min.z);
+            minU_ = std::fmin(minU_, projectU(p));
+            maxU = std::fmax(maxU, projectU(p));
+            minV_ = std::fmin(minV_, projectV(p));
+            maxV = std::fmax(maxV, projectV(p));
+            maxDepth = std::fmax(maxDepth, glm::dot(w_, p));
+        }
+        // A box of zero width on the plane (a receiver seen edge-on) still needs cells.
+        const float tiny = 1e-6f * (1.0f + std::fmax(std::fabs(minU_), std::fabs(minV_)));
+        scaleU_ = float(resolution_) / std::fmax(maxU - minU_, tiny);
+        scaleV_ = float(resolution_) / std::fmax(maxV - minV_, tiny);
+    }
+
+    const std::size_t n = input.count;
+    setup_.resize(n);
+    refCount_.resize(n);
+    rect_.resize(4 * n);
+    const std::uint32_t res = resolution_;
+    scheduler.parallelFor(n, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t) {
+        for (std::size_t i = b; i < e; ++i) {
+            refCount_[i] = 0;
+            if (empty_) continue;
+            const glm::vec3* v = input.positions + 3 * i;
+            if (isUnusableTriangle(v[0], v[1], v[2])) continue;
+            const glm::vec3 normal = glm::cross(v[1] - v[0], v[2] - v[0]);
+            const float nw = glm::dot(normal, w_);
+            // nw < 0: the light sees the front face. Closed meshes keep only back faces.
+            const bool alpha = hasAlpha(input, std::uint32_t(i));
+            const bool closed = input.flags && (input.flags[i] & kTriangleClosed) && !alpha;
+            if (!(nw != 0.0f) || !std::isfinite(nw) || (closed && nw < 0.0f)) continue;
+            float pu[3], pv[3], depth = INFINITY, scale = 0.0f, reach = 0.0f;
+            for (int k = 0; k < 3; ++k) {
+                pu[k] = projectU(v[k]);
+                pv[k] = projectV(v[k]);
+                depth = std::fmin(depth, glm::dot(w_, v[k]));
+                scale = std::fmax(scale, maxAbs(v[k]));
+                reach = std::fmax(reach, maxAbs(v[k] - centre));
+            }
+            // Entirely downstream of every receiver: it can shadow nothing visible.
+            if (depth > maxDepth) continue;
+            const float loU = std::fmin(pu[0], std::fmin(pu[1], pu[2]));
+            const float hiU = std::fmax(pu[0], std::fmax(pu[1], pu[2]));
+            const float loV = std::fmin(pv[0], std::fmin(pv[1], pv[2]));
+            const float hiV = std::fmax(pv[0], std::fmax(pv[1], pv[2]));
+            if (hiU < minU_ || hiV < minV_ || loU > maxU || loV > maxV) continue;
+            const float area =
+                (pu[1] - pu[0]) * (pv[2] - pv[0]) - (pv[1] - pv[0]) * (pu[2] - pu[0]);
+            if (!(area != 0.0f)) continue;  // edge-on: only rays in its plane could touch it
+
+            SunTriangle& t = setup_[i];
+            for (int k = 0; k < 3; ++k) {
+                // Edge k runs from vertex k + 1 to k + 2 (opposite vertex k).
+                const int p = (k + 1) % 3, q = (k + 2) % 3;
+                const bool pBase = lexLess(pu[p], pv[p], pu[q], pv[q]);
+                const int base = pBase ? p : q, tip = pBase ? q : p;
+                // Inside is where cross(q - p, x - p) has the sign of the area; measured from
+                // the swapped end the cross product changes sign.
+                const float orient = ((area > 0.0f) == pBase) ? 1.0f : -1.0f;
+                t.bu[k] = pu[base];
+                t.bv[k] = pv[base];
+                t.du[k] = orient * (pu[tip] - pu[base]);
+                t.dv[k] = orient * (pv[tip] - pv[base]);
+            }
+            t.normal = nw > 0.0f ? normal : -normal;
+            t.v0 = v[0];
+            // |P - v0| <= |P - centre| + |v0 - centre|: this triangle's share of the test's
+            // rounding; the query's share is in the shading point's offset.
+            t.slack = kTestRounding * reach * glm::length(normal);
+            t.minDepth = depth - kDepthRounding * scale;
+
+            std::uint32_t* r = rect_.data() + 4 * i;
+            r[0] = cellCoord(loU, minU_, scaleU_, res);
+            r[1] = cellCoord(loV, minV_, scaleV_, res);
+            r[2] = cellCoord(hiU, minU_, scaleU_, res);
+            r[3] = cellCoord(hiV, minV_, scaleV_, res);
+            refCount_[i] = (r[2] - r[0] + 1) * (r[3] - r[1] + 1);
+        }
+    });
+
+    bins_.build(refCount_, cellCount(), scheduler, [&](std::size_t i, std::uint32_t* out) {
+        const std::uint32_t* r = rect_.data() + 4 * i;
+        for (std::uint32_t y = r[1]; y <= r[3]; ++y)
+            for (std::uint32_t x = r[0]; x <= r[2]; ++x)
+                *out++ = y * res + x;
+    });
+
+    cellMin_.resize(cellCount());
+    scheduler.parallelFor(cellCount(), 4096, [&](std::size_t b, std::size_t e, std::uint32_t) {
+        for (std::size_t c = b; c < e; ++c) {
+            float m = std::numeric_limits<float>::infinity();
+            for (std::uint32_t id : bins_.cell(std::uint32_t(c)))
+                m = std::fmin(m, setup_[id].minDepth);
+            cellMin_[c] = m;
+        }
+    });
+}
+
+bool DirectionalGrid::occluded(const glm::vec3& p, float pu, float pv, std::uint32_t cell,
+                               std::uint32_t exclude, const TriangleInput& in) const {
+    for (std::uint32_t id : cellTriangles(cell)) {
+        if (id == exclude) continue;
+        const SunTriangle& t = setup_[id];
+        const float e0 = t.du[0] * (pv - t.bv[0]) - t.dv[0] * (pu - t.bu[0]);
+        const float e1 = t.du[1] * (pv - t.bv[1]) - t.dv[1] * (pu - t.bu[1]);
+        const float e2 = t.du[2] * (pv - t.bv[2]) - t.dv[2] * (pu - t.bu[2]);
+        if (e0 >= 0.0f && e1 >= 0.0f && e2 >= 0.0f && glm::dot(t.normal, p - t.v0) > t.slack &&
+            (!hasAlpha(in, id) || alphaSolidAt(in, id, e0, e1, e2)))
+            return true;
+    }
+    return false;
+}
+
+std::size_t DirectionalGrid::memoryBytes() const {
+    return setup_.capacity() * sizeof(SunTriangle) +
+           (refCount_.capacity() + rect_.capacity()) * sizeof(std::uint32_t) +
+           cellMin_.capacity() * sizeof(float) + bins_.memoryBytes();
+}
+
+}  // namespace gnomon::detail

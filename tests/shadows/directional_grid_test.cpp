@@ -1,0 +1,94 @@
+// Test 3c: directional grid invariants. For points sampled all over the receiver box, every
+// triangle the ray towards the light crosses upstream of the point (both sides for open
+// meshes, only back faces for closed ones, per the reference's parallel view) is listed in the
+// cell `locate` returns, and no listed triangle reaches above the cell's depth bound. Rays
+// within kGridTie of a triangle's edge may be missing (float footprint) and are counted.
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include "brute_force_tracer.h"
+#include "grid/directional_grid.h"
+#include "test_scenes.h"
+#include "tie_policy.h"
+
+namespace gnomon::testing {
+namespace {
+
+class DirectionalGridInvariant : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DirectionalGridInvariant, ListsCoverRaysAndBoundDepths) {
+    const TestScene scene = generatedScene(GetParam());
+    const reference::Triangles tris = reference::toDouble(scene.input());
+    detail::Box box;
+    for (const glm::vec3& p : scene.positions)
+        box.extend(p);
+    SerialScheduler serial;
+    std::size_t checkedLights = 0;
+    for (const Light& light : scene.lights) {
+        if (light.type != LightType::kDirectional) continue;
+        ++checkedLights;
+        const reference::ParallelView fromLight(tris, glm::dvec3(light.direction),
+                                                reference::sceneScale(tris));
+        for (std::uint32_t res : {1u, 7u, 64u, 512u}) {
+            detail::DirectionalGrid grid;
+            grid.build(scene.input(), light, box, res, serial);
+            ASSERT_FALSE(grid.empty());
+            std::size_t rays = 0, crossings = 0, ties = 0, failures = 0;
+            std::mt19937 rng(res);
+            std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+            for (int k = 0; k < 4000; ++k) {
+                const glm::vec3 p =
+                    box.min + glm::vec3(unit(rng), unit(rng), unit(rng)) * (box.max - box.min);
+                const float pu = grid.projectU(p), pv = grid.projectV(p);
+                const std::uint32_t cell = grid.locate(pu, pv);
+                const auto list = grid.cellTriangles(cell);
+                ++rays;
+                for (std::uint32_t id : list) {
+                    const detail::SunTriangle& t = grid.triangle(id);
+                    for (int v = 0; v < 3; ++v)
+                        if (glm::dot(grid.direction(), scene.positions[3 * id + v]) < t.minDepth)
+                            ++failures;
+                    if (glm::dot(grid.direction(), scene.positions[3 * id]) <
+                        grid.cellMinDepth(cell))
+                        ++failures;
+                }
+                for (std::size_t i = 0; i < tris.size(); ++i) {
+                    const reference::LineTest lt = fromLight.test(i, glm::dvec3(p));
+                    if (!lt.hits() || !(lt.t < 1.0)) continue;
+                    if (tris.closed[i] && !(lt.cosine > 0.0)) continue;  // front-face culled
+                    ++crossings;
+                    if (std::find(list.begin(), list.end(), std::uint32_t(i)) != list.end())
+                        continue;
+                    if (lt.edge < kGridTie) {
+                        ++ties;
+                        continue;
+                    }
+                    if (++failures <= 10)
+                        ADD_FAILURE() << scene.name << " resolution " << res << ": triangle " << i
+                                      << " crosses the ray from (" << p.x << ", " << p.y << ", "
+                                      << p.z << ") but is not listed in cell " << cell;
+                }
+            }
+            std::printf(
+                "[directional grid] %s resolution %u: %zu rays, %zu crossings, %zu "
+                "missing at edge ties, %zu failures\n",
+                scene.name.c_str(), res, rays, crossings, ties, failures);
+            EXPECT_EQ(failures, 0u);
+            EXPECT_GT(crossings, 40u) << "the samples should see occluders";
+        }
+    }
+    EXPECT_GT(checkedLights, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Generated, DirectionalGridInvariant,
+                         ::testing::ValuesIn(generatedSceneNames()),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace gnomon::testing
