@@ -189,10 +189,12 @@ std::vector<NamedOptions> comparisonOptions() {
     out[1].options.eyeTileSize = 16;
     out[1].options.cubeFaceResolution = 7;
     out[1].options.spotResolution = 5;
+    out[1].options.directionalResolution = 6;
     out[2].name = "single-cell";
     out[2].options.eyeTileSize = 13;
     out[2].options.cubeFaceResolution = 1;
     out[2].options.spotResolution = 1;
+    out[2].options.directionalResolution = 1;
     return out;
 }
 

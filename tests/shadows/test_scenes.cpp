@@ -155,6 +155,62 @@ TestScene cubeEdgeScene() {
     return s;
 }
 
+// Leaf cards and a fence: open quads cut out by alpha masks (issue 4), tilted so the shadows
+// of their holes fall on the ground, on each other and on a closed trunk. A 16 x 16 mask of
+// round leaves and a 8 x 8 lattice, wrapped over several repeats (uv beyond [0, 1]).
+MaskImage leafMask() {
+    MaskImage m;
+    m.width = m.height = 16;
+    m.alpha.resize(256);
+    for (std::uint32_t y = 0; y < 16; ++y)
+        for (std::uint32_t x = 0; x < 16; ++x) {
+            const float dx = (float(x) + 0.5f) / 8.0f - 1.0f, dy = (float(y) + 0.5f) / 8.0f - 1.0f;
+            const float r = std::sqrt(dx * dx + dy * dy);
+            // A soft-edged disc: alpha falls through the cutoff across a few texels.
+            m.alpha[y * 16 + x] =
+                std::uint8_t(std::clamp(255.0f * (1.3f - r * 1.2f), 0.0f, 255.0f));
+        }
+    m.cutoff = 0.5f;
+    return m;
+}
+
+MaskImage latticeMask() {
+    MaskImage m;
+    m.width = m.height = 8;
+    m.alpha.resize(64);
+    for (std::uint32_t y = 0; y < 8; ++y)
+        for (std::uint32_t x = 0; x < 8; ++x)
+            m.alpha[y * 8 + x] = (x < 2 || y < 2) ? 255 : 0;
+    m.cutoff = 0.3f;
+    return m;
+}
+
+TestScene foliageScene() {
+    TestScene s;
+    s.name = "foliage";
+    s.masks = {leafMask(), latticeMask()};
+    s.add(grid({-3.0f, 0.0f, -3.0f}, {0, 0, 6}, {6, 0, 0}, 4, 4), false);
+    s.add(transformed(box({0.12f, 0.8f, 0.12f}), place({0.0f, 0.8f, 0.0f})), true);
+    for (int k = 0; k < 5; ++k) {
+        const float a = 1.2566f * float(k);
+        const IndexedMesh card =
+            transformed(grid({-0.6f, -0.4f, 0.0f}, {1.2f, 0, 0}, {0, 0.8f, 0}, 2, 2),
+                        place({0.45f * std::cos(a), 1.5f + 0.12f * float(k), 0.45f * std::sin(a)},
+                              {35.0f + 8.0f * float(k), 72.0f * float(k), 10.0f}));
+        s.addAlpha(card, 0, [&](const glm::vec3& p) {
+            return glm::vec2(1.7f * (p.x + p.y) + 0.3f * float(k), 2.1f * (p.z - p.y));
+        });
+    }
+    const IndexedMesh fence = grid({-2.0f, 0.0f, -1.5f}, {4.0f, 0, 0}, {0, 1.2f, 0}, 3, 1);
+    s.addAlpha(fence, 1, [](const glm::vec3& p) { return glm::vec2(p.x * 1.5f, -p.y * 2.5f); });
+    s.views = {view({2.5f, 2.2f, 3.5f}, {0.0f, 0.8f, 0.0f}, 50.0f),
+               view({-1.0f, 1.0f, -4.0f}, {0.0f, 0.6f, 0.5f}, 55.0f)};
+    s.lights = {pointLight({1.0f, 3.5f, 1.5f}),
+                spotLight({-1.5f, 3.0f, -2.5f}, {1.5f, -2.5f, 2.5f}, 60.0f),
+                sunLight({0.3f, -1.0f, 0.6f})};
+    return s;
+}
+
 }  // namespace
 
 IndexedMesh icosphere(int level) {
@@ -241,6 +297,13 @@ void TestScene::add(const IndexedMesh& mesh, bool closed) {
     for (std::uint32_t i : mesh.indices)
         positions.push_back(mesh.positions[i]);
     flags.insert(flags.end(), mesh.triangleCount(), closed ? kTriangleClosed : 0);
+    if (!alphaIndex.empty()) padAlpha();
+}
+
+// Once a scene has an alpha mesh, every triangle has a uv and a mask index.
+void TestScene::padAlpha() {
+    uvs.resize(positions.size(), glm::vec2(0.0f));
+    alphaIndex.resize(flags.size(), kOpaque);
 }
 
 TriangleInput TestScene::input() const {
@@ -248,11 +311,19 @@ TriangleInput TestScene::input() const {
     in.positions = positions.data();
     in.flags = flags.data();
     in.count = flags.size();
+    if (!alphaIndex.empty()) {
+        maskViews_.clear();
+        for (const MaskImage& m : masks)
+            maskViews_.push_back({m.alpha.data(), m.width, m.height, m.cutoff});
+        in.uvs = uvs.data();
+        in.alphaMask = alphaIndex.data();
+        in.alphaMasks = maskViews_;
+    }
     return in;
 }
 
 std::vector<std::string> generatedSceneNames() {
-    return {"blob", "open_plane", "boxes", "room", "grazing", "cube_edges"};
+    return {"blob", "open_plane", "boxes", "room", "grazing", "cube_edges", "foliage"};
 }
 
 TestScene generatedScene(const std::string& name) {
@@ -262,6 +333,7 @@ TestScene generatedScene(const std::string& name) {
     if (name == "room") return roomScene();
     if (name == "grazing") return grazingScene();
     if (name == "cube_edges") return cubeEdgeScene();
+    if (name == "foliage") return foliageScene();
     throw std::invalid_argument("unknown test scene: " + name);
 }
 

@@ -36,21 +36,51 @@ IndexedMesh transformed(IndexedMesh mesh, const glm::mat4& m);
 IndexedMesh flipped(IndexedMesh mesh);
 
 /// Flattened triangle soup with flags, plus the views and lights a test renders it with.
+/// An alpha mask's texels, owned by the scene.
+struct MaskImage {
+    std::vector<std::uint8_t> alpha;
+    std::uint32_t width = 0, height = 0;
+    float cutoff = 0.5f;
+};
+
 struct TestScene {
     std::string name;
     std::vector<glm::vec3> positions;  ///< 3 per triangle
     std::vector<std::uint8_t> flags;
     std::vector<Camera> views;  ///< width and height are set by each test
     std::vector<Light> lights;
+    /// Alpha-tested scenes only (else empty): 3 uvs and one mask index per triangle.
+    std::vector<glm::vec2> uvs;
+    std::vector<std::uint16_t> alphaIndex;
+    std::vector<MaskImage> masks;
 
     void add(const IndexedMesh& mesh, bool closed);
+    /// An open mesh cut out by masks[mask], with uvs(position) as its texture coordinates.
+    template <class Uv>
+    void addAlpha(const IndexedMesh& mesh, std::uint16_t mask, Uv&& uv);
     std::size_t triangleCount() const { return flags.size(); }
+    /// Views into the scene (valid while it lives and is not changed).
     TriangleInput input() const;
+
+private:
+    mutable std::vector<AlphaMask> maskViews_;
+    void padAlpha();
 };
+
+template <class Uv>
+void TestScene::addAlpha(const IndexedMesh& mesh, std::uint16_t mask, Uv&& uv) {
+    padAlpha();
+    for (std::uint32_t i : mesh.indices) {
+        positions.push_back(mesh.positions[i]);
+        uvs.push_back(uv(mesh.positions[i]));
+    }
+    flags.insert(flags.end(), mesh.triangleCount(), 0);
+    alphaIndex.insert(alphaIndex.end(), mesh.triangleCount(), mask);
+}
 
 /// Names accepted by generatedScene().
 std::vector<std::string> generatedSceneNames();
-/// "blob", "open_plane", "boxes", "room", "grazing", "cube_edges".
+/// "blob", "open_plane", "boxes", "room", "grazing", "cube_edges", "foliage".
 TestScene generatedScene(const std::string& name);
 
 Light pointLight(const glm::vec3& position);

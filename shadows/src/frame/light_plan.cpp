@@ -18,6 +18,15 @@ bool reachesNothing(const Light& light, const Box& box) {
     // The box's bounding sphere against the cone: it is outside when the angle from the axis
     // to the sphere's centre exceeds the half angle plus the angle the sphere subtends.
     const SpotCone cone = spotCone(light);
+    // Entirely behind the light: the cone (never wider than 170 degrees) holds only points in
+    // front of it (SpotCone::contains asks axis . q > 0).
+    bool behind = true;
+    for (int k = 0; k < 8 && behind; ++k) {
+        const glm::vec3 corner((k & 1) ? box.max.x : box.min.x, (k & 2) ? box.max.y : box.min.y,
+                               (k & 4) ? box.max.z : box.min.z);
+        behind = glm::dot(corner - light.position, cone.axis) <= 0.0f;
+    }
+    if (behind) return true;
     const glm::vec3 c = 0.5f * (box.min + box.max) - light.position;
     const float r = 0.5f * glm::length(box.max - box.min);
     const float d = glm::length(c);

@@ -1,0 +1,209 @@
+// Test 2b (issue 4): shadows that are exact where shadow maps are not, each against an
+// expectation that does not come from the module: geometry (a closed shell around a light lets
+// no light out), a flat lit surface (no self-shadowing, "acne", far from the origin), the
+// brute-force reference (many lights with ranges, a light budget, culled lights), and a
+// counterfactual (alpha holes show what is behind them).
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "frame_compare.h"
+#include "test_scenes.h"
+#include "tie_policy.h"
+
+namespace gnomon::testing {
+namespace {
+
+constexpr std::uint8_t kLit = 255, kShadowed = 0, kBackground = 128;
+
+IndexedMesh scaledAndMoved(IndexedMesh m, float scale, const glm::vec3& at) {
+    for (glm::vec3& p : m.positions)
+        p = at + scale * p;
+    return m;
+}
+
+// A closed shell around a point light: every surface pixel outside it is shadowed, at every
+// cube resolution and tile size, and for the spot and point lights alike. Shells are an
+// icosphere (many shared edges meeting at odd angles, cube edges crossing them) and a box split
+// into many coplanar triangles (T-junction free; rays through its shared edges and vertices).
+TEST(Exactness, ClosedShellAroundALightLetsNoLightOut) {
+    const glm::vec3 light(0.3f, 1.2f, -0.2f);
+    std::vector<TestScene> scenes(2);
+    scenes[0].name = "icosphere shell";
+    scenes[0].add(scaledAndMoved(icosphere(3), 0.6f, light), true);
+    scenes[1].name = "box shell";
+    scenes[1].add(transformed(grid({-0.5f, -0.5f, 0.5f}, {1, 0, 0}, {0, 1, 0}, 9, 7),
+                              glm::translate(glm::mat4(1.0f), light)),
+                  true);
+    // The other five faces of the box, each a 9 x 7 grid with consistent outward winding.
+    const glm::vec3 faces[5][3] = {{{0.5f, -0.5f, -0.5f}, {-1, 0, 0}, {0, 1, 0}},
+                                   {{0.5f, -0.5f, 0.5f}, {0, 0, -1}, {0, 1, 0}},
+                                   {{-0.5f, -0.5f, -0.5f}, {0, 0, 1}, {0, 1, 0}},
+                                   {{-0.5f, 0.5f, 0.5f}, {1, 0, 0}, {0, 0, -1}},
+                                   {{-0.5f, -0.5f, -0.5f}, {1, 0, 0}, {0, 0, 1}}};
+    for (const auto& f : faces)
+        scenes[1].add(
+            transformed(grid(f[0], f[1], f[2], 9, 7), glm::translate(glm::mat4(1.0f), light)),
+            true);
+    for (TestScene& s : scenes) {
+        s.add(grid({-4.0f, 0.0f, -4.0f}, {0, 0, 8}, {8, 0, 0}, 5, 5), false);
+        s.add(transformed(box({0.3f, 0.3f, 0.3f}),
+                          glm::translate(glm::mat4(1.0f), {1.5f, 0.3f, 0.5f})),
+              true);
+    }
+    const std::vector<Light> lights = {pointLight(light),
+                                       spotLight(light, {0.2f, -1.0f, 0.1f}, 150.0f)};
+    SerialScheduler serial;
+    for (const TestScene& s : scenes) {
+        Camera cam = view({3.0f, 3.0f, 4.0f}, light, 55.0f);
+        cam.width = 120;
+        cam.height = 90;
+        for (std::uint32_t res : {1u, 2u, 3u, 7u, 64u, 200u}) {
+            for (std::uint32_t tile : {7u, 64u}) {
+                Options o;
+                o.cubeFaceResolution = o.spotResolution = res;
+                o.eyeTileSize = tile;
+                const ModuleFrame m = renderWithModule(s.input(), cam, lights, o, serial);
+                ASSERT_TRUE(m.result.ok()) << m.result.message;
+                const std::size_t n = std::size_t(cam.width) * cam.height;
+                std::size_t surface = 0, leaks = 0;
+                for (std::size_t l = 0; l < lights.size(); ++l)
+                    for (std::size_t i = 0; i < n; ++i) {
+                        const std::uint8_t v = m.masks[l * n + i];
+                        if (v == kBackground) continue;
+                        ++surface;
+                        leaks += v != kShadowed;
+                    }
+                EXPECT_GT(surface, n / 2);
+                EXPECT_EQ(leaks, 0u) << s.name << " resolution " << res << " tile " << tile;
+            }
+        }
+    }
+}
+
+// A flat open surface facing the lights, made of many triangles, far from the origin: every
+// visible point is lit. A bias-free tracer without a sound offset shadows itself here
+// ("acne"), worst at grazing light; so does one whose offset ignores the coordinates' size.
+TEST(Exactness, FlatSurfaceNeverShadowsItself) {
+    for (float offset : {0.0f, 1e3f, 1e5f}) {
+        TestScene s;
+        const glm::vec3 o(offset, 0.5f * offset, -offset);
+        // A gently folded sheet: two planes meeting at a convex crease, both facing up.
+        s.add(grid(o + glm::vec3(-3, 0, -3), {3, 0.02f, 0}, {0, 0, 6}, 17, 23), false);
+        s.add(grid(o + glm::vec3(0, 0.02f, -3), {3, 0, 0}, {0, 0, 6}, 13, 19), false);
+        const std::vector<Light> lights = {pointLight(o + glm::vec3(0.5f, 0.4f, 0.2f)),
+                                           pointLight(o + glm::vec3(-6.0f, 0.05f, 0.0f)),
+                                           spotLight(o + glm::vec3(0, 2, 0), {0, -1, 0}, 165.0f),
+                                           sunLight({1.0f, -0.01f, 0.3f}),
+                                           sunLight({-0.2f, -1.0f, 0.1f})};
+        Camera cam = view(o + glm::vec3(0.5f, 2.5f, 4.0f), o, 60.0f);
+        cam.width = 128;
+        cam.height = 96;
+        SerialScheduler serial;
+        const ModuleFrame m = renderWithModule(s.input(), cam, lights, Options{}, serial);
+        ASSERT_TRUE(m.result.ok()) << m.result.message;
+        const std::size_t n = std::size_t(cam.width) * cam.height;
+        for (std::size_t l = 0; l < lights.size(); ++l) {
+            std::size_t surface = 0, shadowed = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const std::uint8_t v = m.masks[l * n + i];
+                if (v == kBackground) continue;
+                ++surface;
+                shadowed += v != kLit;
+            }
+            EXPECT_GT(surface, n / 3);
+            EXPECT_EQ(shadowed, 0u) << "light " << l << " at offset " << offset;
+        }
+    }
+}
+
+// Many lights at once, each with its own grid: ranged point lights (some reaching nothing
+// visible), spots and a sun, against the reference; then a budget of two shadowed lights.
+TEST(Exactness, ManyLightsWithRangesAndABudget) {
+    TestScene s = generatedScene("boxes");
+    s.lights.clear();
+    for (int k = 0; k < 8; ++k) {
+        const float a = 0.785f * float(k);
+        Light l = pointLight({2.2f * std::cos(a), 1.2f + 0.2f * float(k), 2.2f * std::sin(a)});
+        l.range = 2.0f + 0.4f * float(k);
+        l.color = glm::vec3(0.2f + 0.1f * float(k));
+        s.lights.push_back(l);
+    }
+    Light far = pointLight({40.0f, 1.0f, 40.0f});
+    far.range = 5.0f;  // reaches nothing in view: culled
+    s.lights.push_back(far);
+    Light away = spotLight({0.0f, 3.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 40.0f);  // aims at the sky
+    s.lights.push_back(away);
+    s.lights.push_back(spotLight({-3.0f, 4.0f, 2.0f}, {3.0f, -4.0f, -2.0f}, 45.0f));
+    s.lights.push_back(sunLight({-0.5f, -1.0f, 0.2f}));
+    expectMasksMatchReference(s, 96, 72);
+
+    Camera cam = s.views[0];
+    cam.width = 96;
+    cam.height = 72;
+    SerialScheduler serial;
+    const ModuleFrame all = renderWithModule(s.input(), cam, s.lights, Options{}, serial);
+    EXPECT_EQ(all.stats.lightsCulled, 2u);
+    EXPECT_EQ(all.stats.lightsTraced, s.lights.size() - 2);
+
+    // Budget: the two brightest (the sun and the spot, colour 1, in light order) keep their
+    // shadows; the others light what they face and reach, as with shadows off.
+    Options budget;
+    budget.maxShadowedLights = 2;
+    const ModuleFrame b = renderWithModule(s.input(), cam, s.lights, budget, serial);
+    Options off;
+    off.shadows = ShadowMode::kOff;
+    const ModuleFrame o = renderWithModule(s.input(), cam, s.lights, off, serial);
+    EXPECT_EQ(b.stats.lightsTraced, 2u);
+    EXPECT_EQ(b.stats.lightsUnshadowed, s.lights.size() - 4);
+    const std::size_t n = std::size_t(cam.width) * cam.height;
+    for (std::size_t l = 0; l < s.lights.size(); ++l) {
+        const bool shadowed = l >= s.lights.size() - 2;
+        const ModuleFrame& want = shadowed ? all : o;
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            differ += b.masks[l * n + i] != want.masks[l * n + i];
+        EXPECT_EQ(differ, 0u) << "light " << l << (shadowed ? " (shadowed)" : " (unshadowed)");
+    }
+}
+
+// Alpha holes must show what is behind them: without the masks the cards hide more.
+TEST(Exactness, AlphaHolesShowWhatIsBehindThem) {
+    const TestScene cut = generatedScene("foliage");
+    TestScene solid = cut;
+    for (MaskImage& m : solid.masks)
+        m.cutoff = 0.0f;  // every texel opaque
+    Camera cam = cut.views[0];
+    cam.width = 160;
+    cam.height = 120;
+    SerialScheduler serial;
+    const ModuleFrame a = renderWithModule(cut.input(), cam, cut.lights, Options{}, serial);
+    const ModuleFrame b = renderWithModule(solid.input(), cam, solid.lights, Options{}, serial);
+    auto cardPixels = [&](const ModuleFrame& f) {
+        std::size_t c = 0;
+        for (std::uint32_t id : f.ids)
+            c += id != kNoTriangle && cut.alphaIndex[id] != kOpaque;
+        return c;
+    };
+    const std::size_t holes = cardPixels(b) - cardPixels(a);
+    std::printf("[alpha] card pixels opaque %zu, cut out %zu; alpha lookups %llu\n", cardPixels(b),
+                cardPixels(a), static_cast<unsigned long long>(a.stats.alphaTests));
+    EXPECT_GT(holes, cardPixels(b) / 5) << "the masks should cut a good share of the cards away";
+    EXPECT_GT(a.stats.alphaTests, 0u);
+    // And the ground under the cards gets more light through the holes.
+    const std::size_t n = std::size_t(cam.width) * cam.height;
+    std::size_t litA = 0, litB = 0;
+    for (std::size_t i = 0; i < cut.lights.size() * n; ++i) {
+        litA += a.masks[i] == kLit;
+        litB += b.masks[i] == kLit;
+    }
+    EXPECT_GT(litA, litB);
+}
+
+}  // namespace
+}  // namespace gnomon::testing
