@@ -40,7 +40,7 @@ const char* kindName(RigLightKind kind) {
         case RigLightKind::kLamp:
             return "lamp";
         case RigLightKind::kSun:
-            return "main";
+            return "sun";
     }
     return "?";
 }
@@ -64,9 +64,11 @@ LightRig LightRig::courtyard() {
     rig.lights_.push_back(lamp);
 
     RigLight sun;
-    sun.name = "main light (sun stand-in)";
+    sun.name = "sun";
     sun.kind = RigLightKind::kSun;
-    sun.base.type = gnomon::LightType::kPoint;
+    // Directional: parallel rays from the sun's place on its circle towards the courtyard's
+    // centre; `position` keeps that place for the panel (a directional light ignores it).
+    sun.base.type = gnomon::LightType::kDirectional;
     sun.base.position = glm::vec3(kSunRadius, kSunHeight, 0.0f);
     sun.base.color = glm::vec3(1.0f, 0.93f, 0.80f);
     sun.current = sun.base;
@@ -100,6 +102,7 @@ void LightRig::animate(double seconds) {
                 light.current.position =
                     glm::vec3(kSunRadius * static_cast<float>(std::cos(angle)), kSunHeight,
                               kSunRadius * static_cast<float>(std::sin(angle)));
+                light.current.direction = -light.current.position;
                 break;
             }
         }
