@@ -7,6 +7,7 @@ add_library(gnomon_shadows
   src/grid/directional_grid.cpp
   src/grid/receiver_bounds.cpp
   src/frame/light_plan.cpp
+  src/frame/mesh_gather.cpp
   src/trace/tile_scratch.cpp
   src/trace/eye_tile.cpp
   src/trace/shadow_tile.cpp

@@ -16,7 +16,7 @@ if(TARGET gnomon::engine)
 endif()
 
 set(_gnomon_shadow_tests eye_visibility hard_shadow eye_grid light_grid light_grid_locate
-                         directional_grid exactness kernel_paths
+                         directional_grid exactness mesh_input kernel_paths
                          mesh_closure)
 if(TARGET gnomon::engine)
   list(APPEND _gnomon_shadow_tests determinism steady_state_alloc)

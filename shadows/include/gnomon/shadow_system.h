@@ -10,6 +10,7 @@
 #include "gnomon/camera.h"
 #include "gnomon/frame_output.h"
 #include "gnomon/light.h"
+#include "gnomon/mesh_input.h"
 #include "gnomon/options.h"
 #include "gnomon/task_scheduler.h"
 #include "gnomon/triangle_input.h"
@@ -29,9 +30,11 @@ struct RenderResult {
     bool ok() const { return status == Status::kOk; }
 };
 
-/// Everything one frame is traced from.
+/// Everything one frame is traced from. The frame's triangles are `triangles` followed by
+/// every mesh's, in order; triangle ids in the outputs number them so.
 struct FrameInput {
-    TriangleInput triangles;
+    TriangleInput triangles;            ///< world-space triangles (may be empty)
+    std::span<const MeshInput> meshes;  ///< engine meshes, gathered by the module
     Camera camera;
     std::span<const Light> lights;
 };

@@ -146,7 +146,12 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
             "camera is degenerate (eye == target, up parallel to the view, fov outside "
             "(0, 180) or a zero image size)");
     if (RenderResult r = validateLights(input.lights); !r.ok()) return r;
-    if (RenderResult r = validateAlpha(input.triangles); !r.ok()) return r;
+    // Gathering the meshes is part of the per-frame rebuild, and timed with it.
+    const Clock::time_point buildStart = Clock::now();
+    if (std::string e = gather_.gather(input.triangles, input.meshes, scheduler); !e.empty())
+        return invalid(std::move(e));
+    const TriangleInput& triangles = gather_.view();
+    if (RenderResult r = validateAlpha(triangles); !r.ok()) return r;
     RenderResult result;
     result.message = std::move(pendingNote_);
     pendingNote_.clear();
@@ -156,9 +161,8 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
 
     // Build: the eye grid, where its triangles can be seen (the receivers), which lights
     // reach them, then one grid per traced light. Each build is itself parallel over triangles.
-    const Clock::time_point buildStart = Clock::now();
-    eyeGrid_.build(input.triangles, view_, options.eyeTileSize, scheduler);
-    receivers_.build(input.triangles, eyeGrid_, view_, scheduler);
+    eyeGrid_.build(triangles, view_, options.eyeTileSize, scheduler);
+    receivers_.build(triangles, eyeGrid_, view_, scheduler);
     planLights(input.lights, receivers_.box(), hard, options.maxShadowedLights, plans_, planOrder_);
     lightGridsUsed_ = sunGridsUsed_ = 0;
     for (std::size_t i = 0; i < lightCount; ++i) {
@@ -168,13 +172,13 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
         if (l.type == LightType::kDirectional) {
             if (sunGrids_.size() <= sunGridsUsed_) sunGrids_.resize(sunGridsUsed_ + 1);
             plan.grid = std::uint32_t(sunGridsUsed_++);
-            sunGrids_[plan.grid].build(input.triangles, l, receivers_.box(),
+            sunGrids_[plan.grid].build(triangles, l, receivers_.box(),
                                        options.directionalResolution, scheduler);
         } else {
             if (lightGrids_.size() <= lightGridsUsed_) lightGrids_.resize(lightGridsUsed_ + 1);
             plan.grid = std::uint32_t(lightGridsUsed_++);
             lightGrids_[plan.grid].build(
-                input.triangles, l,
+                triangles, l,
                 l.type == LightType::kPoint ? options.cubeFaceResolution : options.spotResolution,
                 scheduler);
         }
@@ -189,7 +193,7 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
         s.resetCounters();
     }
     TileFrame frame;
-    frame.triangles = &input.triangles;
+    frame.triangles = &triangles;
     frame.view = &view_;
     frame.eyeGrid = &eyeGrid_;
     frame.lights = input.lights;
@@ -259,7 +263,7 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     st.kernelPath = kernelIsaName(isa_);
     st.eyeTriangleRefs = eyeGrid_.references();
     st.skippedTriangles = eyeGrid_.skippedTriangles();
-    st.gridBytes = eyeGrid_.memoryBytes();
+    st.gridBytes = eyeGrid_.memoryBytes() + gather_.memoryBytes();
     for (std::size_t i = 0; i < lightGrids_.size(); ++i) {
         if (i < lightGridsUsed_) st.lightTriangleRefs += lightGrids_[i].references();
         st.gridBytes += lightGrids_[i].memoryBytes();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "frame/light_plan.h"
+#include "frame/mesh_gather.h"
 #include "gnomon/shadow_system.h"
 #include "grid/directional_grid.h"
 #include "grid/eye_grid.h"
@@ -47,6 +48,7 @@ private:
     SrgbEncoder srgb_;
     EyeView view_;
     EyeGrid eyeGrid_;
+    MeshGather gather_;
     ReceiverBounds receivers_;
     std::vector<LightPlan> plans_;
     std::vector<std::uint32_t> planOrder_;
