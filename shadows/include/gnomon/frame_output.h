@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 namespace gnomon {
 
@@ -23,6 +24,20 @@ struct FrameOutput {
 };
 
 inline constexpr std::uint32_t kNoTriangle = 0xffffffffu;
+
+/// What one light cost in a frame.
+struct LightStats {
+    enum class Cost : std::uint8_t {
+        kTraced,      ///< shadows traced through its grid
+        kUnshadowed,  ///< lit without shadows (over Options::maxShadowedLights, or shadows off)
+        kCulled,      ///< its range or cone reaches no visible surface: nothing was done
+    };
+    Cost cost = Cost::kTraced;
+    double buildMs = 0.0;            ///< building its grid (wall clock)
+    std::uint32_t cells = 0;         ///< cells of its grid (all faces)
+    std::uint64_t triangleRefs = 0;  ///< triangle references in its grid
+    std::size_t gridBytes = 0;       ///< memory its grid holds
+};
 
 /// Measurements of one frame. Times are wall-clock milliseconds.
 struct FrameStats {
@@ -45,6 +60,9 @@ struct FrameStats {
     std::uint32_t lightsCulled = 0;       ///< lights that reach no visible surface: no cost
     std::size_t gridBytes = 0;            ///< memory held by all grids after this frame
     const char* kernelPath = "";          ///< ISA of the kernels that ran ("avx512", ...)
+    /// One entry per light, in light order; owned by the ShadowSystem, valid until its next
+    /// frame.
+    std::span<const LightStats> lights;
 };
 
 }  // namespace gnomon

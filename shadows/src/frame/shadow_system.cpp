@@ -165,23 +165,38 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     receivers_.build(triangles, eyeGrid_, view_, scheduler);
     planLights(input.lights, receivers_.box(), hard, options.maxShadowedLights, plans_, planOrder_);
     lightGridsUsed_ = sunGridsUsed_ = 0;
+    lightStats_.resize(lightCount);
     for (std::size_t i = 0; i < lightCount; ++i) {
         LightPlan& plan = plans_[i];
+        LightStats& ls = lightStats_[i];
+        ls = LightStats{};
+        ls.cost = plan.cost == LightCost::kTraced       ? LightStats::Cost::kTraced
+                  : plan.cost == LightCost::kUnshadowed ? LightStats::Cost::kUnshadowed
+                                                        : LightStats::Cost::kCulled;
         if (plan.cost != LightCost::kTraced) continue;
         const Light& l = input.lights[i];
+        const Clock::time_point lightStart = Clock::now();
         if (l.type == LightType::kDirectional) {
             if (sunGrids_.size() <= sunGridsUsed_) sunGrids_.resize(sunGridsUsed_ + 1);
             plan.grid = std::uint32_t(sunGridsUsed_++);
-            sunGrids_[plan.grid].build(triangles, l, receivers_.box(),
-                                       options.directionalResolution, scheduler);
+            DirectionalGrid& g = sunGrids_[plan.grid];
+            g.build(triangles, l, receivers_.box(), options.directionalResolution, scheduler);
+            ls.cells = g.cellCount();
+            ls.triangleRefs = g.references();
+            ls.gridBytes = g.memoryBytes();
         } else {
             if (lightGrids_.size() <= lightGridsUsed_) lightGrids_.resize(lightGridsUsed_ + 1);
             plan.grid = std::uint32_t(lightGridsUsed_++);
-            lightGrids_[plan.grid].build(
+            LightGrid& g = lightGrids_[plan.grid];
+            g.build(
                 triangles, l,
                 l.type == LightType::kPoint ? options.cubeFaceResolution : options.spotResolution,
                 scheduler);
+            ls.cells = g.faceCount() * g.cellsPerFace();
+            ls.triangleRefs = g.references();
+            ls.gridBytes = g.memoryBytes();
         }
+        ls.buildMs = msSince(lightStart);
     }
     const double buildMs = msSince(buildStart);
 
@@ -277,6 +292,7 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
         st.lightsUnshadowed += plan.cost == LightCost::kUnshadowed;
         st.lightsCulled += plan.cost == LightCost::kCulled;
     }
+    st.lights = lightStats_;
     st.totalMs = msSince(frameStart);
     if (stats) *stats = st;
     return result;

@@ -51,6 +51,7 @@ private:
     MeshGather gather_;
     ReceiverBounds receivers_;
     std::vector<LightPlan> plans_;
+    std::vector<LightStats> lightStats_;
     std::vector<std::uint32_t> planOrder_;
     std::vector<LightGrid> lightGrids_;  // grown, never shrunk: kept warm across frames
     std::vector<DirectionalGrid> sunGrids_;
