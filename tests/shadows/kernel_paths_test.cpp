@@ -36,7 +36,7 @@ Frame render(const TestScene& scene, Camera camera, SimdPath simd, std::uint32_t
     f.depth.resize(pixels);
     f.ids.resize(pixels);
     FrameOutput out{f.color.data(), f.depth.data(), f.masks.data(), f.ids.data()};
-    FrameInput in{scene.input(), camera, scene.lights};
+    FrameInput in{scene.input(), camera, scene.lights, {}};
     SerialScheduler serial;
     FrameStats stats;
     EXPECT_TRUE(system.renderFrame(in, serial, out, &stats).ok());

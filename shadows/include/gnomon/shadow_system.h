@@ -9,6 +9,7 @@
 
 #include "gnomon/camera.h"
 #include "gnomon/frame_output.h"
+#include "gnomon/hybrid.h"
 #include "gnomon/light.h"
 #include "gnomon/mesh_input.h"
 #include "gnomon/options.h"
@@ -33,10 +34,10 @@ struct RenderResult {
 /// Everything one frame is traced from. The frame's triangles are `triangles` followed by
 /// every mesh's, in order; triangle ids in the outputs number them so.
 struct FrameInput {
-    TriangleInput triangles;            ///< world-space triangles (may be empty)
-    std::span<const MeshInput> meshes;  ///< engine meshes, gathered by the module
+    TriangleInput triangles;  ///< world-space triangles (may be empty)
     Camera camera;
     std::span<const Light> lights;
+    std::span<const MeshInput> meshes;  ///< engine meshes, gathered by the module
 };
 
 namespace detail {
@@ -62,6 +63,17 @@ public:
     /// running on return. Never throws.
     RenderResult renderFrame(const FrameInput& input, TaskScheduler& scheduler,
                              const FrameOutput& output, FrameStats* stats = nullptr) noexcept;
+
+    /// Hybrid mode (gnomon/hybrid.h): shadow masks for the engine's own depth buffer. Builds
+    /// the light grids from the triangles, reconstructs each pixel's world point from its depth
+    /// and traces one shadow ray per surface pixel and light; no eye rays, no shading. The
+    /// statistics count the shadow queries as renderFrame's do; eyeMs is the time spent reading
+    /// the depth (and normals) back into points. Same threading and error rules as
+    /// renderFrame; shares its grids and scratch, so alternating the two allocates nothing
+    /// once both have run.
+    RenderResult renderShadowMasks(const HybridInput& input, TaskScheduler& scheduler,
+                                   const HybridOutput& output,
+                                   FrameStats* stats = nullptr) noexcept;
 
     /// Forgets the previous frame's tone-mapping range (the next frame uses the analytic one).
     void resetHistory();

@@ -2,12 +2,14 @@
 // collect statistics. Each step lives in its own file; this one only puts them in order.
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <new>
 #include <string>
 
 #include "frame/shadow_system_impl.h"
+#include "geometry/area_light.h"
 #include "geometry/triangle_setup.h"
 #include "trace/eye_raster.h"
 
@@ -38,6 +40,9 @@ std::string clampOptions(Options& o) {
     clampU(o.cubeFaceResolution, 1, 4096, "cubeFaceResolution");
     clampU(o.spotResolution, 1, 4096, "spotResolution");
     clampU(o.directionalResolution, 1, 4096, "directionalResolution");
+    clampU(o.softSamples, 1, 4096, "softSamples");
+    clampU(o.softGridResolution, 1, 4096, "softGridResolution");
+    clampU(o.softGridSlices, 1, 64, "softGridSlices");
     if (!(o.ambient >= 0.0f) || !std::isfinite(o.ambient)) {
         note += std::string(note.empty() ? "" : "; ") + "options.ambient clamped to 0";
         o.ambient = 0.0f;
@@ -71,6 +76,9 @@ KernelIsa chooseIsa(SimdPath requested, std::string& note) {
     return best;
 }
 
+}  // namespace
+
+// Shared with hybrid frames (frame/hybrid_frame.cpp).
 RenderResult invalid(std::string message) {
     return {Status::kInvalidArgument, std::move(message)};
 }
@@ -88,6 +96,8 @@ RenderResult validateLights(std::span<const Light> lights) {
         if (l.type == LightType::kDirectional &&
             (!isFinite(l.direction) || !(glm::length(l.direction) > 0.0f)))
             return invalid(name + ".direction must be finite and non-zero");
+        if (const std::string area = areaLightProblem(l); !area.empty())
+            return invalid(name + area);
         if (l.type == LightType::kSpot) {
             if (!isFinite(l.direction) || glm::length(l.direction) == 0.0f)
                 return invalid(name + ".direction must be finite and non-zero");
@@ -120,7 +130,14 @@ RenderResult validateAlpha(const TriangleInput& in) {
     return {};
 }
 
-}  // namespace
+RenderResult validateSoup(const TriangleInput& in) {
+    if (in.count > 0 && !in.positions)
+        return invalid("triangles.positions is null but triangles.count is " +
+                       std::to_string(in.count));
+    if (in.count >= (std::size_t(1) << 31))
+        return invalid("triangles.count " + std::to_string(in.count) + " exceeds 2^31 - 1");
+    return {};
+}
 
 ShadowSystemImpl::ShadowSystemImpl(const Options& o) {
     setOptions(o);
@@ -156,7 +173,7 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     result.message = std::move(pendingNote_);
     pendingNote_.clear();
 
-    const bool hard = options.shadows == ShadowMode::kHard;
+    const bool hard = options.shadows != ShadowMode::kOff;  // soft mode traces hard lights too
     const std::size_t lightCount = input.lights.size();
 
     // Build: the eye grid, where its triangles can be seen (the receivers), which lights
@@ -164,8 +181,14 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     eyeGrid_.build(triangles, view_, options.eyeTileSize, scheduler);
     receivers_.build(triangles, eyeGrid_, view_, scheduler);
     planLights(input.lights, receivers_.box(), hard, options.maxShadowedLights, plans_, planOrder_);
+    soft_.plan(input.lights, plans_, options);  // area lights in soft mode: their own grids
+    // Every traced light's grid, built concurrently: each build is itself a parallelFor, run
+    // nested inside the outer one, so the serial steps of one grid (prefix sums, allocation
+    // checks) overlap the parallel steps of the others. Grids are assigned and grown first:
+    // nothing is resized while builds run.
     lightGridsUsed_ = sunGridsUsed_ = 0;
     lightStats_.resize(lightCount);
+    tracedLights_.clear();
     for (std::size_t i = 0; i < lightCount; ++i) {
         LightPlan& plan = plans_[i];
         LightStats& ls = lightStats_[i];
@@ -173,31 +196,44 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
         ls.cost = plan.cost == LightCost::kTraced       ? LightStats::Cost::kTraced
                   : plan.cost == LightCost::kUnshadowed ? LightStats::Cost::kUnshadowed
                                                         : LightStats::Cost::kCulled;
-        if (plan.cost != LightCost::kTraced) continue;
-        const Light& l = input.lights[i];
-        const Clock::time_point lightStart = Clock::now();
-        if (l.type == LightType::kDirectional) {
-            if (sunGrids_.size() <= sunGridsUsed_) sunGrids_.resize(sunGridsUsed_ + 1);
-            plan.grid = std::uint32_t(sunGridsUsed_++);
-            DirectionalGrid& g = sunGrids_[plan.grid];
-            g.build(triangles, l, receivers_.box(), options.directionalResolution, scheduler);
-            ls.cells = g.cellCount();
-            ls.triangleRefs = g.references();
-            ls.gridBytes = g.memoryBytes();
-        } else {
-            if (lightGrids_.size() <= lightGridsUsed_) lightGrids_.resize(lightGridsUsed_ + 1);
-            plan.grid = std::uint32_t(lightGridsUsed_++);
-            LightGrid& g = lightGrids_[plan.grid];
-            g.build(
-                triangles, l,
-                l.type == LightType::kPoint ? options.cubeFaceResolution : options.spotResolution,
-                scheduler);
-            ls.cells = g.faceCount() * g.cellsPerFace();
-            ls.triangleRefs = g.references();
-            ls.gridBytes = g.memoryBytes();
-        }
-        ls.buildMs = msSince(lightStart);
+        if (plan.cost != LightCost::kTraced || plan.soft) continue;
+        plan.grid = input.lights[i].type == LightType::kDirectional
+                        ? std::uint32_t(sunGridsUsed_++)
+                        : std::uint32_t(lightGridsUsed_++);
+        tracedLights_.push_back(std::uint32_t(i));
     }
+    std::atomic<bool> outOfMemory{false};
+    if (sunGrids_.size() < sunGridsUsed_) sunGrids_.resize(sunGridsUsed_);
+    if (lightGrids_.size() < lightGridsUsed_) lightGrids_.resize(lightGridsUsed_);
+    scheduler.parallelFor(
+        tracedLights_.size(), 1, [&](std::size_t b, std::size_t e, std::uint32_t) {
+            for (std::size_t k = b; k < e; ++k) {
+                const std::uint32_t i = tracedLights_[k];
+                const Light& l = input.lights[i];
+                LightStats& ls = lightStats_[i];
+                const Clock::time_point lightStart = Clock::now();
+                if (l.type == LightType::kDirectional) {
+                    DirectionalGrid& g = sunGrids_[plans_[i].grid];
+                    g.build(triangles, l, receivers_.box(), options.directionalResolution,
+                            scheduler);
+                    ls.cells = g.cellCount();
+                    ls.triangleRefs = g.references();
+                    ls.gridBytes = g.memoryBytes();
+                } else {
+                    LightGrid& g = lightGrids_[plans_[i].grid];
+                    g.build(triangles, l,
+                            l.type == LightType::kPoint ? options.cubeFaceResolution
+                                                        : options.spotResolution,
+                            scheduler);
+                    ls.cells = g.faceCount() * g.cellsPerFace();
+                    ls.triangleRefs = g.references();
+                    ls.gridBytes = g.memoryBytes();
+                }
+                ls.buildMs = msSince(lightStart);
+            }
+        });
+    soft_.build(triangles, input.lights, plans_, receivers_.box(), options, view_, scheduler,
+                lightStats_);
     const double buildMs = msSince(buildStart);
 
     // Tile pass.
@@ -219,6 +255,9 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     frame.srgb = &srgb_;
     frame.output = &output;
     frame.eyeRaster = eyeRasterFor(isa_);
+    frame.soft = soft_.tileInputs();
+    // With the soft denoise or temporal pass, tiles keep their shadows and are shaded after it.
+    const bool softPost = soft_.postProcessing();
     if (history.valid) {
         frame.range = history;
     } else {
@@ -240,7 +279,10 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
                                   const Clock::time_point t1 = Clock::now();
                                   traceShadowTile(frame, rect, s);
                                   const Clock::time_point t2 = Clock::now();
-                                  shadeTile(frame, rect, s);
+                                  if (softPost)
+                                      soft_.capture(frame, rect, s);
+                                  else
+                                      shadeTile(frame, rect, s);
                                   const Clock::time_point t3 = Clock::now();
                                   s.eyeSeconds += seconds(t0, t1);
                                   s.shadowSeconds += seconds(t1, t2);
@@ -248,6 +290,7 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
                               }
                           });
     const double passMs = msSince(passStart);
+    if (softPost) soft_.finish(frame, scheduler, scratch_, eyeGrid_.tileCount());
 
     FrameStats st;
     double eyeS = 0.0, shadowS = 0.0, shadeS = 0.0;
@@ -292,6 +335,7 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
         st.lightsUnshadowed += plan.cost == LightCost::kUnshadowed;
         st.lightsCulled += plan.cost == LightCost::kCulled;
     }
+    soft_.addStats(std::span(scratch_.data(), workers), st);
     st.lights = lightStats_;
     st.totalMs = msSince(frameStart);
     if (stats) *stats = st;

@@ -6,8 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "frame/hybrid_frame.h"
 #include "frame/light_plan.h"
 #include "frame/mesh_gather.h"
+#include "frame/soft_frame.h"
 #include "gnomon/shadow_system.h"
 #include "grid/directional_grid.h"
 #include "grid/eye_grid.h"
@@ -20,12 +22,22 @@
 
 namespace gnomon::detail {
 
+/// Input checks shared by full and hybrid frames; the message names the field.
+RenderResult invalid(std::string message);
+RenderResult validateSoup(const TriangleInput& triangles);
+RenderResult validateLights(std::span<const Light> lights);
+RenderResult validateAlpha(const TriangleInput& triangles);
+
 class ShadowSystemImpl {
 public:
     explicit ShadowSystemImpl(const Options& options);
 
     RenderResult renderFrame(const FrameInput& input, TaskScheduler& scheduler,
                              const FrameOutput& output, FrameStats* stats);
+    /// Hybrid mode (frame/hybrid_frame.cpp): shares the light plans, grids and scratch, so
+    /// lightPlans(), lightGrid() and sunGrid() describe the last frame of either kind.
+    RenderResult renderShadowMasks(const HybridInput& input, TaskScheduler& scheduler,
+                                   const HybridOutput& output, FrameStats* stats);
 
     const EyeGrid& eyeGrid() const { return eyeGrid_; }
     /// The plan of every light of the last frame; a traced light's grid is lightGrid(plan.grid)
@@ -36,6 +48,8 @@ public:
     const Box& receiverBox() const { return receivers_.box(); }
     const EyeView& eyeView() const { return view_; }
     KernelIsa kernelIsa() const { return isa_; }
+    /// The soft lights of the last frame: a plan with `soft` set has grid softFrame().grid(plan.grid).
+    const SoftFrame& softFrame() const { return soft_; }
 
     void setOptions(const Options& options);
 
@@ -52,11 +66,21 @@ private:
     ReceiverBounds receivers_;
     std::vector<LightPlan> plans_;
     std::vector<LightStats> lightStats_;
+    std::vector<std::uint32_t> tracedLights_;
     std::vector<std::uint32_t> planOrder_;
     std::vector<LightGrid> lightGrids_;  // grown, never shrunk: kept warm across frames
     std::vector<DirectionalGrid> sunGrids_;
     std::size_t lightGridsUsed_ = 0, sunGridsUsed_ = 0;
     std::vector<TileScratch> scratch_;  // one per worker
+    HybridState hybrid_;                // hybrid frames only
+    SoftFrame soft_;                    // soft shadows of area lights (ShadowMode::kSoft)
+
+    // Plans every light against `receivers` and builds the grid of each traced one (with its
+    // lightStats_ entry).
+    void buildLightGrids(const TriangleInput& triangles, std::span<const Light> lights,
+                         const Box& receivers, TaskScheduler& scheduler);
+    // The light grids' totals into `st`: references, memory, costs and the per-light entries.
+    void addLightGridStats(FrameStats& st) const;
 };
 
 }  // namespace gnomon::detail

@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -39,6 +40,24 @@ inline constexpr float kTestRounding = 32.0f * kUnitRoundoff;
 /// much) and occlusion tests on vectors of magnitude `testScale`.
 inline float hitOffset(float pointError, float pointScale, float testScale) {
     return pointError + 4.0f * kUnitRoundoff * pointScale + kTestRounding * testScale;
+}
+
+/// Along the ray, at most this many offset distances: beyond that (light within ~3.6 degrees
+/// of the surface's plane) the rest of the clearance is taken along the normal.
+inline constexpr float kMaxAlongRay = 16.0f;
+
+/// The shadow ray's start: p moved off its plane (unit normal n, on the light's side) by at
+/// least `d`. The move is along the ray towards the light (unit `toLight`), so the ray keeps
+/// the exact direction from p and no occluder edge near it changes side (a move along the
+/// normal turns the ray by d / distance, which flipped rays passing 1e-6 rad from an edge
+/// against Embree and the reference); only at grazing light, where that move would skip a
+/// long stretch of the ray, is part of the clearance taken along the normal.
+inline glm::vec3 shadowRayStart(const glm::vec3& p, const glm::vec3& n, const glm::vec3& toLight,
+                                float d) {
+    const float cosine = glm::dot(n, toLight);  // > 0: the surface faces the light
+    const float along = std::fmin(d / cosine, kMaxAlongRay * d);
+    const float normal = std::fmax(0.0f, d - along * cosine);
+    return p + along * toLight + normal * n;
 }
 
 }  // namespace gnomon::detail

@@ -9,6 +9,7 @@
 #include "geometry/hit_offset.h"
 #include "geometry/triangle_setup.h"
 #include "grid/spot_cone.h"
+#include "trace/soft_tile.h"
 #include "trace/tile_tracer.h"
 
 namespace gnomon::detail {
@@ -80,7 +81,8 @@ void traceLocal(const TileFrame& frame, const TileRect& rect, TileScratch& s, st
             return value;
         }
         const float d = hitOffset(s.pointError[p], maxAbs(s.point[p]), maxAbs(q0));
-        const glm::vec3 q = (s.point[p] + d * s.normal[p]) - light.position;
+        const glm::vec3 toLight = -q0 / glm::length(q0);
+        const glm::vec3 q = shadowRayStart(s.point[p], s.normal[p], toLight, d) - light.position;
         std::uint32_t face, cell;
         if (!grid.locate(q, face, cell)) return kShadowed;  // outside the spot cone
         if (const float m = grid.cellMinDistance(face, cell); glm::dot(q, q) < m * m) {
@@ -115,7 +117,7 @@ void traceSun(const TileFrame& frame, const TileRect& rect, TileScratch& s, std:
             return kShadowed;
         }
         const float d = hitOffset(s.pointError[p], maxAbs(s.point[p]), grid.testScale());
-        const glm::vec3 x = s.point[p] + d * s.normal[p];
+        const glm::vec3 x = shadowRayStart(s.point[p], s.normal[p], -w, d);
         const float pu = grid.projectU(x), pv = grid.projectV(x);
         const std::uint32_t cell = grid.locate(pu, pv);
         if (glm::dot(w, x) <= grid.cellMinDepth(cell)) {
@@ -143,6 +145,10 @@ void unshadowedSun(const TileFrame& frame, const TileRect& rect, TileScratch& s,
 void traceShadowTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
     for (std::size_t l = 0; l < frame.lights.size(); ++l) {
         const LightPlan& plan = frame.plans[l];
+        if (plan.soft) {
+            traceSoftTile(frame, rect, s, l);  // area lights in soft mode (trace/soft_tile.h)
+            continue;
+        }
         const bool sun = frame.lights[l].type == LightType::kDirectional;
         switch (plan.cost) {
             case LightCost::kCulled:
