@@ -28,6 +28,10 @@ if(_gnomon_bench_missing)
   return()
 endif()
 
+# The Embree reference with Gnomon's semantics (shared with tests/embree): how far Gnomon's mask
+# and the shadow map's are from the exact answer.
+include(${PROJECT_SOURCE_DIR}/tests/embree/embree_reference.cmake)
+
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
@@ -55,7 +59,7 @@ add_executable(gnomon-bench
 # The shared reference scenes live beside the repository (../shared/scenes), the courtyard in it.
 target_compile_definitions(gnomon-bench PRIVATE GNOMON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(gnomon-bench PRIVATE
-  gnomon_render_lib gnomon::engine embree PkgConfig::OSMESA meshoptimizer::meshoptimizer
+  gnomon_render_lib gnomon::engine embree gnomon_embree_reference PkgConfig::OSMESA meshoptimizer::meshoptimizer
   CLI11::CLI11 nlohmann_json::nlohmann_json gnomon_warnings)
 
 if(GNOMON_BUILD_TESTS)

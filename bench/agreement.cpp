@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
+
+#include "embree_frame.h"
+#include "embree_scene.h"
 
 namespace gnomon::bench {
 
@@ -34,6 +38,35 @@ Agreement compareMasks(const FrameImages& reference, const std::vector<std::uint
         const bool differs = reference.mask[i] != mask[i];
         a.maskDiffers += differs;
         a.eitherDiffers += differs;
+    }
+    return a;
+}
+
+ReferenceAgreement compareWithReference(const BenchScene& scene, const FrameImages& gnomon,
+                                        const std::vector<std::uint8_t>* llvmpipeMask,
+                                        gnomon::TaskScheduler& scheduler, unsigned buildThreads) {
+    ReferenceAgreement a;
+    const std::size_t n = std::size_t(gnomon.width) * gnomon.height;
+    if (gnomon.triangleIds.size() != n || gnomon.mask.size() != n) {
+        a.error = "no Gnomon frame to compare";
+        return a;
+    }
+    const reference::EmbreeScene embree(scene.input(), buildThreads);
+    if (!embree.error().empty()) {
+        a.error = embree.error();
+        return a;
+    }
+    gnomon::Camera camera = scene.camera;
+    camera.width = gnomon.width;
+    camera.height = gnomon.height;
+    const std::vector<std::uint8_t> want =
+        reference::traceShadowMasks(embree, camera, std::span<const gnomon::Light>(&scene.light, 1),
+                                    gnomon.triangleIds, scheduler);
+    a.measured = true;
+    a.gnomon = reference::compareMasks(want, gnomon.mask, gnomon.width, gnomon.height);
+    if (llvmpipeMask && llvmpipeMask->size() == n) {
+        a.llvmpipeMeasured = true;
+        a.llvmpipe = reference::compareMasks(want, *llvmpipeMask, gnomon.width, gnomon.height);
     }
     return a;
 }

@@ -148,8 +148,10 @@ void runRoundAtThreads(const BenchOptions& options, const BenchScene& scene, Llv
                 sceneResult.embreeShadowEpsilon = embree.shadowEpsilon();
             }
             std::vector<std::uint8_t> mask;
-            if (lErr.empty() && lp->readMask(mask, lErr))
-                sceneResult.llvmpipe = compareMasks(gnomon.images(), mask);
+            const bool haveMask = lErr.empty() && lp->readMask(mask, lErr);
+            if (haveMask) sceneResult.llvmpipe = compareMasks(gnomon.images(), mask);
+            sceneResult.reference = compareWithReference(
+                scene, gnomon.images(), haveMask ? &mask : nullptr, jobs, jobs.workerCount());
         }
         char line[240];
         std::snprintf(line, sizeof line,
@@ -157,6 +159,18 @@ void runRoundAtThreads(const BenchOptions& options, const BenchScene& scene, Llv
                       "shadow map %.3f%%\n",
                       head.c_str(), sceneResult.embree.percent(), sceneResult.llvmpipe.percent());
         progress << line << std::flush;
+        const ReferenceAgreement& ref = sceneResult.reference;
+        if (ref.measured) {
+            std::snprintf(line, sizeof line,
+                          "%s: against the Embree reference: Gnomon %.4f%% of surface pixels "
+                          "differ (%.4f%% away from shadow edges), llvmpipe shadow map %.3f%% "
+                          "(%.3f%%)\n",
+                          head.c_str(), ref.gnomon.differPercent(), ref.gnomon.awayPercent(),
+                          ref.llvmpipe.differPercent(), ref.llvmpipe.awayPercent());
+            progress << line << std::flush;
+        } else if (!ref.error.empty()) {
+            progress << head << ": Embree reference not measured: " << ref.error << "\n";
+        }
     }
 
     for (int m = 0; m < kModeCount; ++m) {

@@ -58,6 +58,7 @@ struct SceneResult {
     std::vector<CellResult> cells;  ///< one per thread count, in the order given
     Agreement embree;               ///< Embree vs Gnomon on a hard frame
     Agreement llvmpipe;             ///< llvmpipe shadow-map mask vs Gnomon's exact mask
+    ReferenceAgreement reference;   ///< Gnomon and llvmpipe vs the Embree reference
     float embreeShadowEpsilon = 0.0f;
     /// Share of the machine's CPU time that other processes took while this scene ran.
     double foreignCpuShare = 0.0;

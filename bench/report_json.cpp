@@ -57,6 +57,23 @@ json agreement(const Agreement& a) {
             {"differs_percent", a.percent()}};
 }
 
+json maskAgreement(const reference::MaskAgreement& a) {
+    return {{"compared", a.compared},
+            {"in_band", a.inBand},
+            {"differ", a.differ},
+            {"away_from_band", a.awayDiffer},
+            {"differ_percent", a.differPercent()},
+            {"away_from_band_percent", a.awayPercent()}};
+}
+
+json referenceAgreement(const ReferenceAgreement& a) {
+    if (!a.measured) return {{"measured", false}, {"error", a.error}};
+    return {
+        {"measured", true},
+        {"gnomon", maskAgreement(a.gnomon)},
+        {"llvmpipe_shadow_map", a.llvmpipeMeasured ? maskAgreement(a.llvmpipe) : json(nullptr)}};
+}
+
 }  // namespace
 
 json jsonReport(const BenchResults& r, const std::vector<TargetResult>& targets) {
@@ -118,7 +135,8 @@ json jsonReport(const BenchResults& r, const std::vector<TargetResult>& targets)
                    {"agreement",
                     {{"embree", agreement(s.embree)},
                      {"embree_shadow_epsilon", s.embreeShadowEpsilon},
-                     {"llvmpipe_mask", agreement(s.llvmpipe)}}}};
+                     {"llvmpipe_mask", agreement(s.llvmpipe)},
+                     {"reference", referenceAgreement(s.reference)}}}};
         json cells = json::array();
         for (const CellResult& c : s.cells) {
             json jc = {{"threads", c.threads}};

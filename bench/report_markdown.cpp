@@ -215,6 +215,38 @@ void writeAgreement(std::ostream& out, const BenchResults& r) {
            "bias.\n\n";
 }
 
+void writeReferenceAgreement(std::ostream& out, const BenchResults& r) {
+    out << "## Distance from the exact answer (Embree reference, same view)\n\n";
+    out << "| Scene | Gnomon: pixels compared | Gnomon: mask differs | away from shadow edges | "
+           "llvmpipe 2048\xC2\xB2 shadow map: pixels compared | mask differs | away from shadow "
+           "edges |\n|---|---:|---:|---:|---:|---:|---:|\n";
+    const char* dash = "\xE2\x80\x94";
+    for (const SceneResult& s : r.scenes) {
+        const ReferenceAgreement& a = s.reference;
+        out << "| " << s.scene->label;
+        if (!a.measured) {
+            out << " | " << dash << " | " << dash << " | " << dash << " | " << dash << " | " << dash
+                << " | " << dash << " |\n";
+            continue;
+        }
+        out << " | " << thousands(a.gnomon.compared) << " | " << fixed(a.gnomon.differPercent(), 4)
+            << "% | " << fixed(a.gnomon.awayPercent(), 4) << "%";
+        if (a.llvmpipeMeasured)
+            out << " | " << thousands(a.llvmpipe.compared) << " | "
+                << fixed(a.llvmpipe.differPercent(), 3) << "% | "
+                << fixed(a.llvmpipe.awayPercent(), 3) << "% |\n";
+        else
+            out << " | " << dash << " | " << dash << " | " << dash << " |\n";
+    }
+    out << "\nThe reference is Embree 3 with Gnomon's semantics (closed meshes front-face culled "
+           "for shadow rays, the ray's own triangle excluded, a start offset of 8 ulps of the "
+           "point over the facing cosine; tests/embree), casting one shadow ray from each of "
+           "Gnomon's visible points. Pixels compared: surface in both masks. Away from shadow "
+           "edges: outside the one-pixel band around the reference's shadow edges (any of the "
+           "8 neighbours with another reference value), where neither resolution nor rounding "
+           "explains a difference.\n\n";
+}
+
 void writeNotes(std::ostream& out, const BenchResults& r) {
     out << "## Scenes\n\n";
     for (const SceneResult& s : r.scenes) {
@@ -251,6 +283,7 @@ void writeMarkdownReport(std::ostream& out, const BenchResults& r,
         std::find(tl.begin(), tl.end(), 2u) != tl.end() ? 2u : tl.front();
     writeTriangleScaling(out, r, mainThreads);
     writeAgreement(out, r);
+    writeReferenceAgreement(out, r);
     writeNotes(out, r);
 }
 
