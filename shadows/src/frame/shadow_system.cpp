@@ -117,10 +117,11 @@ RenderResult validateAlpha(const TriangleInput& in) {
         return invalid("triangles.alphaMask is set but triangles.uvs is null");
     for (std::size_t m = 0; m < in.alphaMasks.size(); ++m) {
         const AlphaMask& a = in.alphaMasks[m];
-        const std::string name = "triangles.alphaMasks[" + std::to_string(m) + "]";
+        // Names are built only on failure: a steady-state frame allocates nothing.
+        auto name = [m] { return "triangles.alphaMasks[" + std::to_string(m) + "]"; };
         if (!a.alpha || a.width == 0 || a.height == 0)
-            return invalid(name + " has no texels (null alpha or a zero size)");
-        if (!std::isfinite(a.cutoff)) return invalid(name + ".cutoff is not finite");
+            return invalid(name() + " has no texels (null alpha or a zero size)");
+        if (!std::isfinite(a.cutoff)) return invalid(name() + ".cutoff is not finite");
     }
     for (std::size_t i = 0; i < in.count; ++i)
         if (in.alphaMask[i] != kOpaque && in.alphaMask[i] >= in.alphaMasks.size())
