@@ -7,6 +7,11 @@ set(_gnomon_top OFF)
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(_gnomon_top ON)
 endif()
+# examples/hybrid builds with the tree (it needs the engine's presenters); examples/consumer is
+# built against the installed package by tests/packaging instead.
+if(GNOMON_BUILD_DEMO AND GNOMON_BUILD_ENGINE)
+  add_subdirectory(examples/hybrid)
+endif()
 option(GNOMON_BUILD_ENGINE "Build the host engine (gnomon::engine)" ${_gnomon_top})
 option(GNOMON_BUILD_DEMO "Build gnomon-render and the demos" ${_gnomon_top})
 option(GNOMON_BUILD_TOOLS "Build the asset generators" ${_gnomon_top})

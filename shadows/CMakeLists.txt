@@ -8,6 +8,9 @@ add_library(gnomon_shadows
   src/grid/receiver_bounds.cpp
   src/frame/light_plan.cpp
   src/frame/mesh_gather.cpp
+  src/frame/hybrid_frame.cpp
+  src/frame/hybrid_surface.cpp
+  src/frame/gl_camera.cpp
   src/trace/tile_scratch.cpp
   src/trace/eye_tile.cpp
   src/trace/shadow_tile.cpp

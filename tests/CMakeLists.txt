@@ -24,4 +24,8 @@ endif()
 # Presenters (OSMesa, headless) and the courtyard demo; only when they are built.
 if(TARGET gnomon_present)
   add_subdirectory(present)
+  # Hybrid mode against OpenGL (the example) and against full frames (label hybrid).
+  if(TARGET gnomon_hybrid_example_lib)
+    add_subdirectory(hybrid)
+  endif()
 endif()

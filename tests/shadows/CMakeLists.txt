@@ -1,7 +1,8 @@
 # Correctness tests of gnomon::shadows against the brute-force reference (tests/reference).
 # Tests may reach module internals (grids) through shadows/src.
 
-add_library(gnomon_shadows_test_support STATIC test_scenes.cpp frame_compare.cpp)
+add_library(gnomon_shadows_test_support STATIC test_scenes.cpp frame_compare.cpp
+                                               hybrid_frames.cpp)
 target_include_directories(gnomon_shadows_test_support
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shadows/src
          ${PROJECT_SOURCE_DIR}/tests/support)
@@ -17,7 +18,7 @@ endif()
 
 set(_gnomon_shadow_tests eye_visibility hard_shadow eye_grid light_grid light_grid_locate
                          directional_grid exactness mesh_input kernel_paths
-                         mesh_closure)
+                         mesh_closure async_scheduler)
 if(TARGET gnomon::engine)
   list(APPEND _gnomon_shadow_tests determinism steady_state_alloc)
 endif()
