@@ -8,9 +8,14 @@ add_library(gnomon_engine
   src/jobs/job_system.cpp
   src/scene/scene.cpp
   src/scene/gltf_loader.cpp
+  src/scene/gltf_material.cpp
   src/scene/obj_loader.cpp
   src/scene/scene_loader.cpp
   src/scene/world_triangles.cpp
+  src/scene/animation.cpp
+  src/scene/gltf_animation.cpp
+  src/scene/skin.cpp
+  src/scene/gltf_skin.cpp
   src/frame/frame_loop.cpp
   src/io/image_io.cpp
 )

@@ -12,6 +12,18 @@ add_library(courtyard_gen_lib STATIC
   courtyard_gen/courtyard_layout.cpp
   courtyard_gen/gltf_writer.cpp
   courtyard_gen/glb_readback.cpp
+  courtyard_gen/scene_builder.cpp
+  courtyard_gen/model_builder.cpp
+  courtyard_gen/gltf_writer_extras.cpp
+  courtyard_gen/png_writer.cpp
+  courtyard_gen/leaf_texture.cpp
+  courtyard_gen/materials.cpp
+  courtyard_gen/open_mesh.cpp
+  courtyard_gen/surface_check.cpp
+  courtyard_gen/tree.cpp
+  courtyard_gen/character.cpp
+  courtyard_gen/courtyard_garden.cpp
+  courtyard_gen/courtyard_dressing.cpp
 )
 target_include_directories(courtyard_gen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/courtyard_gen)
 target_link_libraries(courtyard_gen_lib PUBLIC glm::glm TinyGLTF::TinyGLTF PRIVATE gnomon_warnings)
@@ -35,6 +47,7 @@ if(GNOMON_BUILD_TESTS)
   add_executable(courtyard_gen_test
     courtyard_gen/test/closure_check_test.cpp
     courtyard_gen/test/solids_test.cpp
+    courtyard_gen/test/animated_asset_test.cpp
   )
   target_link_libraries(courtyard_gen_test PRIVATE courtyard_gen_lib GTest::gtest_main gnomon_warnings)
   add_test(NAME courtyard_gen.unit COMMAND courtyard_gen_test)

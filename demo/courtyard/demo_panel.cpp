@@ -44,7 +44,12 @@ void timingSection(const PanelModel& model) {
         ImGui::TableSetupColumn("ms");
         ImGui::TableSetupColumn("of frame");
         ImGui::TableHeadersRow();
-        phaseRow("animate (update)", s.updateMs, s.frameMs);
+        // Both pose nodes: the scene's glTF animations and the demo's prop motions.
+        phaseRow("animate", s.animateMs + s.updateMs, s.frameMs);
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("glTF animations %.2f ms, props %.2f ms", s.animateMs, s.updateMs);
+        }
+        phaseRow("skin", s.skinMs, s.frameMs);
         phaseRow("flatten", s.flattenMs, s.frameMs);
         phaseRow("build grids", s.buildMs, s.frameMs);
         phaseRow("eye rays", s.eyeMs, s.frameMs);
@@ -185,6 +190,11 @@ void drawPanel(PanelModel& model) {
     if (ImGui::Begin("Gnomon - courtyard walkthrough", nullptr, flags)) {
         ImGui::TextDisabled("%s, %zu triangles, %zu moving props", model.scene.c_str(),
                             model.triangles, model.animatedProps);
+        if (model.animations > 0 || model.skinnedMeshes > 0) {
+            ImGui::TextDisabled("%zu glTF animation%s, %zu skinned mesh%s", model.animations,
+                                model.animations == 1 ? "" : "s", model.skinnedMeshes,
+                                model.skinnedMeshes == 1 ? "" : "es");
+        }
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
         ImGui::TextWrapped("%s", model.presenter.c_str());
         ImGui::PopStyleColor();

@@ -23,6 +23,8 @@ struct PanelModel {
     std::uint32_t threadsInUse = 0;
     std::size_t triangles = 0;
     std::size_t animatedProps = 0;
+    std::size_t animations = 0;     ///< glTF animations playing
+    std::size_t skinnedMeshes = 0;  ///< skinned mesh instances deformed each frame
     const gnomon::Camera& camera;
     double walkSeconds = 0.0, walkPeriod = 0.0;
     std::string scene, presenter, moduleMessage;

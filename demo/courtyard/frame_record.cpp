@@ -28,7 +28,9 @@ PhaseSummary summarise(const std::vector<const FrameRecord*>& frames,
         return reduce(std::move(values));
     };
     PhaseSummary s;
+    s.animateMs = field([](const FrameRecord& f) { return f.trace.animateMs; });
     s.updateMs = field([](const FrameRecord& f) { return f.trace.updateMs; });
+    s.skinMs = field([](const FrameRecord& f) { return f.trace.skinMs; });
     s.flattenMs = field([](const FrameRecord& f) { return f.trace.flattenMs; });
     s.buildMs = field([](const FrameRecord& f) { return f.trace.module.buildMs; });
     s.eyeMs = field([](const FrameRecord& f) { return f.trace.module.eyeMs; });

@@ -10,7 +10,7 @@
 namespace gnomon::walkthrough {
 
 struct FrameRecord {
-    engine::FrameTimings trace;  ///< update, flatten, the module's phases (FrameLoop)
+    engine::FrameTimings trace;  ///< animate, update, skin, flatten, the module (FrameLoop)
     double uploadMs = 0.0;       ///< image into the presenter's texture
     double uiMs = 0.0;           ///< building the panel and drawing image + UI
     double presentMs = 0.0;      ///< swap (window) / nothing (headless)
@@ -21,7 +21,8 @@ struct FrameRecord {
 
 /// Per-phase values of a set of frames (means for the panel, medians for reports).
 struct PhaseSummary {
-    double updateMs = 0, flattenMs = 0, buildMs = 0, eyeMs = 0, shadowMs = 0, shadeMs = 0;
+    double animateMs = 0, updateMs = 0, skinMs = 0;  ///< glTF animations, props, skinning
+    double flattenMs = 0, buildMs = 0, eyeMs = 0, shadowMs = 0, shadeMs = 0;
     double uploadMs = 0, uiMs = 0, presentMs = 0, frameMs = 0;
     double eyeMraysPerS = 0, shadowMraysPerS = 0;  ///< as gnomon-render's --json defines them
     double buildShare() const { return frameMs > 0 ? buildMs / frameMs : 0.0; }

@@ -1,5 +1,6 @@
 #include "prop_animation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -26,6 +27,16 @@ PropAnimator::PropAnimator(const engine::Scene& scene, std::vector<PropMotion> m
         }
         if (found < 0) {
             missing_.push_back(motion.node);
+            continue;
+        }
+        const bool animated = std::any_of(
+            scene.animations.begin(), scene.animations.end(), [&](const engine::Animation& a) {
+                return std::any_of(
+                    a.channels.begin(), a.channels.end(),
+                    [&](const engine::AnimationChannel& c) { return c.node == found; });
+            });
+        if (animated) {
+            superseded_.push_back(motion.node);
             continue;
         }
         const engine::Node& node = scene.nodes[static_cast<std::size_t>(found)];

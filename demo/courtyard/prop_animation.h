@@ -1,7 +1,8 @@
 #pragma once
 // Props that move, so every frame's grids are built over moving geometry: the balls on the
 // pedestals and the dais float up and down, the fountain's finial spins and bobs, the top crate
-// turns. Applied through FrameLoop::onUpdate, from time alone.
+// turns. Applied through FrameLoop::onUpdate, from time alone. A prop the scene's own glTF
+// animations already drive is left to them (the asset's motion wins over the demo's).
 
 #include <string>
 #include <vector>
@@ -27,7 +28,8 @@ std::vector<PropMotion> courtyardMotions();
 class PropAnimator {
 public:
     /// Finds each motion's node by name; motions whose node is missing are skipped and named
-    /// in missing() (a scene other than the courtyard simply has fewer moving props).
+    /// in missing() (a scene other than the courtyard simply has fewer moving props), motions
+    /// whose node a channel of scene.animations drives are skipped and named in superseded().
     PropAnimator(const engine::Scene& scene, std::vector<PropMotion> motions);
 
     /// Poses the found nodes for time `seconds` (rest pose plus motion).
@@ -35,6 +37,7 @@ public:
 
     std::size_t animatedCount() const { return bound_.size(); }
     const std::vector<std::string>& missing() const { return missing_; }
+    const std::vector<std::string>& superseded() const { return superseded_; }
 
 private:
     struct Bound {
@@ -44,7 +47,7 @@ private:
         glm::quat restRotation;
     };
     std::vector<Bound> bound_;
-    std::vector<std::string> missing_;
+    std::vector<std::string> missing_, superseded_;
 };
 
 }  // namespace gnomon::walkthrough

@@ -96,6 +96,8 @@ RunFacts facts(const Walkthrough& walk, const CourtyardOptions& options, const s
     f.threads = walk.session().threads();
     f.shadows = options.shadows ? "hard" : "off";
     f.animatedProps = walk.props().animatedCount();
+    f.animations = walk.session().animationCount();
+    f.skinnedMeshes = walk.session().skinnedCount();
     return f;
 }
 

@@ -42,6 +42,10 @@ nlohmann::ordered_json runJson(const RunFacts& facts, const std::vector<FrameRec
     j["build_share"] = m.buildShare();
     j["mode"] = facts.mode;
     j["animated_props"] = facts.animatedProps;
+    j["animations"] = facts.animations;
+    j["skinned_meshes"] = facts.skinnedMeshes;
+    j["animate_ms"] = m.animateMs;
+    j["skin_ms"] = m.skinMs;
     j["out_dir"] = facts.outDir;
     j["frames_written"] = facts.framesWritten;
     j["write_ms"] = facts.writeMs;
@@ -62,12 +66,12 @@ std::string runSummary(const RunFacts& facts, const std::vector<FrameRecord>& fr
                   facts.threads, facts.threads == 1 ? "" : "s", frames.size());
     text += line;
     std::snprintf(line, sizeof line,
-                  "median ms%s: animate %.2f, flatten %.2f, build %.2f, eye %.2f, shadows "
-                  "%.2f, shade %.2f, upload %.2f, ui %.2f, present %.2f; frame %.2f (build "
-                  "%.0f%% of it)\n",
-                  frames.size() > 1 ? " (frames 2..)" : "", m.updateMs, m.flattenMs, m.buildMs,
-                  m.eyeMs, m.shadowMs, m.shadeMs, m.uploadMs, m.uiMs, m.presentMs, m.frameMs,
-                  100.0 * m.buildShare());
+                  "median ms%s: animate %.2f, props %.2f, skin %.2f, flatten %.2f, build %.2f, "
+                  "eye %.2f, shadows %.2f, shade %.2f, upload %.2f, ui %.2f, present %.2f; frame "
+                  "%.2f (build %.0f%% of it)\n",
+                  frames.size() > 1 ? " (frames 2..)" : "", m.animateMs, m.updateMs, m.skinMs,
+                  m.flattenMs, m.buildMs, m.eyeMs, m.shadowMs, m.shadeMs, m.uploadMs, m.uiMs,
+                  m.presentMs, m.frameMs, 100.0 * m.buildShare());
     text += line;
     std::snprintf(line, sizeof line, "%.1f fps, eye %.1f Mrays/s, shadow %.1f Mrays/s\n", m.fps(),
                   m.eyeMraysPerS, m.shadowMraysPerS);

@@ -23,6 +23,8 @@ struct RunFacts {
     std::size_t framesWritten = 0;
     double writeMs = 0.0;  ///< median per frame: read back + PNG
     std::size_t animatedProps = 0;
+    std::size_t animations = 0;     ///< glTF animations the scene plays
+    std::size_t skinnedMeshes = 0;  ///< skinned mesh instances deformed each frame
 };
 
 nlohmann::ordered_json runJson(const RunFacts& facts, const std::vector<FrameRecord>& frames);

@@ -9,7 +9,14 @@ TraceSession::TraceSession(engine::Scene& scene, std::uint32_t threads,
                            std::function<void(engine::Scene&, double)> onUpdate)
     : scene_(scene), onUpdate_(std::move(onUpdate)) {
     jobs_ = std::make_unique<engine::JobSystem>(threads);
+    makeLoop(options);
+}
+
+void TraceSession::makeLoop(const gnomon::Options& options) {
     loop_ = std::make_unique<engine::FrameLoop>(scene_, *jobs_, options);
+    // The scene's own glTF animations, looped; the demo's prop motions (onUpdate) come after.
+    loop_->playAnimations = true;
+    loop_->animationWrap = engine::AnimationWrap::kLoop;
     loop_->onUpdate = onUpdate_;
 }
 
@@ -19,8 +26,7 @@ void TraceSession::setThreads(std::uint32_t threads) {
     const gnomon::Options options = loop_->shadowSystem().options();
     loop_.reset();  // it refers to the old pool
     jobs_ = std::make_unique<engine::JobSystem>(threads);
-    loop_ = std::make_unique<engine::FrameLoop>(scene_, *jobs_, options);
-    loop_->onUpdate = onUpdate_;
+    makeLoop(options);
 }
 
 void TraceSession::setOptions(const gnomon::Options& options) {

@@ -1,8 +1,8 @@
 #pragma once
-// The tracing side of the walkthrough: the job system, the frame loop over the scene and the
-// output buffers, sized to whatever the presenter shows. The worker count can change between
-// frames: the pool is rebuilt (a JobSystem's threads are fixed for its lifetime), and the frame
-// loop with it, so the next frame's tone-mapping range starts afresh.
+// The tracing side of the walkthrough: the job system, the frame loop over the scene (playing
+// its glTF animations) and the output buffers, sized to whatever the presenter shows. The worker
+// count can change between frames: the pool is rebuilt (a JobSystem's threads are fixed for its
+// lifetime), and the frame loop with it, so the next frame's tone-mapping range starts afresh.
 
 #include <cstdint>
 #include <functional>
@@ -40,8 +40,13 @@ public:
     std::uint32_t width() const { return width_; }
     std::uint32_t height() const { return height_; }
     std::size_t triangleCount() const { return loop_->triangleCount(); }
+    std::size_t animationCount() const { return scene_.animations.size(); }
+    /// Skinned mesh instances deformed in the last frame.
+    std::size_t skinnedCount() const { return loop_->skinnedMeshes().instanceCount(); }
 
 private:
+    void makeLoop(const gnomon::Options& options);
+
     engine::Scene& scene_;
     std::function<void(engine::Scene&, double)> onUpdate_;
     std::unique_ptr<engine::JobSystem> jobs_;

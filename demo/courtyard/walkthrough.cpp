@@ -160,6 +160,8 @@ void Walkthrough::drawPanel(const engine::Presenter& presenter, const gnomon::Ca
                      .threadsInUse = session_.threads(),
                      .triangles = session_.triangleCount(),
                      .animatedProps = props_.animatedCount(),
+                     .animations = session_.animationCount(),
+                     .skinnedMeshes = session_.skinnedCount(),
                      .camera = camera,
                      .walkSeconds = std::fmod(walkSeconds_, path_.period()),
                      .walkPeriod = path_.period(),

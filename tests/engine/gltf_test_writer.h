@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
@@ -59,6 +61,67 @@ inline void writeText(const std::filesystem::path& path, const std::string& text
     writeBytes(path, text.data(), text.size());
 }
 
+/// CRC-32 (ISO 3309, as PNG uses it), bitwise: small and obviously right beats fast here.
+inline std::uint32_t crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc = 0) {
+    crc = ~crc;
+    for (std::size_t i = 0; i < size; ++i) {
+        crc ^= data[i];
+        for (int k = 0; k < 8; ++k)
+            crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+    return ~crc;
+}
+
+/// An 8-bit RGBA PNG of `rgba` (width * height * 4 bytes, row 0 at the top), written with
+/// stored (uncompressed) deflate blocks: independent of the decoder the loader uses.
+inline std::vector<std::uint8_t> encodePng(const std::vector<std::uint8_t>& rgba,
+                                           std::uint32_t width, std::uint32_t height) {
+    std::vector<std::uint8_t> raw;  // filter byte 0 (None) before each row
+    for (std::uint32_t y = 0; y < height; ++y) {
+        raw.push_back(0);
+        raw.insert(raw.end(), rgba.begin() + 4 * std::size_t(y) * width,
+                   rgba.begin() + 4 * std::size_t(y + 1) * width);
+    }
+    std::vector<std::uint8_t> z = {0x78, 0x01};
+    for (std::size_t at = 0; at == 0 || at < raw.size(); at += 65535) {
+        const std::size_t n = std::min<std::size_t>(65535, raw.size() - at);
+        z.push_back(at + n == raw.size() ? 1 : 0);  // BFINAL, BTYPE 00
+        z.push_back(n & 0xff);
+        z.push_back(n >> 8);
+        z.push_back(~n & 0xff);
+        z.push_back((~n >> 8) & 0xff);
+        z.insert(z.end(), raw.begin() + at, raw.begin() + at + n);
+    }
+    std::uint32_t a = 1, b = 0;  // Adler-32
+    for (std::uint8_t v : raw) {
+        a = (a + v) % 65521;
+        b = (b + a) % 65521;
+    }
+    for (int s = 24; s >= 0; s -= 8)
+        z.push_back(((b << 16 | a) >> s) & 0xff);
+
+    std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    auto chunk = [&](const char* type, const std::vector<std::uint8_t>& data) {
+        for (int s = 24; s >= 0; s -= 8)
+            png.push_back((data.size() >> s) & 0xff);
+        const std::size_t start = png.size();
+        png.insert(png.end(), type, type + 4);
+        png.insert(png.end(), data.begin(), data.end());
+        const std::uint32_t crc = crc32(png.data() + start, png.size() - start);
+        for (int s = 24; s >= 0; s -= 8)
+            png.push_back((crc >> s) & 0xff);
+    };
+    std::vector<std::uint8_t> header;
+    for (std::uint32_t v : {width, height})
+        for (int s = 24; s >= 0; s -= 8)
+            header.push_back((v >> s) & 0xff);
+    header.insert(header.end(), {8, 6, 0, 0, 0});  // 8 bit, RGBA, deflate, no filter, no interlace
+    chunk("IHDR", header);
+    chunk("IDAT", z);
+    chunk("IEND", {});
+    return png;
+}
+
 /// Builds one glTF document with a single buffer. Add data, then meshes and nodes as JSON.
 class GltfBuilder {
 public:
@@ -100,6 +163,40 @@ public:
     int addVec3(const std::vector<glm::vec3>& v) {
         return addAccessor(addView(v.data(), v.size() * sizeof(glm::vec3)), kFloat, v.size(),
                            "VEC3");
+    }
+
+    int addVec2(const std::vector<glm::vec2>& v) {
+        return addAccessor(addView(v.data(), v.size() * sizeof(glm::vec2)), kFloat, v.size(),
+                           "VEC2");
+    }
+
+    /// Appends `item` to the top-level array `name` (created on first use); returns its index.
+    int addTo(const char* name, const nlohmann::json& item) {
+        if (!doc.contains(name)) doc[name] = nlohmann::json::array();
+        doc[name].push_back(item);
+        return static_cast<int>(doc[name].size()) - 1;
+    }
+
+    /// An image stored in the buffer (bufferView + mimeType).
+    int addImageInBuffer(const std::vector<std::uint8_t>& encoded,
+                         const std::string& mimeType = "image/png") {
+        const int view = addView(encoded.data(), encoded.size());
+        return addTo("images", {{"bufferView", view}, {"mimeType", mimeType}});
+    }
+
+    /// An image referenced by uri (a file relative to the .gltf, or a data uri).
+    int addImageUri(const std::string& uri) { return addTo("images", {{"uri", uri}}); }
+
+    int addTexture(int source, int sampler = -1) {
+        nlohmann::json t = {{"source", source}};
+        if (sampler >= 0) t["sampler"] = sampler;
+        return addTo("textures", t);
+    }
+
+    /// A material; `pbr` becomes pbrMetallicRoughness when not null.
+    int addMaterial(nlohmann::json material, const nlohmann::json& pbr = nullptr) {
+        if (!pbr.is_null()) material["pbrMetallicRoughness"] = pbr;
+        return addTo("materials", material);
     }
 
     template <class Index>

@@ -8,7 +8,7 @@ include(GoogleTest)
 find_package(nlohmann_json REQUIRED)
 
 set(_gnomon_test_data "${CMAKE_CURRENT_LIST_DIR}/../data")
-foreach(_unit scene gltf_loader obj_loader world_triangles frame_loop)
+foreach(_unit scene gltf_loader gltf_material obj_loader world_triangles frame_loop)
   add_executable(${_unit}_test ${CMAKE_CURRENT_LIST_DIR}/${_unit}_test.cpp)
   target_link_libraries(${_unit}_test PRIVATE gnomon::engine GTest::gtest_main
                                               nlohmann_json::nlohmann_json gnomon_warnings)

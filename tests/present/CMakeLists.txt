@@ -59,3 +59,16 @@ target_link_libraries(courtyard_demo_test PRIVATE courtyard_lib nlohmann_json::n
                                                   gnomon_warnings)
 add_dependencies(courtyard_demo_test courtyard)
 gtest_discover_tests(courtyard_demo_test PROPERTIES LABELS present)
+
+# A glTF with node animations and a skinned mesh, written at test time, through the trace
+# session and the binary (tests/engine's glTF writer, tests/demo's process helper).
+add_executable(courtyard_animation_test animated_scene_test.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/../demo/run_process.cpp)
+target_include_directories(courtyard_animation_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../demo
+                                                            ${CMAKE_CURRENT_SOURCE_DIR}/../engine)
+target_compile_definitions(courtyard_animation_test PRIVATE
+  GNOMON_COURTYARD_EXE="$<TARGET_FILE:courtyard>")
+target_link_libraries(courtyard_animation_test PRIVATE courtyard_lib nlohmann_json::nlohmann_json
+                                                       GTest::gtest_main gnomon_warnings)
+add_dependencies(courtyard_animation_test courtyard)
+gtest_discover_tests(courtyard_animation_test PROPERTIES LABELS present)

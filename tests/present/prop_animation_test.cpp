@@ -57,6 +57,25 @@ TEST(PropAnimator, NamesTheNodesItCannotFind) {
     EXPECT_EQ(animator.missing()[0], "statue");
 }
 
+TEST(PropAnimator, LeavesNodesTheScenesOwnAnimationsDrive) {
+    engine::Scene scene = twoNodes();
+    engine::Animation spin;
+    engine::AnimationSampler s;
+    s.times = {0.0f, 1.0f};
+    s.values = {{0, 0, 0, 1}, {0, 1, 0, 0}};
+    spin.samplers.push_back(s);
+    spin.channels.push_back({0, 1, engine::AnimatedProperty::kRotation});  // the crate
+    scene.animations.push_back(spin);
+    PropAnimator animator(scene,
+                          {{"ball", 0.5f, 4.0f, 0.0f, 0.0f}, {"crate", 0.0f, 1.0f, 0.0f, 90.0f}});
+    EXPECT_EQ(animator.animatedCount(), 1u);
+    ASSERT_EQ(animator.superseded().size(), 1u);
+    EXPECT_EQ(animator.superseded()[0], "crate");
+    scene.nodes[1].rotation = glm::quat(0.0f, 0.0f, 1.0f, 0.0f);  // as the animation set it
+    animator.apply(scene, 1.0);
+    EXPECT_EQ(scene.nodes[1].rotation, glm::quat(0.0f, 0.0f, 1.0f, 0.0f));
+}
+
 TEST(PropAnimator, EveryCourtyardMotionRisesAtMostSixtyCentimetres) {
     // camera_path_test grows the asset's boxes by this much for the path's clearance.
     for (const PropMotion& motion : courtyardMotions()) {

@@ -9,9 +9,14 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "arch_solid.h"
+#include "character.h"
+#include "courtyard_dressing.h"
+#include "courtyard_garden.h"
 #include "lathe_solid.h"
 #include "lattice_solid.h"
+#include "materials.h"
 #include "rng.h"
+#include "scene_builder.h"
 
 namespace gnomon::courtyard {
 namespace {
@@ -40,65 +45,10 @@ constexpr glm::vec3 kBarrelWood{0.27f, 0.14f, 0.06f};
 constexpr glm::vec3 kBenchWood{0.33f, 0.20f, 0.09f};
 constexpr glm::vec3 kPaintedGreen{0.10f, 0.22f, 0.10f};
 
-constexpr double kColorVariation = 0.06;
-
-glm::dquat yaw(double degrees) {
-    return glm::angleAxis(glm::radians(degrees), glm::dvec3(0.0, 1.0, 0.0));
-}
-
-class Builder {
-public:
-    Builder(CourtyardScene& scene, std::uint64_t seed) : scene_(scene), seed_(seed) {}
-
-    int mesh(const std::string& name, const Solid& solid, const glm::vec3& color) {
-        scene_.meshes.push_back(makeRenderMesh(name, solid, color, kColorVariation,
-                                               mix64(seed_ ^ mix64(scene_.meshes.size()))));
-        return static_cast<int>(scene_.meshes.size()) - 1;
-    }
-
-    /// A node under `parent` (-1: a scene root).
-    int node(const std::string& name, int parent, const glm::dvec3& translation,
-             double yawDegrees = 0.0, int mesh = -1) {
-        SceneNode n;
-        n.name = name;
-        n.translation = translation;
-        n.rotation = yaw(yawDegrees);
-        n.mesh = mesh;
-        scene_.nodes.push_back(std::move(n));
-        const int id = static_cast<int>(scene_.nodes.size()) - 1;
-        if (parent < 0) {
-            scene_.roots.push_back(id);
-        } else {
-            scene_.nodes[parent].children.push_back(id);
-        }
-        return id;
-    }
-
-    /// A camera node at `eye` looking at `target` (glTF cameras look down local -Z, +Y up).
-    void camera(const std::string& name, int parent, const glm::dvec3& eye,
-                const glm::dvec3& target, double yfovDegrees) {
-        const glm::dvec3 forward = glm::normalize(target - eye);
-        const glm::dvec3 right = glm::normalize(glm::cross(forward, glm::dvec3(0.0, 1.0, 0.0)));
-        const glm::dvec3 up = glm::cross(right, forward);
-        const glm::dmat3 basis(right, up, -forward);
-        SceneCamera cam;
-        cam.name = name;
-        cam.yfovRadians = glm::radians(yfovDegrees);
-        scene_.cameras.push_back(cam);
-        const int id = node(name, parent, eye);
-        scene_.nodes[id].rotation = glm::normalize(glm::quat_cast(basis));
-        scene_.nodes[id].camera = static_cast<int>(scene_.cameras.size()) - 1;
-    }
-
-private:
-    CourtyardScene& scene_;
-    std::uint64_t seed_;
-};
-
 // Ground slab and the four walls. Walls are 0.8 m thick, outer faces 0.2 m inside the slab's
 // edge, sunk 0.3 m into it (no coincident faces between meshes); east and west walls reach
 // 0.2 m into the north and south ones for the same reason.
-void addEnclosure(Builder& b, int root) {
+void addEnclosure(SceneBuilder& b, int root) {
     b.node(
         "ground", root, {0.0, 0.0, 0.0}, 0.0,
         b.mesh("ground", boxSolid({-20.0, -0.5, -20.0}, {20.0, 0.0, 20.0}, kEdgeLarge), kPaving));
@@ -121,7 +71,7 @@ void addEnclosure(Builder& b, int root) {
 
 // Eleven columns 3 m apart carrying ten round-headed arch blocks and a roof slab that runs
 // back into the north wall: a covered walk whose openings throw arched shadows.
-void addArcade(Builder& b, int root) {
+void addArcade(SceneBuilder& b, int root) {
     const int arcade = b.node("arcade", root, {0.0, 0.0, -15.0});
     Solid column = boxSolid({-0.4, -0.1, -0.4}, {0.4, 0.3, 0.4}, kEdge);  // plinth
     LatheProfile shaft;
@@ -148,7 +98,7 @@ void addArcade(Builder& b, int root) {
 }
 
 // Basin ring, water, a pillar carrying a bowl, a ball on top.
-void addFountain(Builder& b, int root) {
+void addFountain(SceneBuilder& b, int root) {
     const int fountain = b.node("fountain", root, {0.0, 0.0, 0.0});
     LatheProfile basin;
     basin.closedLoop = true;
@@ -173,7 +123,7 @@ void addFountain(Builder& b, int root) {
 
 // A platform against the east wall, 1.2 m high, reached by three steps from the west, with a
 // ball on a plinth. Built with its steps along local +Z and turned to face the fountain.
-void addDais(Builder& b, int root) {
+void addDais(SceneBuilder& b, int root) {
     const int dais = b.node("dais", root, {14.0, 0.0, 0.0}, -90.0);
     // z intervals: platform (reaching 0.2 m into the east wall), then three 0.4 m treads;
     // y intervals: 0.3 m risers above a 0.1 m footing sunk into the ground.
@@ -188,7 +138,7 @@ void addDais(Builder& b, int root) {
 }
 
 // A free-standing arch on two posts in the west half.
-void addGardenArch(Builder& b, int root) {
+void addGardenArch(SceneBuilder& b, int root) {
     const int group = b.node("garden_arch", root, {-13.0, 0.0, 3.0}, 90.0);
     const int post =
         b.mesh("garden_arch_post", boxSolid({-0.25, -0.05, -0.25}, {0.25, 3.0, 0.25}, kEdge),
@@ -200,7 +150,7 @@ void addGardenArch(Builder& b, int root) {
            b.mesh("garden_arch_arch", halfAnnulusArch(1.3, 1.7, -0.2, 0.2, kEdge), kPaintedGreen));
 }
 
-void addProps(Builder& b, int root, std::uint64_t seed) {
+void addProps(SceneBuilder& b, int root, std::uint64_t seed) {
     Rng rng(mix64(seed ^ 0xC0FFEEull));
     const int props = b.node("props", root, {0.0, 0.0, 0.0});
 
@@ -235,6 +185,9 @@ void addProps(Builder& b, int root, std::uint64_t seed) {
     b.node("bench_east", props, {6.6, 0.0, 0.0}, 90.0, bench);
     b.node("bench_west", props, {-6.6, 0.0, 0.0}, -90.0, bench);
     b.node("bench_north", props, {0.0, 0.0, -6.6}, 180.0, bench);
+    // Two more in the shade of the trees by the east and west walls, facing the fountain.
+    b.node("bench_tree_east", props, {12.4, 0.0, -9.3}, 90.0, bench);
+    b.node("bench_tree_west", props, {-11.9, 0.0, -9.6}, -90.0, bench);
 
     // Balls on pedestals on the diagonals around the fountain.
     const int pedestal =
@@ -254,7 +207,8 @@ void addProps(Builder& b, int root, std::uint64_t seed) {
 
 CourtyardScene buildCourtyard(std::uint64_t seed) {
     CourtyardScene scene;
-    Builder b(scene, seed);
+    SceneBuilder b(scene, seed);
+    addMaterials(scene, seed);
     const int root = b.node("courtyard", -1, {0.0, 0.0, 0.0});
     addEnclosure(b, root);
     addArcade(b, root);
@@ -262,6 +216,16 @@ CourtyardScene buildCourtyard(std::uint64_t seed) {
     addDais(b, root);
     addGardenArch(b, root);
     addProps(b, root, seed);
+    addTrees(b, root, seed);
+    addPlanters(b, root, seed);
+    addWell(b, root);
+    addDaisStores(b, root, seed);
+    addBanners(b, root);
+    addHangingSign(b, root);
+    addWeatherVane(b, root);
+    addTorchHolders(b, root);
+    // Round the fountain, between its basin (3.7 m) and the benches (6.35 m).
+    addWalker(b, root, {0.0, 0.0, 0.0}, 4.9);
     // Just inside the gate, a little off-centre, looking across the fountain to the arcade.
     b.camera("overview", root, {5.5, 2.4, 15.5}, {-1.0, 1.8, -12.0}, 60.0);
     return scene;

@@ -12,9 +12,11 @@ inline constexpr std::uint64_t kDefaultSeed = 2008;
 
 /// An enclosed courtyard about 40 x 40 m (metres, +Y up, ground top at y = 0, centred on the
 /// origin): walls with a gate to the south, an arcade of columns and arches along the north
-/// wall, a stepped dais against the east wall, a fountain in the middle, and props. Every mesh
-/// is made of closed solids. `seed` only jitters prop placement and the colour variation; the
-/// triangle counts do not depend on it.
+/// wall, a stepped dais against the east wall, a fountain in the middle, trees with leaf-card
+/// crowns, planters, a well, banners, a hanging sign, a weather vane, props, and a skinned
+/// figure walking round the fountain. Every mesh is a closed solid except the leaf cards
+/// (alpha-tested) and the banner cloth (double-sided), which are open. `seed` only jitters prop
+/// placement, tree shapes and the colour variation; the triangle counts do not depend on it.
 CourtyardScene buildCourtyard(std::uint64_t seed);
 
 }  // namespace gnomon::courtyard

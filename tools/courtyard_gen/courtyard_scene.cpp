@@ -1,18 +1,33 @@
 #include "courtyard_scene.h"
 
 #include <functional>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/vec4.hpp>
 
 namespace gnomon::courtyard {
 
+glm::dmat4 localMatrix(const SceneNode& node) {
+    return glm::translate(glm::dmat4(1.0), node.translation) * glm::mat4_cast(node.rotation) *
+           glm::scale(glm::dmat4(1.0), node.scale);
+}
+
+int addNode(CourtyardScene& scene, SceneNode node, int parent) {
+    scene.nodes.push_back(std::move(node));
+    const int id = static_cast<int>(scene.nodes.size()) - 1;
+    if (parent < 0)
+        scene.roots.push_back(id);
+    else
+        scene.nodes[static_cast<std::size_t>(parent)].children.push_back(id);
+    return id;
+}
+
 std::vector<glm::dmat4> worldMatrices(const CourtyardScene& scene) {
     std::vector<glm::dmat4> world(scene.nodes.size(), glm::dmat4(1.0));
     const std::function<void(int, const glm::dmat4&)> visit = [&](int n, const glm::dmat4& parent) {
         const SceneNode& node = scene.nodes[n];
-        world[n] = parent * glm::translate(glm::dmat4(1.0), node.translation) *
-                   glm::mat4_cast(node.rotation);
+        world[n] = parent * localMatrix(node);
         for (const int child : node.children)
             visit(child, world[n]);
     };

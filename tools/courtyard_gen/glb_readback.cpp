@@ -38,6 +38,15 @@ Readback readGlb(const std::string& path) {
     }
     out.nodes = model.nodes.size();
     out.cameras = model.cameras.size();
+    out.skins = model.skins.size();
+    out.animations = model.animations.size();
+    for (const tinygltf::Image& image : model.images) {
+        if (image.component != 4 || image.bits != 8) {
+            out.error = path + ": image " + image.name + " did not decode to 8-bit RGBA";
+            return out;
+        }
+        out.images.push_back(image.image);
+    }
     for (const tinygltf::Mesh& mesh : model.meshes) {
         RenderMesh m;
         m.name = mesh.name;

@@ -7,67 +7,10 @@
 
 #include <tiny_gltf.h>
 
+#include "gltf_writer_extras.h"
+#include "model_builder.h"
+
 namespace gnomon::courtyard {
-namespace {
-
-class ModelBuilder {
-public:
-    ModelBuilder() { model_.buffers.emplace_back(); }
-
-    /// Appends raw data as a buffer view; returns the view index. Every view starts 4-aligned.
-    int view(const void* data, std::size_t bytes, int target) {
-        auto& buffer = model_.buffers[0].data;
-        const std::size_t offset = buffer.size();
-        buffer.resize(offset + bytes);
-        std::memcpy(buffer.data() + offset, data, bytes);
-        tinygltf::BufferView v;
-        v.buffer = 0;
-        v.byteOffset = offset;
-        v.byteLength = bytes;
-        v.target = target;
-        model_.bufferViews.push_back(v);
-        return static_cast<int>(model_.bufferViews.size()) - 1;
-    }
-
-    int vec3Accessor(const std::vector<glm::vec3>& values, bool withBounds) {
-        tinygltf::Accessor a;
-        a.bufferView =
-            view(values.data(), values.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER);
-        a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-        a.type = TINYGLTF_TYPE_VEC3;
-        a.count = values.size();
-        if (withBounds) {
-            glm::vec3 lo(std::numeric_limits<float>::infinity());
-            glm::vec3 hi(-std::numeric_limits<float>::infinity());
-            for (const auto& p : values) {
-                lo = glm::min(lo, p);
-                hi = glm::max(hi, p);
-            }
-            a.minValues = {lo.x, lo.y, lo.z};
-            a.maxValues = {hi.x, hi.y, hi.z};
-        }
-        model_.accessors.push_back(a);
-        return static_cast<int>(model_.accessors.size()) - 1;
-    }
-
-    int indexAccessor(const std::vector<std::uint32_t>& indices) {
-        tinygltf::Accessor a;
-        a.bufferView = view(indices.data(), indices.size() * sizeof(std::uint32_t),
-                            TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-        a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-        a.type = TINYGLTF_TYPE_SCALAR;
-        a.count = indices.size();
-        model_.accessors.push_back(a);
-        return static_cast<int>(model_.accessors.size()) - 1;
-    }
-
-    tinygltf::Model& model() { return model_; }
-
-private:
-    tinygltf::Model model_;
-};
-
-}  // namespace
 
 std::string writeGlb(const CourtyardScene& scene, const std::string& path) {
     ModelBuilder builder;
@@ -75,21 +18,20 @@ std::string writeGlb(const CourtyardScene& scene, const std::string& path) {
     model.asset.version = "2.0";
     model.asset.generator = "gnomon courtyard-gen";
 
-    tinygltf::Material material;
-    material.name = "vertex_colour";
-    material.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
-    material.pbrMetallicRoughness.metallicFactor = 0.0;
-    material.pbrMetallicRoughness.roughnessFactor = 0.9;
-    model.materials.push_back(material);
-
     for (const RenderMesh& m : scene.meshes) {
         tinygltf::Primitive prim;
         prim.mode = TINYGLTF_MODE_TRIANGLES;
-        prim.material = 0;
+        prim.material = m.material;
         prim.attributes["POSITION"] = builder.vec3Accessor(m.positions, true);
         prim.attributes["NORMAL"] = builder.vec3Accessor(m.normals, false);
         prim.attributes["COLOR_0"] = builder.vec3Accessor(m.colors, false);
         prim.indices = builder.indexAccessor(m.indices);
+        if (!m.uvs.empty()) prim.attributes["TEXCOORD_0"] = builder.vec2Accessor(m.uvs);
+        if (!m.joints.empty()) {
+            prim.attributes["JOINTS_0"] = builder.u8vec4Accessor(m.joints);
+            prim.attributes["WEIGHTS_0"] =
+                builder.vec4Accessor(m.weights, TINYGLTF_TARGET_ARRAY_BUFFER);
+        }
         tinygltf::Mesh mesh;
         mesh.name = m.name;
         mesh.primitives.push_back(prim);
@@ -110,6 +52,7 @@ std::string writeGlb(const CourtyardScene& scene, const std::string& path) {
         node.name = n.name;
         node.mesh = n.mesh;
         node.camera = n.camera;
+        node.skin = n.skin;
         node.children = n.children;
         if (n.translation != glm::dvec3(0.0)) {
             node.translation = {n.translation.x, n.translation.y, n.translation.z};
@@ -118,8 +61,11 @@ std::string writeGlb(const CourtyardScene& scene, const std::string& path) {
             // glTF stores quaternions x, y, z, w.
             node.rotation = {n.rotation.x, n.rotation.y, n.rotation.z, n.rotation.w};
         }
+        if (n.scale != glm::dvec3(1.0)) node.scale = {n.scale.x, n.scale.y, n.scale.z};
         model.nodes.push_back(node);
     }
+    writeMaterials(builder, scene);
+    writeSkinsAndAnimations(builder, scene);
     tinygltf::Scene s;
     s.name = "courtyard";
     s.nodes = scene.roots;

@@ -2,8 +2,10 @@
 //
 //   courtyard-gen OUT.glb [--seed N]
 //
-// Every mesh is checked to be closed and outward-facing before the file is written, and again
-// after reading the file back; any failure is one line on stderr and exit status 1.
+// Every solid mesh is checked to be closed and outward-facing, and every open one (leaf cards,
+// cloth) to have sound triangles, before the file is written; the solids again after reading
+// the file back, with the images, skins and animations; any failure is one line on stderr and
+// exit status 1.
 
 #include <cerrno>
 #include <cinttypes>
@@ -19,6 +21,7 @@
 #include "courtyard_layout.h"
 #include "glb_readback.h"
 #include "gltf_writer.h"
+#include "surface_check.h"
 
 namespace {
 
@@ -39,16 +42,23 @@ bool parseSeed(const std::string& text, std::uint64_t& seed) {
 void printSummary(const CourtyardScene& scene, const std::vector<ClosureReport>& reports,
                   std::uintmax_t fileBytes) {
     const std::vector<MeshUse> uses = meshUses(scene);
-    std::printf("%-18s %6s %5s %7s %5s  %s\n", "mesh", "tris", "inst", "total", "parts",
+    std::printf("%-24s %6s %5s %7s %5s  %s\n", "mesh", "tris", "inst", "total", "parts",
                 "edge min/mean/max (m)");
-    std::size_t total = 0, instances = 0;
+    std::size_t total = 0, instances = 0, closedTotal = 0, closedMeshes = 0;
     glm::dvec3 lo(INFINITY), hi(-INFINITY);
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         const std::size_t tris = scene.meshes[m].triangleCount();
-        std::printf("%-18s %6zu %5zu %7zu %5zu  %.2f/%.2f/%.2f\n", scene.meshes[m].name.c_str(),
-                    tris, uses[m].instances, tris * uses[m].instances, reports[m].components,
+        const bool closed = scene.meshes[m].closed;
+        char parts[16];
+        std::snprintf(parts, sizeof parts, "%zu", reports[m].components);
+        std::printf("%-24s %6zu %5zu %7zu %5s  %.2f/%.2f/%.2f\n", scene.meshes[m].name.c_str(),
+                    tris, uses[m].instances, tris * uses[m].instances, closed ? parts : "open",
                     reports[m].minEdge, reports[m].meanEdge, reports[m].maxEdge);
         total += tris * uses[m].instances;
+        if (closed) {
+            closedTotal += tris * uses[m].instances;
+            ++closedMeshes;
+        }
         instances += uses[m].instances;
         if (uses[m].instances) {
             lo = glm::min(lo, uses[m].worldMin);
@@ -56,9 +66,11 @@ void printSummary(const CourtyardScene& scene, const std::vector<ClosureReport>&
         }
     }
     std::printf(
-        "total: %zu triangles in %zu mesh instances of %zu closed meshes; %zu nodes; "
-        "%ju bytes\n",
-        total, instances, scene.meshes.size(), scene.nodes.size(), fileBytes);
+        "total: %zu triangles (%zu in closed meshes) in %zu mesh instances of %zu meshes (%zu "
+        "closed, %zu open); %zu nodes; %zu skins; %zu animations; %zu images; %ju bytes\n",
+        total, closedTotal, instances, scene.meshes.size(), closedMeshes,
+        scene.meshes.size() - closedMeshes, scene.nodes.size(), scene.skins.size(),
+        scene.animations.size(), scene.images.size(), fileBytes);
     std::printf("world bounds: (%.2f, %.2f, %.2f) .. (%.2f, %.2f, %.2f)\n", lo.x, lo.y, lo.z, hi.x,
                 hi.y, hi.z);
     const std::vector<glm::dmat4> world = worldMatrices(scene);
@@ -107,7 +119,12 @@ int run(int argc, char** argv) {
     const CourtyardScene scene = buildCourtyard(seed);
     std::vector<ClosureReport> reports;
     for (const RenderMesh& mesh : scene.meshes) {
-        reports.push_back(checkClosure(mesh));
+        const ClosureReport surface = checkSurface(mesh);
+        if (!surface.ok) {
+            std::fprintf(stderr, "courtyard-gen: %s\n", surface.error.c_str());
+            return 1;
+        }
+        reports.push_back(mesh.closed ? checkClosure(mesh) : surface);
         if (!reports.back().ok) {
             std::fprintf(stderr, "courtyard-gen: not closed: %s\n", reports.back().error.c_str());
             return 1;
@@ -123,12 +140,31 @@ int run(int argc, char** argv) {
         return 1;
     }
     if (back.meshes.size() != scene.meshes.size() || back.nodes != scene.nodes.size() ||
-        back.cameras != scene.cameras.size()) {
-        std::fprintf(stderr, "courtyard-gen: %s: read back %zu meshes, %zu nodes, %zu cameras\n",
-                     out.c_str(), back.meshes.size(), back.nodes, back.cameras);
+        back.cameras != scene.cameras.size() || back.skins != scene.skins.size() ||
+        back.animations != scene.animations.size() || back.images.size() != scene.images.size()) {
+        std::fprintf(stderr,
+                     "courtyard-gen: %s: read back %zu meshes, %zu nodes, %zu cameras, %zu skins, "
+                     "%zu animations, %zu images\n",
+                     out.c_str(), back.meshes.size(), back.nodes, back.cameras, back.skins,
+                     back.animations, back.images.size());
         return 1;
     }
+    for (std::size_t i = 0; i < back.images.size(); ++i) {
+        if (back.images[i] != scene.images[i].rgba) {
+            std::fprintf(stderr, "courtyard-gen: %s: image %s decodes to other pixels\n",
+                         out.c_str(), scene.images[i].name.c_str());
+            return 1;
+        }
+    }
     for (std::size_t m = 0; m < back.meshes.size(); ++m) {
+        if (!scene.meshes[m].closed) {
+            if (back.meshes[m].triangleCount() != scene.meshes[m].triangleCount()) {
+                std::fprintf(stderr, "courtyard-gen: %s: read back: triangle count differs\n",
+                             out.c_str());
+                return 1;
+            }
+            continue;
+        }
         const ClosureReport again = checkClosure(back.meshes[m], 64);
         if (!again.ok || back.meshes[m].triangleCount() != scene.meshes[m].triangleCount()) {
             std::fprintf(stderr, "courtyard-gen: %s: read back: %s\n", out.c_str(),

@@ -95,4 +95,16 @@ RenderMesh makeRenderMesh(const std::string& name, const Solid& solid, const glm
     return mesh;
 }
 
+void appendMesh(RenderMesh& mesh, const RenderMesh& part) {
+    const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+    mesh.positions.insert(mesh.positions.end(), part.positions.begin(), part.positions.end());
+    mesh.normals.insert(mesh.normals.end(), part.normals.begin(), part.normals.end());
+    mesh.colors.insert(mesh.colors.end(), part.colors.begin(), part.colors.end());
+    mesh.uvs.insert(mesh.uvs.end(), part.uvs.begin(), part.uvs.end());
+    mesh.joints.insert(mesh.joints.end(), part.joints.begin(), part.joints.end());
+    mesh.weights.insert(mesh.weights.end(), part.weights.begin(), part.weights.end());
+    for (const std::uint32_t i : part.indices)
+        mesh.indices.push_back(base + i);
+}
+
 }  // namespace gnomon::courtyard

@@ -23,12 +23,18 @@ gnomon::RenderResult FrameLoop::runFrame(double seconds, const gnomon::Camera& c
     timings = FrameTimings{};
     const Clock::time_point start = Clock::now();
 
+    if (playAnimations) applyAnimations(scene_, seconds, animationWrap);
+    const Clock::time_point animated = Clock::now();
+
     if (onUpdate) onUpdate(scene_, seconds);
     const Clock::time_point updated = Clock::now();
 
     // World matrices are part of posing the scene, so they count as flattening.
     scene_.computeWorldMatrices(worldMatrices_, traversal_);
-    world_.flatten(scene_, worldMatrices_, jobs_);
+    const Clock::time_point posed = Clock::now();
+    skinned_.update(scene_, worldMatrices_, jobs_);
+    const Clock::time_point skinned = Clock::now();
+    world_.flatten(scene_, worldMatrices_, skinned_, jobs_);
     const Clock::time_point flattened = Clock::now();
 
     gnomon::FrameInput input;
@@ -42,8 +48,10 @@ gnomon::RenderResult FrameLoop::runFrame(double seconds, const gnomon::Camera& c
     if (onOutput && result.ok()) onOutput(output);
     const Clock::time_point end = Clock::now();
 
-    timings.updateMs = millisecondsSince(start, updated);
-    timings.flattenMs = millisecondsSince(updated, flattened);
+    timings.animateMs = millisecondsSince(start, animated);
+    timings.updateMs = millisecondsSince(animated, updated);
+    timings.skinMs = millisecondsSince(posed, skinned);
+    timings.flattenMs = millisecondsSince(updated, posed) + millisecondsSince(skinned, flattened);
     timings.shadowsMs = millisecondsSince(flattened, shadowed);
     timings.outputMs = millisecondsSince(shadowed, end);
     timings.frameMs = millisecondsSince(start, end);

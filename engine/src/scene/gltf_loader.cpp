@@ -22,6 +22,9 @@
 
 #include "gnomon/engine/scene_loader.h"
 #include "scene/gltf_accessor.h"
+#include "scene/gltf_animation.h"
+#include "scene/gltf_material.h"
+#include "scene/gltf_skin.h"
 #include "scene/loader_common.h"
 #include "scene/scene_traversal.h"
 
@@ -88,11 +91,32 @@ std::size_t checkGlbContainer(const std::vector<std::uint8_t>& bytes) {
     return length;
 }
 
-/// Textures are not part of the scene yet: accept every image without decoding it, which also
-/// keeps a broken or missing texture from failing the geometry.
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-               const unsigned char*, int, void*) {
-    return true;
+/// Rejects JSON nested deeper than any glTF needs before tinygltf sees it: tinygltf converts
+/// JSON to its values recursively, so a file of 100,000 nested arrays overflowed the stack
+/// (tests/robust/loader_bad_input_test.cpp). Brackets inside strings do not count.
+void checkJsonDepth(const std::uint8_t* text, std::size_t size) {
+    constexpr int kMaxDepth = 512;
+    int depth = 0;
+    bool inString = false;
+    for (std::size_t i = 0; i < size; ++i) {
+        const std::uint8_t c = text[i];
+        if (inString) {
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '{' || c == '[') {
+            if (++depth > kMaxDepth) {
+                throw LoadFailure{"invalid glTF: JSON nested deeper than " +
+                                  std::to_string(kMaxDepth) + " levels at byte " +
+                                  std::to_string(i)};
+            }
+        } else if (c == '}' || c == ']') {
+            --depth;
+        }
+    }
 }
 
 tinygltf::Model parseModel(const std::filesystem::path& path, std::vector<std::string>& warnings) {
@@ -101,7 +125,7 @@ tinygltf::Model parseModel(const std::filesystem::path& path, std::vector<std::s
         throw LoadFailure{"file is larger than 4 GiB"};
     }
     tinygltf::TinyGLTF parser;
-    parser.SetImageLoader(&skipImage, nullptr);
+    parser.SetImageLoader(&detail::keepEncodedImage, nullptr);
     tinygltf::Model model;
     std::string err, warn;
     const std::string baseDir = path.parent_path().string();
@@ -109,6 +133,7 @@ tinygltf::Model parseModel(const std::filesystem::path& path, std::vector<std::s
     // Sniff the content, not the extension: a .gltf that is really a GLB still loads.
     if (bytes.size() >= 4 && readLe32(bytes.data()) == kGlbMagic) {
         const std::size_t length = checkGlbContainer(bytes);
+        checkJsonDepth(bytes.data() + 20, readLe32(&bytes[12]));
         parsed = parser.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
                                              static_cast<unsigned int>(length), baseDir);
     } else {
@@ -124,6 +149,7 @@ tinygltf::Model parseModel(const std::filesystem::path& path, std::vector<std::s
                 "not a glTF file: it starts neither with the GLB magic 'glTF' nor "
                 "with a JSON object"};
         }
+        checkJsonDepth(bytes.data() + start, bytes.size() - start);
         parsed = parser.LoadASCIIFromString(
             &model, &err, &warn, reinterpret_cast<const char*>(bytes.data() + start),
             static_cast<unsigned int>(bytes.size() - start), baseDir);
@@ -170,6 +196,9 @@ float unitColor(float c) {
 struct PrimitiveData {
     std::vector<glm::vec3> positions, normals, colors;
     std::vector<std::uint32_t> indices;  ///< triangle list, local to this primitive
+    detail::PrimitiveSkin skin;          ///< JOINTS_0 / WEIGHTS_0, if any
+    std::vector<glm::vec2> uvs;          ///< empty, or one per position
+    detail::PrimitiveMaterial material;
 };
 
 /// Area-weighted vertex normals, for a primitive without NORMAL in a mesh whose other
@@ -208,6 +237,10 @@ public:
         convertNodes(scene);
         chooseRoots(scene);
         convertCameras(scene);
+        detail::convertSkins(model_, scene, warnings_);
+        detail::convertAnimations(model_, scene, warnings_);
+        scene.alphaMasks = materials_.takeMasks();
+        materials_.reportCounts(warnings_);
         reportCounts();
     }
 
@@ -229,7 +262,7 @@ private:
     Mesh convertMesh(int meshIndex) {
         const tinygltf::Mesh& source = model_.meshes[meshIndex];
         std::vector<PrimitiveData> primitives;
-        bool anyNormals = false;
+        bool anyNormals = false, anyUvs = false, open = false;
         for (std::size_t p = 0; p < source.primitives.size(); ++p) {
             const std::string where =
                 meshLabel(source, meshIndex) + " primitive " + std::to_string(p) + ": ";
@@ -237,6 +270,8 @@ private:
                 std::optional<PrimitiveData> data = readPrimitive(source.primitives[p]);
                 if (!data) continue;
                 anyNormals = anyNormals || !data->normals.empty();
+                anyUvs = anyUvs || !data->uvs.empty();
+                open = open || data->material.open;
                 primitives.push_back(std::move(*data));
             } catch (const LoadFailure& failure) {
                 throw LoadFailure{where + failure.reason};
@@ -260,12 +295,15 @@ private:
         for (PrimitiveData& p : primitives) {
             const auto base = static_cast<std::uint32_t>(mesh.positions.size());
             if (anyNormals && p.normals.empty()) p.normals = smoothNormals(p);
+            detail::appendPrimitiveSkin(mesh, p.skin, p.positions.size());
             mesh.positions.insert(mesh.positions.end(), p.positions.begin(), p.positions.end());
             mesh.colors.insert(mesh.colors.end(), p.colors.begin(), p.colors.end());
             if (anyNormals)
                 mesh.normals.insert(mesh.normals.end(), p.normals.begin(), p.normals.end());
             for (std::uint32_t i : p.indices)
                 mesh.indices.push_back(base + i);
+            detail::GltfMaterials::appendPrimitive(mesh, p.uvs, p.positions.size(),
+                                                   p.indices.size() / 3, p.material, anyUvs);
         }
         // White everywhere is what "no colours" means downstream; do not carry the array.
         if (std::all_of(mesh.colors.begin(), mesh.colors.end(),
@@ -273,6 +311,7 @@ private:
             mesh.colors.clear();
         }
         detail::decideClosure(mesh, options_.closure, closedHint(source, meshIndex));
+        if (open) mesh.closed = false;  // cut-out or two-sided by the material's word
         return mesh;
     }
 
@@ -309,6 +348,7 @@ private:
         data.positions.resize(vertexCount);
         for (std::size_t i = 0; i < vertexCount; ++i)
             data.positions[i] = detail::readFloat3(positions, i);
+        data.skin = detail::readPrimitiveSkin(model_, primitive, vertexCount);
 
         if (const auto normal = primitive.attributes.find("NORMAL");
             normal != primitive.attributes.end()) {
@@ -319,6 +359,9 @@ private:
             for (std::size_t i = 0; i < vertexCount; ++i)
                 data.normals[i] = detail::readFloat3(normals, i);
         }
+
+        data.material = materials_.resolve(primitive.material);
+        data.uvs = materials_.readTexCoords(primitive, data.material, vertexCount);
 
         const glm::vec3 factor = baseColorFactor(primitive.material);
         data.colors.assign(vertexCount, factor);
@@ -485,7 +528,6 @@ private:
                                   " does not exist (file has " +
                                   std::to_string(model_.cameras.size()) + " cameras)"};
             }
-            if (source.skin >= 0 && source.mesh >= 0) ++skinnedNodes_;
             for (int child : source.children) {
                 if (child < 0 || static_cast<std::size_t>(child) >= count) {
                     throw LoadFailure{where + "child " + std::to_string(child) + " does not exist"};
@@ -697,10 +739,6 @@ private:
                                 " node matrices have shear or a projective part, which was "
                                 "dropped (nodes keep translation, rotation and scale)");
         }
-        if (skinnedNodes_ > 0) {
-            warnings_.push_back(std::to_string(skinnedNodes_) +
-                                " skinned mesh nodes are drawn in their bind pose (no skinning)");
-        }
         if (morphedPrimitives_ > 0) {
             warnings_.push_back(std::to_string(morphedPrimitives_) +
                                 " primitives have morph targets; drawn without them");
@@ -710,11 +748,11 @@ private:
     const tinygltf::Model& model_;
     const LoadOptions& options_;
     std::vector<std::string>& warnings_;
+    detail::GltfMaterials materials_{model_};
     std::vector<int> parent_;
     std::map<int, std::size_t> skippedModes_;
     std::size_t droppedStripTriangles_ = 0;
     std::size_t shearedMatrices_ = 0;
-    std::size_t skinnedNodes_ = 0;
     std::size_t morphedPrimitives_ = 0;
 };
 

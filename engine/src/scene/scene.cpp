@@ -4,6 +4,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "gnomon/engine/skin.h"
 #include "scene/scene_traversal.h"
 
 namespace gnomon::engine {
@@ -43,13 +44,20 @@ void Scene::computeWorldMatrices(std::vector<glm::mat4>& out, NodeTraversalScrat
 Bounds Scene::worldBounds() const {
     std::vector<glm::mat4> world;
     computeWorldMatrices(world);
+    // Skinned instances are posed by their joints, not by their node (glTF 2.0 section 3.7.3.3).
+    SkinnedMeshes skinned;
+    gnomon::SerialScheduler serial;
+    skinned.update(*this, world, serial);
     Bounds bounds;
     detail::visitMeshInstances(*this, [&](int node, int mesh) {
         const Mesh& m = meshes[mesh];
+        const glm::vec3* posed = skinned.positions(node);
         // Only vertices a triangle uses: an unreferenced stray vertex is not part of the scene.
         for (std::uint32_t index : m.indices) {
             if (index >= m.positions.size()) continue;
-            const glm::vec3 p = glm::vec3(world[node] * glm::vec4(m.positions[index], 1.0f));
+            const glm::vec3 p = posed != nullptr
+                                    ? posed[index]
+                                    : glm::vec3(world[node] * glm::vec4(m.positions[index], 1.0f));
             if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) bounds.extend(p);
         }
     });

@@ -22,6 +22,11 @@ bool hasPerVertex(const std::vector<glm::vec3>& attribute, const Mesh& mesh) {
     return !attribute.empty() && attribute.size() == mesh.positions.size();
 }
 
+/// One mask index per triangle, as Mesh::alphaMask promises (a broken array counts as opaque).
+bool hasAlphaMask(const Mesh& mesh) {
+    return !mesh.alphaMask.empty() && mesh.alphaMask.size() == mesh.triangleCount();
+}
+
 /// What every triangle of one instance shares.
 struct InstanceTransform {
     glm::mat4 world;
@@ -54,9 +59,15 @@ glm::vec3 geometricNormal(const glm::vec3& p0, const glm::vec3& p1, const glm::v
 
 void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& worldMatrices,
                              JobSystem& jobs) {
+    skinned_.update(scene, worldMatrices, jobs);
+    flatten(scene, worldMatrices, skinned_, jobs);
+}
+
+void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& worldMatrices,
+                             const SkinnedMeshes& skinned, JobSystem& jobs) {
     instances_.clear();
     std::size_t total = 0;
-    bool anyNormals = false, anyColors = false;
+    bool anyNormals = false, anyColors = false, anyAlpha = false;
     detail::visitMeshInstances(scene, traversal_, [&](int node, int mesh) {
         const Mesh& m = scene.meshes[mesh];
         if (m.triangleCount() == 0) return;
@@ -64,6 +75,7 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
         total += m.triangleCount();
         anyNormals = anyNormals || hasPerVertex(m.normals, m);
         anyColors = anyColors || hasPerVertex(m.colors, m);
+        anyAlpha = anyAlpha || hasAlphaMask(m);
     });
 
     // resize() keeps capacity: once the largest frame has been seen nothing reallocates.
@@ -78,6 +90,24 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
         colors_.resize(3 * total);
     else
         colors_.clear();
+    if (anyAlpha) {
+        uvs_.resize(3 * total);
+        alphaMask_.resize(total);
+        masks_.resize(scene.alphaMasks.size());
+        for (std::size_t i = 0; i < masks_.size(); ++i) {
+            const AlphaImage& image = scene.alphaMasks[i];
+            // A hand-built mask whose pixels do not cover width x height (or cover nothing)
+            // would be read out of bounds: its triangles go out opaque instead (below).
+            const bool valid = image.width > 0 && image.height > 0 &&
+                               image.alpha.size() == std::size_t(image.width) * image.height;
+            masks_[i] = {valid ? image.alpha.data() : nullptr, image.width, image.height,
+                         image.cutoff};
+        }
+    } else {
+        uvs_.clear();
+        alphaMask_.clear();
+        masks_.clear();
+    }
     if (total == 0) return;
 
     const glm::mat4 identity(1.0f);
@@ -91,10 +121,19 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
         while (t < end) {
             const Mesh& mesh = scene.meshes[instance->mesh];
             const std::size_t node = static_cast<std::size_t>(instance->node);
-            const InstanceTransform xf =
-                makeTransform(node < worldMatrices.size() ? worldMatrices[node] : identity, mesh);
+            // A skinned instance is already in world space (its node's transform is ignored).
+            const glm::vec3* skinnedPositions = skinned.positions(instance->node);
+            const glm::vec3* positions =
+                skinnedPositions ? skinnedPositions : mesh.positions.data();
+            const glm::vec3* normals =
+                skinnedPositions ? skinned.normals(instance->node) : mesh.normals.data();
+            const InstanceTransform xf = makeTransform(
+                !skinnedPositions && node < worldMatrices.size() ? worldMatrices[node] : identity,
+                mesh);
             const bool meshNormals = hasPerVertex(mesh.normals, mesh);
             const bool meshColors = hasPerVertex(mesh.colors, mesh);
+            const bool meshUvs = mesh.uvs.size() == mesh.positions.size();
+            const bool meshAlpha = hasAlphaMask(mesh);
             const std::uint8_t flags = xf.closed ? gnomon::kTriangleClosed : 0;
             const std::size_t stop = std::min(end, instance->firstTriangle + mesh.triangleCount());
             for (; t < stop; ++t) {
@@ -112,13 +151,17 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
                         p[k] = glm::vec3(nan);
                     if (anyNormals) std::fill_n(&normals_[3 * t], 3, glm::vec3(0.0f));
                     if (anyColors) std::fill_n(&colors_[3 * t], 3, glm::vec3(1.0f));
+                    if (anyAlpha) {
+                        std::fill_n(&uvs_[3 * t], 3, glm::vec2(0.0f));
+                        alphaMask_[t] = gnomon::kOpaque;
+                    }
                     continue;
                 }
                 // A mirroring transform turns counter-clockwise into clockwise; swapping two
                 // corners restores the front face (and with it the closed-mesh culling).
                 if (xf.mirrored) std::swap(corner[1], corner[2]);
                 for (int k = 0; k < 3; ++k) {
-                    p[k] = glm::vec3(xf.world * glm::vec4(mesh.positions[corner[k]], 1.0f));
+                    p[k] = glm::vec3(xf.world * glm::vec4(positions[corner[k]], 1.0f));
                 }
                 if (anyNormals) {
                     glm::vec3* n = &normals_[3 * t];
@@ -128,7 +171,7 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
                             n[k] = face;
                             continue;
                         }
-                        const glm::vec3 v = xf.normalMatrix * mesh.normals[corner[k]];
+                        const glm::vec3 v = xf.normalMatrix * normals[corner[k]];
                         const float len2 = glm::dot(v, v);
                         n[k] = (len2 > 0.0f && std::isfinite(len2)) ? v / std::sqrt(len2) : face;
                     }
@@ -138,6 +181,14 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
                     for (int k = 0; k < 3; ++k) {
                         c[k] = meshColors ? mesh.colors[corner[k]] : glm::vec3(1.0f);
                     }
+                }
+                if (anyAlpha) {
+                    glm::vec2* uv = &uvs_[3 * t];
+                    for (int k = 0; k < 3; ++k)
+                        uv[k] = meshUvs ? mesh.uvs[corner[k]] : glm::vec2(0.0f);
+                    const std::uint16_t m = meshAlpha ? mesh.alphaMask[local] : gnomon::kOpaque;
+                    const bool usable = m < masks_.size() && masks_[m].alpha != nullptr;
+                    alphaMask_[t] = usable ? m : gnomon::kOpaque;
                 }
             }
             ++instance;
@@ -153,6 +204,11 @@ gnomon::TriangleInput WorldTriangles::view() const {
     input.colors = colors_.empty() ? nullptr : colors_.data();
     input.flags = flags_.data();
     input.count = flags_.size();
+    if (!alphaMask_.empty()) {
+        input.uvs = uvs_.data();
+        input.alphaMask = alphaMask_.data();
+        input.alphaMasks = masks_;
+    }
     return input;
 }
 

@@ -5,10 +5,12 @@
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "gnomon/engine/job_system.h"
 #include "gnomon/engine/scene.h"
+#include "gnomon/engine/skin.h"
 #include "gnomon/triangle_input.h"
 
 namespace gnomon::engine {
@@ -22,14 +24,30 @@ public:
     /// (the geometric normal for meshes without); if none has, view().normals is null.
     /// Likewise colours: white for meshes without, view().colors null when no mesh has any.
     /// A mirroring transform (det < 0) swaps two corners so front faces stay counter-clockwise.
+    /// Alpha masks: if any instanced mesh has an alpha-tested triangle, every triangle gets its
+    /// mask index (kOpaque for opaque ones, and for an index past Scene::alphaMasks or to an
+    /// AlphaImage whose pixels do not fill width x height) and three
+    /// texture coordinates (zeros for meshes without); otherwise view().uvs and .alphaMask are
+    /// null and .alphaMasks empty, so opaque scenes carry nothing extra.
+    /// Skinned instances (isSkinnedInstance) come out deformed by their joints, skinned first
+    /// by a SkinnedMeshes this object owns.
     void flatten(const Scene& scene, const std::vector<glm::mat4>& worldMatrices, JobSystem& jobs);
+    /// The same with skinned instances taken from `skinned`, which must have been updated for
+    /// this scene and these world matrices (so a caller can time skinning on its own).
+    void flatten(const Scene& scene, const std::vector<glm::mat4>& worldMatrices,
+                 const SkinnedMeshes& skinned, JobSystem& jobs);
 
+    /// Valid until the next flatten(). alphaMasks point into the Scene's AlphaImage pixels: the
+    /// Scene given to flatten() must outlive the view and keep its alphaMasks unchanged.
     gnomon::TriangleInput view() const;
     std::size_t count() const { return flags_.size(); }
 
 private:
     std::vector<glm::vec3> positions_, normals_, colors_;
     std::vector<std::uint8_t> flags_;
+    std::vector<glm::vec2> uvs_;
+    std::vector<std::uint16_t> alphaMask_;
+    std::vector<gnomon::AlphaMask> masks_;
     bool hasNormals_ = false;
     struct Instance {
         int mesh;
@@ -38,6 +56,7 @@ private:
     };
     std::vector<Instance> instances_;
     NodeTraversalScratch traversal_;
+    SkinnedMeshes skinned_;
 };
 
 }  // namespace gnomon::engine
