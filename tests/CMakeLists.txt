@@ -24,6 +24,7 @@ endif()
 # Presenters (OSMesa, headless) and the courtyard demo; only when they are built.
 if(TARGET gnomon_present)
   add_subdirectory(present)
+  add_subdirectory(screenshot)
   # Hybrid mode against OpenGL (the example) and against full frames (label hybrid).
   if(TARGET gnomon_hybrid_example_lib)
     add_subdirectory(hybrid)
