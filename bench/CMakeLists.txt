@@ -55,6 +55,7 @@ add_executable(gnomon-bench
   report_markdown.cpp
   report_json.cpp
   svg_charts.cpp
+  soft_bench.cpp
 )
 # The shared reference scenes live beside the repository (../shared/scenes), the courtyard in it.
 target_compile_definitions(gnomon-bench PRIVATE GNOMON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -44,6 +44,8 @@ ParseResult parseBenchOptions(int argc, char** argv) {
     app.add_option("--shadow-map-size", o.shadowMapSize,
                    "llvmpipe cube shadow map face edge (default 2048)")
         ->check(CLI::Range(16u, 8192u));
+    bool noSoft = false;
+    app.add_flag("--no-soft", noSoft, "skip the soft-shadow measurement (paper 5.3, Table 5)");
     app.add_option("--out-dir", outDir,
                    "directory for bench.json and the SVGs (default bench-results)");
 
@@ -74,6 +76,7 @@ ParseResult parseBenchOptions(int argc, char** argv) {
         if (std::find(o.threads.begin(), o.threads.end(), t) == o.threads.end())
             o.threads.push_back(t);
     if (!outDir.empty()) o.outDir = outDir;
+    o.soft = !noSoft;
 
     if (sceneList.empty() || sceneList == "all") {
         o.scenes = knownSceneKeys();

@@ -18,6 +18,7 @@ struct BenchOptions {
     std::uint32_t width = 1920, height = 1200;
     std::uint32_t shadowMapSize = 2048;  ///< llvmpipe cube-face edge, texels
     std::filesystem::path outDir = "bench-results";
+    bool soft = true;         ///< also measure soft shadows (soft_bench.h); --no-soft skips them
     std::string commandLine;  ///< argv joined, for the report
 };
 

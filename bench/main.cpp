@@ -18,6 +18,7 @@
 #include "report_json.h"
 #include "report_markdown.h"
 #include "scenes.h"
+#include "soft_bench.h"
 #include "svg_charts.h"
 #include "targets.h"
 
@@ -72,15 +73,19 @@ int run(int argc, char** argv) {
     const BenchResults results = runBench(options, scenes, llvmpipe, std::cerr);
     for (auto& [threads, process] : llvmpipe)
         process->stop();
+    const std::vector<SoftBenchRow> soft =
+        options.soft ? runSoftBench(options, scenes, std::cerr) : std::vector<SoftBenchRow>{};
 
     const std::vector<TargetResult> targets = evaluateTargets(results);
     const std::filesystem::path jsonPath = options.outDir / "bench.json";
-    if (std::string e = writeJsonFile(jsonPath, jsonReport(results, targets)); !e.empty())
-        return fail(e);
+    nlohmann::json report = jsonReport(results, targets);
+    if (!soft.empty()) report["soft"] = softJson(soft);
+    if (std::string e = writeJsonFile(jsonPath, report); !e.empty()) return fail(e);
     std::vector<std::string> charts;
     if (std::string e = writeCharts(results, options.outDir, charts); !e.empty()) return fail(e);
 
     writeMarkdownReport(std::cout, results, targets);
+    writeSoftMarkdown(std::cout, soft);
     std::cout.flush();
     std::cerr << kPrefix << "wrote " << jsonPath.string();
     for (const std::string& c : charts)

@@ -14,6 +14,11 @@ add_library(gnomon_shadows
   src/trace/tile_scratch.cpp
   src/trace/eye_tile.cpp
   src/trace/shadow_tile.cpp
+  src/grid/soft_grid.cpp
+  src/trace/soft_traversal.cpp
+  src/trace/soft_tile.cpp
+  src/frame/soft_frame.cpp
+  src/shade/soft_denoise.cpp
   src/shade/shade_tile.cpp
   src/shade/tone_map.cpp
   src/simd/kernel_isa.cpp

@@ -20,6 +20,8 @@ std::string badValue(const std::string& flag, const std::string& value, const st
 struct RawOptions {
     std::string scene, width, height, eye, target, up, fov, shadows, samples, threads, frames;
     std::string tileSize, cubeResolution, spotResolution, closure;
+    std::string softResolution, softSlices, softSeed;
+    bool denoise = false, temporal = false, softRegularGrid = false;
     std::vector<std::string> lights;
     std::string outColor, outDepth, outMask;
     bool json = false;
@@ -127,7 +129,10 @@ std::string convert(const RawOptions& raw, const CLI::App& app, RenderOptions& o
         std::optional<std::uint32_t>& out;
     } grids[] = {{"--tile-size", raw.tileSize, 4, 512, out.tileSize},
                  {"--light-res", raw.cubeResolution, 1, 4096, out.cubeResolution},
-                 {"--spot-res", raw.spotResolution, 1, 4096, out.spotResolution}};
+                 {"--spot-res", raw.spotResolution, 1, 4096, out.spotResolution},
+                 {"--soft-res", raw.softResolution, 1, 4096, out.softResolution},
+                 {"--soft-slices", raw.softSlices, 1, 64, out.softSlices},
+                 {"--soft-seed", raw.softSeed, 0, 0xffffffffu, out.softSeed}};
     for (const auto& g : grids) {
         if (!given(g.flag)) continue;
         std::uint32_t value = 0;
@@ -149,6 +154,9 @@ std::string convert(const RawOptions& raw, const CLI::App& app, RenderOptions& o
         }
     }
     out.json = raw.json;
+    out.denoise = raw.denoise;
+    out.temporal = raw.temporal;
+    out.softRegularGrid = raw.softRegularGrid;
     return {};
 }
 
@@ -170,7 +178,8 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
     app.add_option("--fov", raw.fov, "vertical field of view in degrees");
     app.add_option("--light", raw.lights,
                    "repeatable: point:X,Y,Z | spot:X,Y,Z:DX,DY,DZ:ANGLE_DEG | dir:DX,DY,DZ | "
-                   "rect:X,Y,Z:UX,UY,UZ:VX,VY,VZ | disk:X,Y,Z:NX,NY,NZ:RADIUS, each optionally "
+                   "rect:X,Y,Z:UX,UY,UZ:VX,VY,VZ | disk:X,Y,Z:NX,NY,NZ:RADIUS | "
+                   "sphere:X,Y,Z:RADIUS, each optionally "
                    "ending :R,G,B (default: one point light above the scene)")
         ->allow_extra_args(false);
     app.add_option("--shadows", raw.shadows, "off | hard | soft (default hard)");
@@ -182,6 +191,17 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
                    "cells per cube-face edge of point-light grids, 1..4096 (default 200)");
     app.add_option("--spot-res", raw.spotResolution,
                    "cells per edge of spot-light grids, 1..4096 (default 200)");
+    app.add_option("--soft-res", raw.softResolution,
+                   "cells per face edge of area-light soft-shadow grids, 1..4096 (default 200)");
+    app.add_option("--soft-slices", raw.softSlices,
+                   "depth slices of area-light soft-shadow grids, 1..64 (default 4)");
+    app.add_option("--soft-seed", raw.softSeed, "soft-shadow sample scramble seed (default 0)");
+    app.add_flag("--denoise", raw.denoise,
+                 "edge-aware filter of the soft-shadow visibility (depth and normal guided)");
+    app.add_flag("--temporal", raw.temporal,
+                 "accumulate soft-shadow visibility over frames while nothing moves");
+    app.add_flag("--soft-regular-grid", raw.softRegularGrid,
+                 "also count the soft rays' cells in a regular grid of as many cells (Table 5)");
     app.add_option("--closed", raw.closure,
                    "auto | all | none: meshes treated as closed (front-face culled shadow "
                    "casters, back-face culled for eye rays); auto = edge-manifold check");
@@ -218,9 +238,6 @@ std::string unsupportedRequest(const RenderOptions& options) {
         if (std::string why = toModuleLight(options.lights[i], light); !why.empty()) {
             return std::string(kProgram) + ": --light " + options.lightTexts[i] + ": " + why;
         }
-    }
-    if (options.shadows == ShadowRequest::kSoft) {
-        return std::string(kProgram) + ": --shadows soft: soft shadows are not yet supported";
     }
     return {};
 }

@@ -33,6 +33,12 @@ struct RenderOptions {
     std::optional<std::uint32_t> tileSize;        ///< eye tile edge, pixels
     std::optional<std::uint32_t> cubeResolution;  ///< cells per cube-face edge (point lights)
     std::optional<std::uint32_t> spotResolution;  ///< cells per edge of a spot light's grid
+    std::optional<std::uint32_t> softResolution;  ///< cells per face edge of area-light grids
+    std::optional<std::uint32_t> softSlices;      ///< depth slices of area-light grids
+    std::optional<std::uint32_t> softSeed;        ///< soft-shadow sample scramble seed
+    bool denoise = false;                         ///< edge-aware filter of the soft visibility
+    bool temporal = false;                        ///< accumulate soft visibility over still frames
+    bool softRegularGrid = false;  ///< measure the same rays in a regular grid (paper Table 5)
     /// Which meshes count as closed: the edge-manifold check (auto) or forced for all.
     engine::ClosureOverride closure = engine::ClosureOverride::kAuto;
     std::filesystem::path outColor, outDepth, outMask;  ///< empty: not written
@@ -57,8 +63,8 @@ inline constexpr std::uint32_t kMaxThreads = 1024;
 /// Parses and validates argv. Never throws, never prints.
 ParseOutcome parseCommandLine(int argc, const char* const* argv);
 
-/// Options that parse but are not implemented yet: the one stderr line for exit status 2,
-/// or "" when everything asked for is supported.
+/// Options that parse but are not implemented: the one stderr line for exit status 2, or ""
+/// when everything asked for is supported (today every option is).
 std::string unsupportedRequest(const RenderOptions& options);
 
 }  // namespace gnomon::demo

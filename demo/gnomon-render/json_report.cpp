@@ -69,6 +69,11 @@ nlohmann::ordered_json jsonReport(const RunReport& report) {
     j["module_ms"] = m.moduleMs;
     j["output_ms"] = m.outputMs;
     j["grid_bytes"] = last.gridBytes;
+    // Grids keep their capacity between frames, so the peak is what the run had to hold.
+    std::size_t peakGridBytes = 0;
+    for (const engine::FrameTimings& frame : report.frames)
+        peakGridBytes = std::max(peakGridBytes, frame.module.gridBytes);
+    j["peak_grid_bytes"] = peakGridBytes;
     j["eye_rays"] = last.eyeRays;
     j["shadow_queries"] = last.shadowQueries;
     j["shadow_rays_traced"] = last.shadowRaysTraced;
@@ -82,6 +87,27 @@ nlohmann::ordered_json jsonReport(const RunReport& report) {
     j["light_grid_resolution"] = report.lightGridResolution;
     j["spot_grid_resolution"] = report.spotGridResolution;
     j["warnings"] = report.warnings;
+    // Soft shadows (paper 5.3; Table 5 compares cells per ray with a regular grid's).
+    auto perRay = [&](std::uint64_t count) -> nlohmann::ordered_json {
+        if (last.softRays == 0) return nullptr;
+        return static_cast<double>(count) / static_cast<double>(last.softRays);
+    };
+    j["soft_samples"] = report.softSamples;
+    j["soft_lights"] = last.softLights;
+    j["soft_rays"] = last.softRays;
+    j["soft_mrays_per_s"] = last.softRays ? mraysPerSecond(last.softRays, m.shadowMs) : nullptr;
+    j["soft_cells_per_ray"] = perRay(last.softCellVisits);
+    j["soft_steps_per_ray"] = perRay(last.softTraversalSteps);
+    j["soft_tests_per_ray"] = perRay(last.softTriangleTests);
+    j["soft_grid_cells"] = last.softGridCells;
+    j["soft_regular_cells_per_ray"] =
+        last.softRegularCells ? perRay(last.softRegularCellVisits) : nullptr;
+    j["soft_regular_cells"] = last.softRegularCells;
+    j["soft_regular_face_cells_per_ray"] =
+        last.softRegularFaceCells ? perRay(last.softRegularFaceCellVisits) : nullptr;
+    j["soft_regular_face_cells"] = last.softRegularFaceCells;
+    j["soft_filter_ms"] = last.softFilterMs;
+    j["soft_accumulated_frames"] = last.softAccumulated;
     return j;
 }
 

@@ -19,12 +19,13 @@ struct RunReport {
     std::uint32_t width = 0, height = 0;
     std::uint32_t threads = 0;
     std::size_t lights = 0;
-    std::string shadows;  ///< "off" or "hard"
+    std::string shadows;  ///< "off", "hard" or "soft"
     std::vector<engine::FrameTimings> frames;
     std::uint32_t tileSize = 0;
     std::uint32_t lightGridResolution = 0;  ///< cells per edge of a point light's cube face
     std::uint32_t spotGridResolution = 0;
-    std::size_t warnings = 0;  ///< loader warnings printed on stderr
+    std::size_t warnings = 0;       ///< loader warnings printed on stderr
+    std::uint32_t softSamples = 0;  ///< soft-shadow rays per pixel and area light
 };
 
 /// Medians, in milliseconds, over the frames after the first (the first builds caches and

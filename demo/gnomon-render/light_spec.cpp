@@ -35,6 +35,7 @@ constexpr FormInfo kForms[] = {
     {"dir", LightForm::kDirectional, "dir:DX,DY,DZ[:R,G,B]", 1},
     {"rect", LightForm::kRect, "rect:X,Y,Z:UX,UY,UZ:VX,VY,VZ[:R,G,B]", 3},
     {"disk", LightForm::kDisk, "disk:X,Y,Z:NX,NY,NZ:RADIUS[:R,G,B]", 3},
+    {"sphere", LightForm::kSphere, "sphere:X,Y,Z:RADIUS[:R,G,B]", 2},
 };
 
 // Prefixes a number error with the group it came from so "'x' is not a number" says where.
@@ -57,7 +58,7 @@ std::string parseLightSpec(std::string_view text, LightSpec& out) {
     }
     if (info == nullptr) {
         return "unknown light form '" + std::string(parts[0]) +
-               "' (expected point, spot, dir, rect or disk)";
+               "' (expected point, spot, dir, rect, disk or sphere)";
     }
     const std::size_t groups = parts.size() - 1;
     if (groups != info->groups && groups != info->groups + 1) {
@@ -107,6 +108,14 @@ std::string parseLightSpec(std::string_view text, LightSpec& out) {
             }
             if (error.empty() && !(spec.radius > 0.0f)) error = "radius must be positive";
             break;
+        case LightForm::kSphere:
+            error = vec3Group(parts[1], "centre", spec.position);
+            if (error.empty()) {
+                error = parseFloat(parts[2], spec.radius);
+                if (!error.empty()) error = "radius: " + error;
+            }
+            if (error.empty() && !(spec.radius > 0.0f)) error = "radius must be positive";
+            break;
     }
     if (error.empty() && groups == info->groups + 1) {
         error = vec3Group(parts.back(), "colour", spec.color);
@@ -142,9 +151,31 @@ std::string toModuleLight(const LightSpec& spec, gnomon::Light& out) {
             out.color = spec.color;
             return {};
         case LightForm::kRect:
-            return "rectangular area lights are not yet supported";
+            out = gnomon::Light{};
+            out.type = gnomon::LightType::kPoint;
+            out.position = spec.position;
+            out.shape = gnomon::AreaShape::kRect;
+            out.edgeU = spec.edgeU;
+            out.edgeV = spec.edgeV;
+            out.color = spec.color;
+            return {};
         case LightForm::kDisk:
-            return "disk area lights are not yet supported";
+            out = gnomon::Light{};
+            out.type = gnomon::LightType::kPoint;
+            out.position = spec.position;
+            out.shape = gnomon::AreaShape::kDisk;
+            out.areaNormal = spec.normal;
+            out.radius = spec.radius;
+            out.color = spec.color;
+            return {};
+        case LightForm::kSphere:
+            out = gnomon::Light{};
+            out.type = gnomon::LightType::kPoint;
+            out.position = spec.position;
+            out.shape = gnomon::AreaShape::kSphere;
+            out.radius = spec.radius;
+            out.color = spec.color;
+            return {};
     }
     return "unknown light form";
 }

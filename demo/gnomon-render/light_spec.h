@@ -1,6 +1,8 @@
 #pragma once
-// The --light SPEC forms of CONTRACT.md. Every form parses and validates fully; only point
-// and spot lights map onto the module so far (toModuleLight says which are not yet supported).
+// The --light SPEC forms of CONTRACT.md, plus sphere:X,Y,Z:RADIUS (a point light with a sphere
+// radius, an extension). Every form parses, validates fully and maps onto the module; the area
+// forms (rect, disk, sphere) cast soft shadows with --shadows soft and the hard shadow of
+// their centre otherwise.
 
 #include <string>
 #include <string_view>
@@ -17,6 +19,7 @@ enum class LightForm {
     kDirectional,  ///< dir:DX,DY,DZ (travelling along D)
     kRect,         ///< rect:X,Y,Z:UX,UY,UZ:VX,VY,VZ (centre, full edge vectors)
     kDisk,         ///< disk:X,Y,Z:NX,NY,NZ:RADIUS
+    kSphere,       ///< sphere:X,Y,Z:RADIUS (extension: a spherical area light, radius > 0)
 };
 
 /// A parsed light, world space. Fields a form does not use keep their defaults.
@@ -27,7 +30,7 @@ struct LightSpec {
     float coneAngleDegrees = 60.0f;          ///< spot full cone angle
     glm::vec3 edgeU{0.0f}, edgeV{0.0f};      ///< rect full edge vectors
     glm::vec3 normal{0.0f, 1.0f, 0.0f};      ///< disk normal (not normalised)
-    float radius = 0.0f;                     ///< disk radius, > 0
+    float radius = 0.0f;                     ///< disk or sphere radius, > 0
     glm::vec3 color{1.0f};                   ///< linear RGB intensity, each >= 0 (optional :R,G,B)
 };
 
@@ -35,8 +38,8 @@ struct LightSpec {
 /// e.g. "spot direction is zero".
 std::string parseLightSpec(std::string_view text, LightSpec& out);
 
-/// The module light for forms the module supports; else returns the reason, e.g.
-/// "directional lights are not yet supported".
+/// The module light for a parsed SPEC; returns "" (every form is supported), or a reason for a
+/// form the module cannot take.
 std::string toModuleLight(const LightSpec& spec, gnomon::Light& out);
 
 }  // namespace gnomon::demo

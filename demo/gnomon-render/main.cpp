@@ -119,11 +119,18 @@ int run(int argc, char** argv) {
     const engine::Bounds bounds = scene.worldBounds();
 
     std::string cameraSource;
-    const gnomon::Camera camera = chooseCamera(options, scene, bounds, cameraSource);
+    gnomon::Camera camera = chooseCamera(options, scene, bounds, cameraSource);
+    // Only an up given with --up is kept when the view runs straight along it (an error);
+    // a default up is a convention, replaced (docs/robustness.md).
+    const bool upReplaced = !options.up && replaceParallelUp(camera);
     if (std::string problem = cameraProblem(camera); !problem.empty()) {
         return fail(kExitBadInput, cameraFlags(options, camera, cameraSource) + ": " + problem);
     }
     // Printed once every input check has passed, so a rejected run stays one stderr line.
+    if (upReplaced) {
+        std::cerr << kPrefix << "note: the view runs along the default up; using --up "
+                  << formatVec3(camera.up) << '\n';
+    }
     for (const std::string& warning : loaded.warnings) {
         std::cerr << kPrefix << "warning: " << warning << '\n';
     }
@@ -137,8 +144,16 @@ int run(int argc, char** argv) {
 
     engine::JobSystem jobs(options.threads);
     gnomon::Options moduleOptions;
-    moduleOptions.shadows = options.shadows == ShadowRequest::kOff ? gnomon::ShadowMode::kOff
-                                                                   : gnomon::ShadowMode::kHard;
+    moduleOptions.shadows = options.shadows == ShadowRequest::kOff    ? gnomon::ShadowMode::kOff
+                            : options.shadows == ShadowRequest::kSoft ? gnomon::ShadowMode::kSoft
+                                                                      : gnomon::ShadowMode::kHard;
+    moduleOptions.softSamples = options.samples;
+    if (options.softResolution) moduleOptions.softGridResolution = *options.softResolution;
+    if (options.softSlices) moduleOptions.softGridSlices = *options.softSlices;
+    if (options.softSeed) moduleOptions.softSeed = *options.softSeed;
+    moduleOptions.softDenoise = options.denoise;
+    moduleOptions.softTemporal = options.temporal;
+    moduleOptions.softRegularGridStats = options.softRegularGrid;
     if (options.tileSize) moduleOptions.eyeTileSize = *options.tileSize;
     if (options.cubeResolution) moduleOptions.cubeFaceResolution = *options.cubeResolution;
     if (options.spotResolution) moduleOptions.spotResolution = *options.spotResolution;
@@ -174,7 +189,10 @@ int run(int argc, char** argv) {
     report.height = options.height;
     report.threads = jobs.workerCount();
     report.lights = lights.size();
-    report.shadows = used.shadows == gnomon::ShadowMode::kOff ? "off" : "hard";
+    report.shadows = used.shadows == gnomon::ShadowMode::kOff    ? "off"
+                     : used.shadows == gnomon::ShadowMode::kSoft ? "soft"
+                                                                 : "hard";
+    report.softSamples = used.softSamples;
     report.tileSize = used.eyeTileSize;
     report.lightGridResolution = used.cubeFaceResolution;
     report.spotGridResolution = used.spotResolution;

@@ -84,9 +84,24 @@ gnomon::Light defaultLight(const engine::Bounds& bounds) {
     return light;
 }
 
+bool replaceParallelUp(gnomon::Camera& camera) {
+    const glm::vec3 view = camera.target - camera.eye;
+    const float length = glm::length(view);
+    if (!(length > 0.0f) || !std::isfinite(length)) return false;
+    const glm::vec3 forward = view / length;
+    const float upLength = glm::length(camera.up);
+    if (upLength > 0.0f && glm::length(glm::cross(forward, camera.up / upLength)) > 1e-6f)
+        return false;
+    camera.up =
+        std::fabs(forward.z) < 0.9f ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+    return true;
+}
+
 std::string cameraProblem(const gnomon::Camera& camera) {
     const glm::vec3 view = camera.target - camera.eye;
     if (!(glm::length(view) > 0.0f)) return "eye and target coincide";
+    if (!std::isfinite(glm::length(view)))
+        return "eye and target are too far apart (their distance overflows float)";
     if (!(glm::length(camera.up) > 0.0f)) return "the up vector is zero";
     const glm::vec3 side = glm::cross(glm::normalize(view), glm::normalize(camera.up));
     if (!(glm::length(side) > 1e-6f)) return "up is parallel to the view direction";

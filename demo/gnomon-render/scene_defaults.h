@@ -35,6 +35,11 @@ gnomon::Camera boundsCamera(const engine::Bounds& bounds, float fovYDegrees, std
 /// least 10% of its width above its lowest point.
 gnomon::Light defaultLight(const engine::Bounds& bounds);
 
+/// When `up` is parallel to the view direction (looking straight along it), replaces it by -Z
+/// (or +Y when the view runs along Z) and returns true; otherwise changes nothing. For an up
+/// that is only a default (not given with --up): the view is valid, only its roll was unset.
+bool replaceParallelUp(gnomon::Camera& camera);
+
 /// Why the camera cannot form an image (eye equals target, zero up, up parallel to the view
 /// direction), or "".
 std::string cameraProblem(const gnomon::Camera& camera);

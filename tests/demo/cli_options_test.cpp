@@ -164,19 +164,32 @@ TEST(CliOptions, HelpExitsZeroWithTheUsage) {
     EXPECT_NE(out.helpText.find("--out-mask"), std::string::npos);
 }
 
-TEST(CliOptions, UnsupportedRequestsAreNamed) {
-    EXPECT_EQ(unsupportedRequest(
-                  parse({"--light", "point:0,1,0", "--light", "spot:0,1,0:0,-1,0:40"}).options),
-              "");
-    EXPECT_EQ(
-        unsupportedRequest(parse({"--light", "point:0,1,0", "--light", "dir:0,-1,0"}).options), "");
-    EXPECT_NE(unsupportedRequest(parse({"--light", "rect:0,1,0:1,0,0:0,0,1"}).options)
-                  .find("--light rect:0,1,0:1,0,0:0,0,1: "),
-              std::string::npos);
-    EXPECT_NE(unsupportedRequest(parse({"--light", "disk:0,1,0:0,-1,0:1"}).options).find("disk"),
-              std::string::npos);
-    EXPECT_EQ(unsupportedRequest(parse({"--shadows", "soft"}).options),
-              "gnomon-render: --shadows soft: soft shadows are not yet supported");
+TEST(CliOptions, EveryLightFormAndSoftShadowsAreSupported) {
+    for (const char* light : {"point:0,1,0", "spot:0,1,0:0,-1,0:40", "dir:0,-1,0",
+                              "rect:0,1,0:1,0,0:0,0,1", "disk:0,1,0:0,-1,0:1", "sphere:0,1,0:0.5"})
+        EXPECT_EQ(unsupportedRequest(parse({"--light", light, "--shadows", "soft"}).options), "")
+            << light;
+}
+
+TEST(CliOptions, SoftShadowFlagsParseAndAreRangeChecked) {
+    const RenderOptions o =
+        parse({"--shadows", "soft", "--samples", "32", "--soft-res", "64", "--soft-slices", "8",
+               "--soft-seed", "4000000000", "--denoise", "--temporal", "--soft-regular-grid"})
+            .options;
+    EXPECT_EQ(o.shadows, ShadowRequest::kSoft);
+    EXPECT_EQ(o.samples, 32u);
+    EXPECT_EQ(o.softResolution, 64u);
+    EXPECT_EQ(o.softSlices, 8u);
+    EXPECT_EQ(o.softSeed, 4000000000u);
+    EXPECT_TRUE(o.denoise);
+    EXPECT_TRUE(o.temporal);
+    EXPECT_TRUE(o.softRegularGrid);
+    const RenderOptions d = parse({}).options;
+    EXPECT_FALSE(d.softResolution || d.softSlices || d.softSeed || d.denoise || d.temporal ||
+                 d.softRegularGrid);
+    expectBad({"--soft-res", "0"}, "--soft-res 0");
+    expectBad({"--soft-slices", "65"}, "--soft-slices 65");
+    expectBad({"--soft-seed", "-1"}, "--soft-seed -1");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -287,12 +288,82 @@ TEST_F(GnomonRenderCli, UnknownFlagOrLightFormIsRejected) {
     expectRejected({"--scene", kScene.string(), "--width"}, "--width", 1);
 }
 
-TEST_F(GnomonRenderCli, FormsNotYetSupportedExitTwo) {
-    const std::string scene = kScene.string();
-    expectRejected({"--scene", scene, "--light", "dir:0,-1,0"}, "--light dir:0,-1,0", 2);
-    expectRejected({"--scene", scene, "--light", "rect:0,5,0:1,0,0:0,0,1"}, "--light rect", 2);
-    expectRejected({"--scene", scene, "--light", "disk:0,5,0:0,-1,0:0.5"}, "--light disk", 2);
-    expectRejected({"--scene", scene, "--shadows", "soft"}, "--shadows soft", 2);
+// Soft shadows of the hand-computed view, lit by the rect light x in [-0.5, 0.5], z in
+// [-0.5, 0.5] at y = 5 instead of the point at its centre. A ray from light point (lx, 5, lz)
+// to ground point (gx, 0, ~0) with gx > 0.5 passes the cube (top at y = 2, |x| <= 0.5) iff
+// it is at x <= 0.5 where it crosses y = 2: 0.6 gx + 0.4 lx <= 0.5 (at y = 1 it is farther
+// out, and its z stays within 0.2). So the visible fraction is the share of lx above
+// 1.25 - 1.5 gx: clamp(1.5 gx - 0.75, 0, 1).
+double rectVisible(int x) {
+    return std::clamp(1.5 * groundX(x) - 0.75, 0.0, 1.0);
+}
+
+TEST_F(GnomonRenderCli, SoftShadowsOfARectLightMatchTheHandComputedFraction) {
+    std::vector<std::string> args = kView;
+    args.insert(args.end(),
+                {"--light", "rect:0,5,0:1,0,0:0,0,1", "--shadows", "soft", "--samples", "256",
+                 "--out-mask", (dir_ / "m.pgm").string(), "--json", "--soft-regular-grid"});
+    const ProcessResult r = run(args);
+    ASSERT_EQ(r.exitStatus, 0) << r.err;
+    const Netpbm mask = readNetpbm(dir_ / "m.pgm");
+    ASSERT_EQ(mask.data.size(), std::size_t(kW) * kH);
+    std::size_t checked = 0;
+    for (int x = 80; x < kW; ++x) {             // ground beyond the cube's silhouette (x > 0.625)
+        if (std::abs(groundX(x)) > 1.9) break;  // the ground ends at 2
+        for (int y : {kRow - 1, kRow}) {
+            // 256 stratified rays: a 16-stratum column is cut by the shadow's edge, so the
+            // estimate is within a few percent; 255ths rounding on top.
+            EXPECT_NEAR(mask.data[std::size_t(y) * kW + x] / 255.0, rectVisible(x), 0.03)
+                << "column " << x << " ground x " << groundX(x);
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 30u);
+    EXPECT_GT(rectVisible(kShadowX), 0.2);  // the test pixel is in the penumbra
+    EXPECT_NEAR(mask.data[std::size_t(kRow) * kW + kShadowX] / 255.0, rectVisible(kShadowX), 0.03);
+    EXPECT_EQ(mask.data[0], 128);
+
+    const nlohmann::json j = nlohmann::json::parse(r.outLines().back());
+    EXPECT_EQ(j["shadows"], "soft");
+    EXPECT_EQ(j["soft_samples"], 256);
+    EXPECT_EQ(j["soft_lights"], 1);
+    EXPECT_GT(j["soft_rays"].get<double>(), 0.0);
+    EXPECT_GT(j["soft_cells_per_ray"].get<double>(), 0.0);
+    EXPECT_GT(j["soft_regular_cells_per_ray"].get<double>(), 0.0);
+    EXPECT_TRUE(j.contains("soft_mrays_per_s"));
+}
+
+TEST_F(GnomonRenderCli, AreaLightsCastTheHardShadowOfTheirCentreWithHardShadows) {
+    std::vector<std::uint8_t> point;
+    for (const char* light :
+         {"point:0,5,0", "rect:0,5,0:1,0,0:0,0,1", "disk:0,5,0:0,-1,0:0.5", "sphere:0,5,0:0.5"}) {
+        std::vector<std::string> args = kView;
+        args.insert(args.end(), {"--light", light, "--out-mask", (dir_ / "m.pgm").string()});
+        const ProcessResult r = run(args);
+        ASSERT_EQ(r.exitStatus, 0) << light << ": " << r.err;
+        const Netpbm mask = readNetpbm(dir_ / "m.pgm");
+        if (point.empty())
+            point = mask.data;
+        else
+            EXPECT_EQ(mask.data, point) << light;
+    }
+}
+
+TEST_F(GnomonRenderCli, DiskAndSphereLightsCastPenumbraeWithSoftShadows) {
+    for (const char* light : {"disk:0,5,0:0,-1,0:0.5", "sphere:0,5,0:0.5"}) {
+        std::vector<std::string> args = kView;
+        args.insert(args.end(),
+                    {"--light", light, "--shadows", "soft", "--out-mask", (dir_ / "m.pgm").string(),
+                     "--denoise", "--temporal", "--frames", "3"});
+        const ProcessResult r = run(args);
+        ASSERT_EQ(r.exitStatus, 0) << light << ": " << r.err;
+        const Netpbm mask = readNetpbm(dir_ / "m.pgm");
+        // Penumbra at the test pixel, full light far out, as for the rect light.
+        const int v = mask.data[std::size_t(kRow) * kW + kShadowX];
+        EXPECT_GT(v, 10) << light;
+        EXPECT_LT(v, 245) << light;
+        EXPECT_EQ(mask.data[std::size_t(kRow) * kW + kLitX], 255) << light;
+    }
 }
 
 TEST_F(GnomonRenderCli, UnwritableOutputIsRejectedBeforeRendering) {

@@ -95,7 +95,7 @@ TEST(LightSpec, ReasonsSayWhatIsWrong) {
     EXPECT_NE(errorOf("spot:1,2,3").find("spot:X,Y,Z:DX,DY,DZ:ANGLE_DEG"), std::string::npos);
 }
 
-TEST(LightSpec, OnlyPointAndSpotMapToTheModuleSoFar) {
+TEST(LightSpec, EveryFormMapsToTheModule) {
     gnomon::Light light;
     EXPECT_EQ(toModuleLight(parsed("point:1,2,3:4,5,6"), light), "");
     EXPECT_EQ(light.type, gnomon::LightType::kPoint);
@@ -111,8 +111,33 @@ TEST(LightSpec, OnlyPointAndSpotMapToTheModuleSoFar) {
     EXPECT_EQ(light.type, gnomon::LightType::kDirectional);
     EXPECT_EQ(light.direction, glm::vec3(0.0f, -2.0f, 1.0f));
     EXPECT_EQ(light.color, glm::vec3(0.5f));
-    EXPECT_NE(toModuleLight(parsed("rect:0,4,0:1,0,0:0,0,1"), light), "");
-    EXPECT_NE(toModuleLight(parsed("disk:0,4,0:0,-1,0:1"), light), "");
+    // Area lights are point lights with a shape (hard shadows: the point at the centre).
+    EXPECT_EQ(toModuleLight(parsed("rect:0,4,0:1,0,0:0,0,2:2,2,2"), light), "");
+    EXPECT_EQ(light.type, gnomon::LightType::kPoint);
+    EXPECT_EQ(light.shape, gnomon::AreaShape::kRect);
+    EXPECT_EQ(light.position, glm::vec3(0.0f, 4.0f, 0.0f));
+    EXPECT_EQ(light.edgeU, glm::vec3(1.0f, 0.0f, 0.0f));
+    EXPECT_EQ(light.edgeV, glm::vec3(0.0f, 0.0f, 2.0f));
+    EXPECT_EQ(light.color, glm::vec3(2.0f));
+    EXPECT_EQ(toModuleLight(parsed("disk:0,4,0:0,-1,0:1"), light), "");
+    EXPECT_EQ(light.shape, gnomon::AreaShape::kDisk);
+    EXPECT_EQ(light.areaNormal, glm::vec3(0.0f, -1.0f, 0.0f));
+    EXPECT_EQ(light.radius, 1.0f);
+    EXPECT_EQ(toModuleLight(parsed("sphere:1,2,3:0.5"), light), "");
+    EXPECT_EQ(light.type, gnomon::LightType::kPoint);
+    EXPECT_EQ(light.shape, gnomon::AreaShape::kSphere);
+    EXPECT_EQ(light.position, glm::vec3(1.0f, 2.0f, 3.0f));
+    EXPECT_EQ(light.radius, 0.5f);
+}
+
+TEST(LightSpec, SphereParsesAndRejectsABadRadius) {
+    const LightSpec s = parsed("sphere:0,4,0:0.25:1,0.5,0");
+    EXPECT_EQ(s.form, LightForm::kSphere);
+    EXPECT_EQ(s.radius, 0.25f);
+    EXPECT_EQ(s.color, glm::vec3(1.0f, 0.5f, 0.0f));
+    EXPECT_NE(errorOf("sphere:0,4,0:0").find("radius"), std::string::npos);
+    EXPECT_NE(errorOf("sphere:0,4,0:x").find("radius"), std::string::npos);
+    EXPECT_NE(errorOf("sphere:0,4,0").find("sphere:X,Y,Z:RADIUS"), std::string::npos);
 }
 
 }  // namespace

@@ -6,6 +6,6 @@ target_include_directories(gnomon_reference
 target_link_libraries(gnomon_reference PUBLIC glm::glm Threads::Threads PRIVATE gnomon_warnings)
 target_compile_features(gnomon_reference PUBLIC cxx_std_20)
 
-add_executable(reference_test brute_force_tracer_test.cpp)
+add_executable(reference_test brute_force_tracer_test.cpp area_visibility_test.cpp)
 target_link_libraries(reference_test PRIVATE gnomon_reference GTest::gtest_main gnomon_warnings)
 gtest_discover_tests(reference_test PROPERTIES LABELS reference)

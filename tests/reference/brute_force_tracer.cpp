@@ -653,6 +653,83 @@ Frame renderFrame(const Triangles& triangles, const Camera& camera, std::span<co
     return frame;
 }
 
+namespace {
+
+// Does the open segment p -> p + d (t in (0, 1)) cross triangle `tri` (edges inclusive)? The
+// crossing's barycentric weights go to `w`. Moeller and Trumbore, in double.
+bool segmentCrosses(const Triangles& triangles, std::size_t tri, const glm::dvec3& p,
+                    const glm::dvec3& d, glm::dvec3& w) {
+    const glm::dvec3& v0 = triangles.vertex(tri, 0);
+    const glm::dvec3 e1 = triangles.vertex(tri, 1) - v0, e2 = triangles.vertex(tri, 2) - v0;
+    const glm::dvec3 pv = glm::cross(d, e2);
+    const double det = glm::dot(e1, pv);
+    if (det == 0.0 || !std::isfinite(det)) return false;  // parallel or degenerate
+    const double inv = 1.0 / det;
+    const glm::dvec3 s = p - v0;
+    const double u = glm::dot(s, pv) * inv;
+    if (u < 0.0 || u > 1.0) return false;
+    const glm::dvec3 qv = glm::cross(s, e1);
+    const double v = glm::dot(d, qv) * inv;
+    if (v < 0.0 || u + v > 1.0) return false;
+    const double t = glm::dot(e2, qv) * inv;
+    if (!(t > 0.0 && t < 1.0)) return false;
+    w = glm::dvec3(1.0 - u - v, u, v);
+    return true;
+}
+
+}  // namespace
+
+double areaVisibility(const Triangles& triangles, const glm::dvec3& eye, const EyeHit& hit,
+                      std::span<const glm::dvec3> samples) {
+    if (!hit.hit() || samples.empty()) return 0.0;
+    const glm::dvec3 p = hit.point;
+    const glm::dvec3 v0 = triangles.vertex(hit.triangle, 0);
+    glm::dvec3 n =
+        glm::cross(triangles.vertex(hit.triangle, 1) - v0, triangles.vertex(hit.triangle, 2) - v0);
+    if (glm::dot(n, eye - p) < 0.0) n = -n;
+    // Every segment lies in the cone from p over the samples' bounding ball (centre c, radius
+    // r): a triangle whose own bounding ball stays farther than r from the segment p -> c
+    // cannot cross any of them (a conservative filter; each survivor is tested per sample).
+    glm::dvec3 c(0.0);
+    for (const glm::dvec3& s : samples)
+        c += s;
+    c /= double(samples.size());
+    double r = 0.0;
+    for (const glm::dvec3& s : samples)
+        r = std::max(r, glm::length(s - c));
+    std::vector<std::uint32_t> near;
+    const glm::dvec3 axis = c - p;
+    const double axis2 = glm::dot(axis, axis);
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+        if (i == hit.triangle) continue;
+        const glm::dvec3 a = triangles.vertex(i, 0), b = triangles.vertex(i, 1),
+                         e = triangles.vertex(i, 2);
+        const glm::dvec3 m = (a + b + e) / 3.0;
+        const double rho =
+            std::max(glm::length(a - m), std::max(glm::length(b - m), glm::length(e - m)));
+        if (!std::isfinite(rho)) continue;
+        const double t = axis2 > 0.0 ? std::clamp(glm::dot(m - p, axis) / axis2, 0.0, 1.0) : 0.0;
+        if (glm::length(m - (p + t * axis)) <= rho + r * 1.000001 + 1e-12)
+            near.push_back(std::uint32_t(i));
+    }
+    std::size_t visible = 0;
+    for (const glm::dvec3& s : samples) {
+        const glm::dvec3 d = s - p;
+        if (!(glm::dot(n, d) > 0.0)) continue;
+        bool blocked = false;
+        for (std::uint32_t i : near) {
+            glm::dvec3 w;
+            if (!segmentCrosses(triangles, i, p, d, w)) continue;
+            double margin = 0.0;
+            if (triangles.mask(i) && !alphaSolid(triangles, i, w, margin)) continue;
+            blocked = true;
+            break;
+        }
+        visible += blocked ? 0 : 1;
+    }
+    return double(visible) / double(samples.size());
+}
+
 double pointTriangleDistance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
                              const glm::dvec3& c) {
     // Closest point by Voronoi regions (Ericson, Real-Time Collision Detection, 5.1.5).

@@ -249,6 +249,17 @@ struct Frame {
 Frame renderFrame(const Triangles& triangles, const Camera& camera, std::span<const Light> lights,
                   unsigned threads = 0);
 
+/// Area lights (CONTRACT.md, --shadows soft): the fraction of `samples` (points on the light,
+/// world space) that the visible point of `hit` sees. A sample counts when it lies strictly in
+/// front of the surface (N . (s - P) > 0, N the hit triangle's geometric normal turned towards
+/// the eye: the surface hides what is behind it) and no triangle other than the hit one crosses
+/// the open segment (P, s), edges inclusive; alpha-masked triangles are holes where their mask
+/// says so. Every triangle counts, both sides (the truth: no culling). Unweighted by angle:
+/// with samples uniform over the light's area it estimates the visible fraction of the area.
+/// 0 for a background hit or no samples.
+double areaVisibility(const Triangles& triangles, const glm::dvec3& eye, const EyeHit& hit,
+                      std::span<const glm::dvec3> samples);
+
 /// Euclidean distance from p to the closed triangle (a, b, c).
 double pointTriangleDistance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
                              const glm::dvec3& c);

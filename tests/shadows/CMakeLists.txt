@@ -22,6 +22,9 @@ set(_gnomon_shadow_tests eye_visibility hard_shadow eye_grid light_grid light_gr
 if(TARGET gnomon::engine)
   list(APPEND _gnomon_shadow_tests determinism steady_state_alloc)
 endif()
+# Soft shadows of area lights (issue 5): the grid, its traversal, convergence to the reference.
+list(APPEND _gnomon_shadow_tests soft_grid soft_shadow)
+target_sources(gnomon_shadows_test_support PRIVATE soft_reference.cpp)
 foreach(t IN LISTS _gnomon_shadow_tests)
   add_executable(${t}_test ${t}_test.cpp)
   target_link_libraries(${t}_test PRIVATE gnomon_shadows_test_support GTest::gtest_main

@@ -17,7 +17,8 @@ struct FrameOutput {
     float* depth = nullptr;
     /// lightCount * width * height bytes, light i at offset i * width * height:
     /// 255 lit, 0 shadowed (or facing away, outside a spot cone or beyond the light's range),
-    /// 128 background.
+    /// 128 background. Soft-shadowed area lights: the visible fraction of the light, 0..255
+    /// rounded to nearest (after the optional denoise and temporal accumulation).
     std::uint8_t* masks = nullptr;
     /// width * height triangle ids of the visible hit, kNoTriangle on background.
     std::uint32_t* triangleIds = nullptr;
@@ -63,6 +64,20 @@ struct FrameStats {
     /// One entry per light, in light order; owned by the ShadowSystem, valid until its next
     /// frame.
     std::span<const LightStats> lights;
+
+    // Soft shadows (ShadowMode::kSoft, paper 5.3 and Table 5).
+    std::uint64_t softRays = 0;            ///< soft-shadow rays traced (samples facing the surface)
+    std::uint64_t softCellVisits = 0;      ///< perspective-grid cells those rays' segments cross
+    std::uint64_t softTraversalSteps = 0;  ///< cells the rays stepped through (early exit)
+    std::uint64_t softTriangleTests = 0;   ///< ray-triangle tests (after mailboxing)
+    std::uint64_t softRegularCellVisits = 0;  ///< same rays, regular grid (softRegularGridStats)
+    std::uint64_t softRegularFaceCellVisits = 0;  ///< same, regular grid of one face's cells
+    std::uint64_t softGridCells = 0;         ///< cells of the faces that hold triangles, all lights
+    std::uint64_t softRegularCells = 0;      ///< cells of the regular grids measured, all lights
+    std::uint64_t softRegularFaceCells = 0;  ///< cells of the one-face regular grids
+    std::uint32_t softLights = 0;            ///< area lights traced with soft shadows
+    std::uint32_t softAccumulated = 0;       ///< frames in the temporal average (0: off or reset)
+    double softFilterMs = 0.0;               ///< denoise and temporal passes (incl. re-shading)
 };
 
 }  // namespace gnomon

@@ -7,6 +7,10 @@ namespace gnomon {
 enum class ShadowMode {
     kOff,   ///< every surface facing a light is lit by it
     kHard,  ///< exact hard shadows: one any-hit ray per pixel and light (paper 5.2)
+    /// Area lights (Light::shape of non-zero size): the visible fraction of the light from
+    /// softSamples rays per pixel through a 3D perspective grid (paper 5.3); every other light
+    /// keeps exact hard shadows.
+    kSoft,
 };
 
 /// Instruction set of the tracing kernels.
@@ -38,6 +42,23 @@ struct Options {
     SimdPath simd = SimdPath::kAuto;
     /// Ambient term added to every lit or shadowed surface (linear, times the albedo).
     float ambient = 0.08f;
+
+    // Soft shadows (ShadowMode::kSoft, paper 5.3).
+    /// Rays per pixel and area light, stratified over the light, in [1, 4096].
+    std::uint32_t softSamples = 8;
+    /// Cells per edge of each face of an area light's 3D perspective grid (paper: 200).
+    std::uint32_t softGridResolution = 200;
+    /// Depth slices of each face, spaced uniformly in 1/distance (paper: 4), in [1, 64].
+    std::uint32_t softGridSlices = 4;
+    /// Seed of the per-pixel sample scramble; the same seed gives the same noise every frame.
+    std::uint32_t softSeed = 0;
+    /// Edge-aware spatial filter of the visible fraction, guided by depth and normal.
+    bool softDenoise = false;
+    /// Accumulate the visible fraction over frames while camera, lights and geometry are still.
+    bool softTemporal = false;
+    /// Measurement only: also count the cells the soft rays cross in a regular world-space grid
+    /// with as many cells (FrameStats::softRegularCellVisits; paper Table 5).
+    bool softRegularGridStats = false;
 };
 
 }  // namespace gnomon

@@ -22,6 +22,8 @@ enum class LightCost : std::uint8_t {
 struct LightPlan {
     LightCost cost = LightCost::kTraced;
     std::uint32_t grid = 0;  ///< index into the frame's grids of the light's kind
+    /// Soft shadows through the light's 3D grid (frame/soft_frame.h); grid indexes those.
+    bool soft = false;
 };
 
 /// True when no point of `box` is lit by `light` whatever the occluders (outside its range or

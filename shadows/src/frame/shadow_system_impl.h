@@ -48,7 +48,8 @@ public:
     const Box& receiverBox() const { return receivers_.box(); }
     const EyeView& eyeView() const { return view_; }
     KernelIsa kernelIsa() const { return isa_; }
-    /// The soft lights of the last frame: a plan with `soft` set has grid softFrame().grid(plan.grid).
+    /// The soft lights of the last frame: a plan with `soft` set has grid
+    /// softFrame().grid(plan.grid).
     const SoftFrame& softFrame() const { return soft_; }
 
     void setOptions(const Options& options);

@@ -56,12 +56,17 @@ void shadeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
             }
             glm::vec3 irradiance(ambient);
             for (std::size_t l = 0; l < frame.lights.size(); ++l) {
-                if (s.lit[l * tilePixels + p] == 0) continue;
+                const std::uint8_t lit = s.lit[l * tilePixels + p];
+                if (lit == 0) continue;
                 const Light& light = frame.lights[l];
                 const glm::vec3 toLight = light.type == LightType::kDirectional
                                               ? -glm::normalize(light.direction)
                                               : glm::normalize(light.position - s.point[p]);
-                irradiance += frame.lights[l].color * std::max(0.0f, glm::dot(n, toLight));
+                // Hard shadows are 0 or 255; a soft light's value is its visible fraction,
+                // which scales its intensity (1 exactly for 255, so hard shading is unchanged).
+                const float visible = lit == 255 ? 1.0f : float(lit) / 255.0f;
+                irradiance +=
+                    frame.lights[l].color * (visible * std::max(0.0f, glm::dot(n, toLight)));
             }
             const glm::vec3 c = albedo * irradiance;
             minIntensity = std::min(minIntensity, std::min(c.r, std::min(c.g, c.b)));

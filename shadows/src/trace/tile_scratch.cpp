@@ -19,6 +19,7 @@ void TileScratch::resize(std::uint32_t tileSize, std::size_t lightCount) {
 void TileScratch::resetCounters() {
     eyeSeconds = shadowSeconds = shadeSeconds = 0.0;
     shadowQueries = shadowTraced = shadowEarlyLit = shadowBackFacing = alphaTests = 0;
+    soft.resetCounters();
     minIntensity = INFINITY;
     maxIntensity = -INFINITY;
 }

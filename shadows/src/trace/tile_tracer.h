@@ -20,6 +20,7 @@
 #include "grid/eye_view.h"
 #include "grid/light_grid.h"
 #include "shade/tone_map.h"
+#include "trace/soft_traversal.h"
 
 namespace gnomon::detail {
 
@@ -41,6 +42,7 @@ struct TileScratch {
     std::uint64_t shadowQueries = 0, shadowTraced = 0, shadowEarlyLit = 0, shadowBackFacing = 0;
     std::uint64_t alphaTests = 0;  ///< texel lookups of alpha-masked triangles (eye rays)
     float minIntensity = 0.0f, maxIntensity = 0.0f;
+    SoftScratch soft;  ///< soft-shadow mailbox and counters (trace/soft_traversal.h)
 
     void resize(std::uint32_t tileSize, std::size_t lightCount);
     void resetCounters();
@@ -58,6 +60,8 @@ struct TileRect {
 using EyeRasterFn = void (*)(const EyeTriangle& et, std::uint32_t id, const TileRect& rect,
                              std::uint32_t stride, float* t, std::uint32_t* tri);
 
+struct SoftTileInputs;
+
 /// What every tile of a frame reads.
 struct TileFrame {
     const TriangleInput* triangles = nullptr;
@@ -71,7 +75,8 @@ struct TileFrame {
     ToneRange range;
     const SrgbEncoder* srgb = nullptr;
     const FrameOutput* output = nullptr;
-    EyeRasterFn eyeRaster = nullptr;  ///< for this CPU, chosen once per ShadowSystem
+    EyeRasterFn eyeRaster = nullptr;       ///< for this CPU, chosen once per ShadowSystem
+    const SoftTileInputs* soft = nullptr;  ///< the soft lights (trace/soft_tile.h), or null
 };
 
 TileRect tileRect(const TileFrame& frame, std::uint32_t tile);
