@@ -1,0 +1,247 @@
+// libFuzzer target: grid build and trace on fuzzer-chosen triangles, closed boxes, lights,
+// camera and grid settings, checked against the brute-force reference under the tie policy
+// of tests/shadows/tie_policy.h. Coordinates come from a lattice of step 1/8 in [-16, 16), so
+// coincidences the float code must get right (shared edges and vertices, coplanar overlaps,
+// lights and eyes in planes) are common. One mode byte switches to raw float coordinates
+// (NaN, infinity, 1e38): those frames are checked for invariants only (no crash, a clear
+// status, valid mask values), since the reference cannot rule on them.
+//
+// Abort on: a mismatch beyond ties; an invalid mask value; a background pixel with a mask
+// other than 128; a failed frame without a kInvalidArgument and a message.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "brute_force_tracer.h"
+#include "frame_compare.h"
+#include "gnomon/shadow_system.h"
+#include "reference_compare.h"
+#include "test_scenes.h"
+#include "tie_policy.h"
+
+namespace {
+
+using namespace gnomon;
+using namespace gnomon::testing;
+
+class Bytes {
+public:
+    Bytes(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
+    std::uint8_t next() { return at_ < size_ ? data_[at_++] : 0; }
+    bool done() const { return at_ >= size_; }
+    float lattice() { return float(std::int8_t(next())) / 8.0f; }
+    float raw() {
+        std::uint32_t bits = 0;
+        for (int i = 0; i < 4; ++i)
+            bits = bits << 8 | next();
+        float f;
+        std::memcpy(&f, &bits, sizeof f);
+        return f;
+    }
+    glm::vec3 vec(bool rawFloats) {
+        if (rawFloats) return {raw(), raw(), raw()};
+        const float x = lattice(), y = lattice();
+        return {x, y, lattice()};
+    }
+
+private:
+    const std::uint8_t* data_;
+    std::size_t size_, at_ = 0;
+};
+
+[[noreturn]] void fail(const std::string& what) {
+    std::fprintf(stderr, "fuzz_grid_trace: %s\n", what.c_str());
+    std::abort();
+}
+
+bool inside(const glm::vec3& p, const glm::vec3& centre, const glm::vec3& half) {
+    const glm::vec3 d = glm::abs(p - centre);
+    const float margin = 1e-3f;  // on a wall is not inside, but too close to call
+    return d.x < half.x + margin && d.y < half.y + margin && d.z < half.z + margin;
+}
+
+void checkInvariants(const ModuleFrame& m, std::size_t lights, std::size_t triangles) {
+    if (!m.result.ok()) {
+        if (m.result.status != Status::kInvalidArgument || m.result.message.empty())
+            fail("frame failed without a clear reason: " + m.result.message);
+        return;
+    }
+    if (m.stats.skippedTriangles > triangles) fail("more triangles skipped than given");
+    const std::size_t n = m.ids.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool background = m.ids[i] == kNoTriangle;
+        if (!background && m.ids[i] >= triangles) fail("triangle id out of range");
+        if (background != (std::isinf(m.depth[i]) && m.depth[i] > 0.0f))
+            fail("depth and id disagree about the background");
+        for (std::size_t l = 0; l < lights; ++l) {
+            const std::uint8_t v = m.masks[l * n + i];
+            if (v != 0 && v != 128 && v != 255) fail("mask value not 0/128/255");
+            if (background != (v == 128)) fail("mask 128 exactly on the background");
+        }
+    }
+}
+
+// Ties the reference does not name (both found by this fuzzer; reported to the reference's
+// owner): the module's triangle is one the eye ray misses by a rounding, nearer than or as
+// near as the reference's hit. (1) At the same depth, where the planes of two triangles meet
+// along the edge the ray grazes: EyeHit::edgeMargin counts near misses only of strictly
+// nearer triangles. (2) Nearer, for a triangle with vertices behind the eye: there
+// OriginView::missDistance reports 0.05-0.9 for a miss by 1e-18, even when the
+// reference then sees the background. Such pixels take the
+// reference's answer here (in every output) so that the comparison judges the rest.
+ModuleFrame excuseUnnamedTies(const TestScene& scene, const reference::Frame& ref,
+                              const ModuleFrame& m, std::size_t lightCount) {
+    ModuleFrame out = m;
+    const reference::Triangles tris = reference::toDouble(scene.input());
+    const reference::OriginView fromEye(tris, ref.camera.eye);
+    const std::size_t n = m.ids.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const reference::EyeHit& h = ref.eye[i];
+        if (m.ids[i] == h.triangle || m.ids[i] == kNoTriangle || isEyeTie(h)) continue;
+        const glm::dvec3 d = ref.camera.direction(std::uint32_t(i % ref.camera.width),
+                                                  std::uint32_t(i / ref.camera.width));
+        const reference::LineTest t = fromEye.test(m.ids[i], d);
+        const bool asNear = t.t > 0.0 && (!h.hit() || t.t <= h.distance * (1.0 + kEyeTie));
+        if (!(std::abs(t.edge) < kEyeTie) || !asNear) continue;
+        out.ids[i] = h.triangle;
+        out.depth[i] = h.hit() ? float(h.distance) : INFINITY;
+        for (std::size_t l = 0; l < lightCount; ++l)
+            out.masks[l * n + i] = reference::maskValue(h, ref.shadows[l][i]);
+    }
+    return out;
+}
+
+// The same blind spot for shadow rays: a lit answer's edge margin comes from missDistance
+// too. A mask mismatch where the shadow segment grazes (within the tie distance) a triangle
+// crossed between the light and the point is a tie; so is an occluder crossing nearer the
+// point than its rounding (reference_compare.h, illConditionedOccluder). The pixel takes the
+// reference's answer.
+template <class View, class Ray>
+bool grazesAnOccluder(const View& view, std::uint32_t hitTriangle, const Ray& ray, double tie) {
+    for (std::size_t k = 0; k < view.size(); ++k) {
+        if (k == hitTriangle) continue;
+        const reference::LineTest t = view.test(k, ray);
+        if (std::abs(t.edge) < tie && t.t > 0.0 && t.t < 1.0 + kEndTie) return true;
+    }
+    return false;
+}
+
+void excuseUnnamedShadowTies(const TestScene& scene, const reference::Frame& ref,
+                             std::span<const Light> lights, ModuleFrame& m) {
+    const reference::Triangles tris = reference::toDouble(scene.input());
+    const std::size_t n = m.ids.size();
+    for (std::size_t l = 0; l < lights.size(); ++l) {
+        const Light& light = lights[l];
+        const bool sun = light.type == LightType::kDirectional;
+        const reference::OriginView fromPoint(tris, glm::dvec3(light.position));
+        const reference::ParallelView fromSun(tris, glm::dvec3(light.direction),
+                                              reference::sceneScale(tris));
+        for (std::size_t i = 0; i < n; ++i) {
+            const reference::EyeHit& h = ref.eye[i];
+            const reference::ShadowHit& sh = ref.shadows[l][i];
+            if (!h.hit() || m.ids[i] != h.triangle) continue;
+            const std::uint8_t want = reference::maskValue(h, sh);
+            if (m.masks[l * n + i] == want || isShadowTie(h, sh, ref.camera.eye, light)) continue;
+            const double tie =
+                kShadowTie * shadowUncertainty(h, sh, ref.camera.eye, glm::dvec3(light.position));
+            const bool grazes = sun ? grazesAnOccluder(fromSun, h.triangle, h.point, tie)
+                                    : grazesAnOccluder(fromPoint, h.triangle,
+                                                       h.point - glm::dvec3(light.position), tie);
+            if (grazes || illConditionedOccluder(tris, light, sh)) m.masks[l * n + i] = want;
+        }
+    }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    Bytes in(data, size);
+    Camera cam;
+    cam.width = 1 + in.next() % 24;
+    cam.height = 1 + in.next() % 24;
+    Options options;
+    options.eyeTileSize = 4 + in.next() % 61;
+    options.cubeFaceResolution = 1 + in.next() % 24;
+    options.spotResolution = 1 + in.next() % 24;
+    options.directionalResolution = 1 + in.next() % 24;
+    const std::uint8_t mode = in.next();
+    const bool rawFloats = (mode & 0x80) != 0;
+
+    std::vector<Light> lights(1 + in.next() % 3);
+    for (Light& l : lights) {
+        const std::uint8_t kind = in.next() % 3;
+        l.type = kind == 0   ? LightType::kPoint
+                 : kind == 1 ? LightType::kSpot
+                             : LightType::kDirectional;
+        l.position = in.vec(rawFloats);
+        l.direction = in.vec(rawFloats);
+        if (l.direction == glm::vec3(0.0f)) l.direction = {0, -1, 0};
+        l.coneAngleDegrees = float(1 + in.next() % 170);
+    }
+    cam.eye = in.vec(rawFloats);
+    cam.target = in.vec(rawFloats);
+    cam.fovYDegrees = float(5 + in.next() % 150);
+
+    TestScene scene;
+    bool eyeInsideClosed = false;
+    for (int b = in.next() % 3; b > 0; --b) {
+        const glm::vec3 centre = in.vec(false);
+        const glm::vec3 half(0.25f + float(in.next() % 16) / 8.0f,
+                             0.25f + float(in.next() % 16) / 8.0f,
+                             0.25f + float(in.next() % 16) / 8.0f);
+        scene.add(transformed(box(half), glm::translate(glm::mat4(1.0f), centre)), true);
+        eyeInsideClosed = eyeInsideClosed || inside(cam.eye, centre, half);
+    }
+    for (int t = 0; t < 64 && !in.done(); ++t) {
+        const glm::vec3 a = in.vec(rawFloats), b = in.vec(rawFloats), c = in.vec(rawFloats);
+        scene.positions.insert(scene.positions.end(), {a, b, c});
+        scene.flags.push_back(0);
+    }
+
+    SerialScheduler serial;
+    const ModuleFrame m = renderWithModule(scene.input(), cam, lights, options, serial);
+    checkInvariants(m, lights.size(), scene.triangleCount());
+    // The reference rules only on lattice scenes with a valid camera and the eye outside every
+    // closed box (from inside, the module's front-face culling of casters does not shadow
+    // receivers inside the box: docs/robustness.md).
+    if (rawFloats || eyeInsideClosed || !m.result.ok()) return 0;
+    const reference::Frame ref =
+        reference::renderFrame(reference::toDouble(scene.input()), cam, lights, 1);
+    if (ref.eye.size() != m.ids.size()) return 0;  // the reference rejects the camera
+    ModuleFrame judged = excuseUnnamedTies(scene, ref, m, lights.size());
+    excuseUnnamedShadowTies(scene, ref, lights, judged);
+    std::vector<Tally> tallies = {compareEye(ref, judged)};
+    tallies.back().label = "eye";
+    for (std::size_t l = 0; l < lights.size(); ++l) {
+        tallies.push_back(compareMask(ref, judged, l, lights[l]));
+        tallies.back().label = "mask of light " + std::to_string(l);
+    }
+    for (const Tally& t : tallies) {
+        if (t.beyondTies == 0) continue;
+        std::string detail = t.summary();
+        for (const std::string& b : t.beyond)
+            detail += "\n  " + b;
+        // GNOMON_FUZZ_DISAGREEMENTS=report: print and go on (scripts/run-sanitizers.sh, so a
+        // short CI run fails on crashes, sanitizer reports and broken invariants only; the
+        // known classes of reference blind spots are in docs/robustness.md).
+        static const bool reportOnly = [] {
+            const char* v = std::getenv("GNOMON_FUZZ_DISAGREEMENTS");
+            return v && std::string(v) == "report";
+        }();
+        if (!reportOnly) fail("module and reference disagree beyond ties: " + detail);
+        static int reported = 0;
+        if (reported++ < 20)
+            std::fprintf(stderr, "fuzz_grid_trace: disagreement (reported, not fatal): %s\n",
+                         detail.c_str());
+    }
+    return 0;
+}

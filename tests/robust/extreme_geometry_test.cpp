@@ -1,0 +1,148 @@
+// Extreme but valid geometry against the brute-force reference: 200,000 tiny triangles inside
+// one eye tile (a million would take the O(rays x triangles) reference minutes; 200k already
+// puts ~50 triangles behind every pixel of the tile), and a scene placed around 1e6 from the
+// origin, where float positions are quantised to 1/16.
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "brute_force_tracer.h"
+#include "reference_compare.h"
+#include "test_scenes.h"
+
+namespace gnomon::testing {
+namespace {
+
+Camera sized(Camera c, std::uint32_t w, std::uint32_t h) {
+    c.width = w;
+    c.height = h;
+    return c;
+}
+
+TEST(ExtremeGeometry, TwoHundredThousandTinyTrianglesInOneTile) {
+    constexpr std::size_t kCount = 200000;
+    constexpr float kSize = 0.004f;
+    // A 3 x 3 tile image (tile 64); the eye looks at the cloud from 8 away with a 20-degree
+    // field of view: one pixel is ~0.014 across there, the cloud (0.5 wide) covers ~36 pixels
+    // in the middle of the centre tile (64..127), away from its borders.
+    const Camera cam = sized(view({0, 0, 8}, {0, 0, 0}, 20.0f), 192, 192);
+    TestScene s;
+    s.name = "tiny triangles";
+    std::mt19937 rng(12345);
+    std::uniform_real_distribution<float> pos(-0.25f, 0.25f), dir(-1.0f, 1.0f);
+    for (std::size_t i = 0; i < kCount; ++i) {
+        const glm::vec3 c(pos(rng), pos(rng), pos(rng));
+        const glm::vec3 a(dir(rng), dir(rng), dir(rng)), b(dir(rng), dir(rng), dir(rng));
+        s.positions.insert(s.positions.end(), {c, c + kSize * a, c + kSize * b});
+        s.flags.push_back(0);
+    }
+    // A ground behind the cloud catches its shadow.
+    s.add(grid({-3, -3, -1}, {6, 0, 0}, {0, 6, 0}, 2, 2), false);
+    const std::vector<Light> lights = {pointLight({1.5f, 2, 3}),
+                                       spotLight({-1, -1.5f, 3}, {0.3f, 0.4f, -1}, 40.0f)};
+    SerialScheduler serial;
+    const ModuleFrame m = renderWithModule(s.input(), cam, lights, {}, serial);
+    ASSERT_TRUE(m.result.ok()) << m.result.message;
+    std::printf(
+        "[tiny triangles] %zu triangles: %llu eye refs, %llu light refs, %zu grid bytes, "
+        "%llu skipped\n",
+        s.triangleCount(), (unsigned long long)m.stats.eyeTriangleRefs,
+        (unsigned long long)m.stats.lightTriangleRefs, m.stats.gridBytes,
+        (unsigned long long)m.stats.skippedTriangles);
+    // Random corners may be nearly collinear but not exactly: nothing is skipped, and every
+    // tiny triangle sits in the centre tile alone (the ground's 8 add at most 9 tiles each).
+    EXPECT_EQ(m.stats.skippedTriangles, 0u);
+    EXPECT_GE(m.stats.eyeTriangleRefs, kCount);
+    EXPECT_LE(m.stats.eyeTriangleRefs, kCount + 8 * 9);
+
+    // The reference at every pixel of the cloud's rows and columns through the tile's centre
+    // and on a grid of every 4th pixel of the tile (~1100 rays of 200k triangles each).
+    std::vector<std::uint32_t> pixels;
+    for (std::uint32_t y = 64; y < 128; ++y)
+        for (std::uint32_t x = 64; x < 128; ++x)
+            if ((x % 4 == 0 && y % 4 == 0) || x == 96 || y == 96) pixels.push_back(y * 192 + x);
+    // ~50 triangles behind each pixel put an edge within the tie distance of many rays: ties
+    // are intrinsic to the density here (measured 15% of eye rays, 5% of shadow rays).
+    expectPixelsMatchReference("200k tiny triangles in one tile", s.input(), cam, lights, m, pixels,
+                               {.maxTieFraction = 0.3});
+}
+
+TEST(ExtremeGeometry, SceneAroundOneMillionFromTheOrigin) {
+    // The boxes scene moved by ~1e6 on every axis (vertices, eye and lights), then scaled by 16
+    // so that one float step there (1/16) is 1/256 of a unit box: quantised, but still boxes.
+    const TestScene base = generatedScene("boxes");
+    const glm::vec3 offset(1.0e6f, -1.0e6f, 0.75e6f);
+    const float scale = 16.0f;
+    auto move = [&](const glm::vec3& p) { return offset + scale * p; };
+    TestScene s = base;
+    for (glm::vec3& p : s.positions)
+        p = move(p);
+    for (Light& l : s.lights)
+        if (l.type != LightType::kDirectional) l.position = move(l.position);
+    for (std::size_t v = 0; v < base.views.size(); ++v) {
+        Camera cam = sized(base.views[v], 128, 96);
+        cam.eye = move(cam.eye);
+        cam.target = move(cam.target);
+        const std::string label = "boxes around 1e6, view " + std::to_string(v);
+        // Eye rays: held to the reference's tie policy like any other scene.
+        expectFrameMatchesReference(label, s.input(), cam, {});
+
+        // Shadows: a float shading point there is only good to ~1e6 * 2^-24 = 0.06, far above
+        // what the tie policy can certify (its margins saturate at 1e-3), so every mask pixel
+        // is a tie to it. Counted instead, by kind: mismatches within a pixel of a reference
+        // shadow boundary (a boundary moved by the point's rounding), false light next to an
+        // occluder (the shadow ray starts a rounding bound, ~0.7 here, off the surface), and
+        // false shadow with no occluder at all (docs/robustness.md: the spot cone re-tested at
+        // the offset point). Only the total is held to a limit until the last kind is fixed.
+        SerialScheduler serial;
+        const ModuleFrame m = renderWithModule(s.input(), cam, s.lights, {}, serial);
+        ASSERT_TRUE(m.result.ok()) << m.result.message;
+        const reference::Frame ref =
+            reference::renderFrame(reference::toDouble(s.input()), cam, s.lights);
+        const int w = int(cam.width), h = int(cam.height);
+        for (std::size_t l = 0; l < s.lights.size(); ++l) {
+            auto want = [&](std::size_t j) {
+                return reference::maskValue(ref.eye[j], ref.shadows[l][j]);
+            };
+            std::size_t compared = 0, mismatches = 0, nearBoundary = 0, falseLight = 0,
+                        falseShadow = 0;
+            for (int y = 0; y < h; ++y) {
+                for (int x = 0; x < w; ++x) {
+                    const std::size_t i = std::size_t(y) * w + x;
+                    if (m.ids[i] != ref.eye[i].triangle || !ref.eye[i].hit()) continue;
+                    ++compared;
+                    const std::uint8_t got = m.masks[l * m.ids.size() + i];
+                    if (got == want(i)) continue;
+                    ++mismatches;
+                    bool near = false;
+                    for (int dy = -1; dy <= 1; ++dy)
+                        for (int dx = -1; dx <= 1; ++dx) {
+                            const int nx = x + dx, ny = y + dy;
+                            if (nx >= 0 && ny >= 0 && nx < w && ny < h)
+                                near = near || want(std::size_t(ny) * w + nx) == got;
+                        }
+                    if (near)
+                        ++nearBoundary;
+                    else if (got == 255)
+                        ++falseLight;
+                    else
+                        falseShadow += !ref.shadows[l][i].occluded;
+                }
+            }
+            std::printf(
+                "[1e6] %s light %zu: %zu compared, %zu mismatches: %zu within a pixel of "
+                "a boundary, %zu false light, %zu false shadow without an occluder\n",
+                label.c_str(), l, compared, mismatches, nearBoundary, falseLight, falseShadow);
+            EXPECT_LE(mismatches, compared / 10) << label << " light " << l;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace gnomon::testing
