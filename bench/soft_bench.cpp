@@ -408,16 +408,19 @@ void writeSoftMarkdown(std::ostream& out, const std::vector<SoftBenchRow>& rows)
                 << " |||||||||\n";
             continue;
         }
-        std::snprintf(
-            line, sizeof line,
-            "| %s | %u | %llu | %.1f | %.2f | %s | %s | %.2f | %.2f (%llu) | %.2f "
-            "(%llu) | %.2f | %.4f |\n",
-            r.scene.c_str(), r.threads, static_cast<unsigned long long>(r.rays), r.gnomonShadowMs,
-            r.gnomonMrays, r.embreeError.empty() ? std::to_string(r.embreeShadowMs).c_str() : "-",
-            r.embreeError.empty() ? std::to_string(r.embreeMrays).c_str() : "-", r.cellsPerRay,
-            r.regularCellsPerRay, static_cast<unsigned long long>(r.regularCells),
-            r.regularFaceCellsPerRay, static_cast<unsigned long long>(r.regularFaceCells),
-            r.testsPerRay, r.meanAbsDifference);
+        char embreeMs[32] = "-", embreeMrays[32] = "-";
+        if (r.embreeError.empty()) {
+            std::snprintf(embreeMs, sizeof embreeMs, "%.1f", r.embreeShadowMs);
+            std::snprintf(embreeMrays, sizeof embreeMrays, "%.2f", r.embreeMrays);
+        }
+        std::snprintf(line, sizeof line,
+                      "| %s | %u | %llu | %.1f | %.2f | %s | %s | %.2f | %.2f (%llu) | %.2f "
+                      "(%llu) | %.2f | %.4f |\n",
+                      r.scene.c_str(), r.threads, static_cast<unsigned long long>(r.rays),
+                      r.gnomonShadowMs, r.gnomonMrays, embreeMs, embreeMrays, r.cellsPerRay,
+                      r.regularCellsPerRay, static_cast<unsigned long long>(r.regularCells),
+                      r.regularFaceCellsPerRay, static_cast<unsigned long long>(r.regularFaceCells),
+                      r.testsPerRay, r.meanAbsDifference);
         out << line;
     }
     out << "\nLight SPECs (gnomon-render --light):";

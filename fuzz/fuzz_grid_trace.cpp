@@ -96,8 +96,8 @@ void checkInvariants(const ModuleFrame& m, std::size_t lights, std::size_t trian
 // along the edge the ray grazes: EyeHit::edgeMargin counts near misses only of strictly
 // nearer triangles. (2) Nearer, for a triangle with vertices behind the eye: there
 // OriginView::missDistance reports 0.05-0.9 for a miss by 1e-18, even when the
-// reference then sees the background. Such pixels take the
-// reference's answer here (in every output) so that the comparison judges the rest.
+// reference then sees the background. (3) The eye lies on a triangle (see below). Such pixels take
+// the reference's answer here (in every output) so that the comparison judges the rest.
 ModuleFrame excuseUnnamedTies(const TestScene& scene, const reference::Frame& ref,
                               const ModuleFrame& m, std::size_t lightCount) {
     ModuleFrame out = m;
@@ -106,12 +106,18 @@ ModuleFrame excuseUnnamedTies(const TestScene& scene, const reference::Frame& re
     const std::size_t n = m.ids.size();
     for (std::size_t i = 0; i < n; ++i) {
         const reference::EyeHit& h = ref.eye[i];
-        if (m.ids[i] == h.triangle || m.ids[i] == kNoTriangle || isEyeTie(h)) continue;
-        const glm::dvec3 d = ref.camera.direction(std::uint32_t(i % ref.camera.width),
-                                                  std::uint32_t(i / ref.camera.width));
-        const reference::LineTest t = fromEye.test(m.ids[i], d);
-        const bool asNear = t.t > 0.0 && (!h.hit() || t.t <= h.distance * (1.0 + kEyeTie));
-        if (!(std::abs(t.edge) < kEyeTie) || !asNear) continue;
+        if (m.ids[i] == h.triangle || isEyeTie(h)) continue;
+        // (3) The eye on the hit triangle: the reference's t > 0 holds by a rounding (a hit
+        // at ~1e-16), where the module clips the triangle at its near plane.
+        const bool eyeOnIt = h.hit() && h.distance < 1e-9 * (1.0 + glm::length(ref.camera.eye));
+        if (!eyeOnIt) {
+            if (m.ids[i] == kNoTriangle) continue;
+            const glm::dvec3 d = ref.camera.direction(std::uint32_t(i % ref.camera.width),
+                                                      std::uint32_t(i / ref.camera.width));
+            const reference::LineTest t = fromEye.test(m.ids[i], d);
+            const bool asNear = t.t > 0.0 && (!h.hit() || t.t <= h.distance * (1.0 + kEyeTie));
+            if (!(std::abs(t.edge) < kEyeTie) || !asNear) continue;
+        }
         out.ids[i] = h.triangle;
         out.depth[i] = h.hit() ? float(h.distance) : INFINITY;
         for (std::size_t l = 0; l < lightCount; ++l)

@@ -7,8 +7,6 @@ add_subdirectory(shadows)
 if(TARGET gnomon::engine)
   add_subdirectory(engine)
 endif()
-# Bad and extreme input, grid memory bounds (issue 9).
-add_subdirectory(robust)
 # Masks and eye visibility against Embree 3 (libembree-dev), the independent reference.
 find_package(embree 3 QUIET)
 if(TARGET embree AND TARGET gnomon::engine)
@@ -32,3 +30,5 @@ if(TARGET gnomon_present)
     add_subdirectory(hybrid)
   endif()
 endif()
+# Bad and extreme input, grid memory bounds (issue 9).
+add_subdirectory(robust)

@@ -326,8 +326,8 @@ TEST(SoftShadows, TemporalAccumulationConvergesAndRestartsOnChange) {
 
 // The denoise trades a little blur for less noise: it must pay where noise dominates (large
 // lights, wide penumbrae) and cost little where the penumbra is narrow. At 96 x 72 the
-// penumbrae span many pixels; the reference needs fewer samples here, its own noise being far
-// below that of 8 rays.
+// penumbrae span many pixels; the reference needs fewer samples here (144), its own noise being
+// far below that of 8 rays.
 struct DenoiseCase {
     SoftCase c;
     double maxRatio;  ///< denoised error over raw error must stay below this
@@ -348,7 +348,7 @@ TEST(SoftShadows, DenoiseLowersTheErrorOfEightRaysWherePenumbraeAreWide) {
         SoftCase& c = d.c;
         c.camera.width = 96;
         c.camera.height = 72;
-        const SoftReference ref = softReference(c.scene.input(), c.camera, c.light, 256);
+        const SoftReference ref = softReference(c.scene.input(), c.camera, c.light, 144);
         Options o = softOptions(8);
         const ModuleFrame raw = renderSoft(c, o);
         o.softDenoise = true;
@@ -387,9 +387,7 @@ TEST(SoftShadows, FramesAreBitwiseTheSameForAnyWorkerCount) {
 
 TEST(SoftShadows, SteadyStateFramesMakeNoHeapAllocation) {
     if (!kCountsAllocations) GTEST_SKIP() << "sanitizer build: operator new not counted";
-    // Without alpha masks: validateAlpha (shadow_system.cpp) names every mask in a string
-    // each frame, which allocates whatever the shadow mode.
-    const SoftCase c = softCases()[1];
+    const SoftCase c = softCases()[2];  // alpha-cut leaves: the alpha path too
     for (bool post : {false, true}) {
         Options o = softOptions(8);
         o.softDenoise = o.softTemporal = o.softRegularGridStats = post;
