@@ -10,4 +10,4 @@ add_test(NAME packaging
                  ${CMAKE_CURRENT_BINARY_DIR}/work ${CMAKE_COMMAND} ${CMAKE_GENERATOR}
                  ${CMAKE_CXX_COMPILER})
 # Two module builds on 2 cores take about a minute.
-set_tests_properties(packaging PROPERTIES LABELS packaging TIMEOUT 300)
+set_tests_properties(packaging PROPERTIES LABELS packaging TIMEOUT 900)

@@ -11,6 +11,7 @@
 
 #include "frame/shadow_system_impl.h"
 #include "geometry/triangle_setup.h"
+#include "trace/tile_kernels.h"
 
 namespace gnomon {
 namespace detail {
@@ -165,6 +166,8 @@ RenderResult ShadowSystemImpl::renderShadowMasks(const HybridInput& input, TaskS
     frame.options = &options;
     frame.srgb = &srgb_;
     frame.output = &noOutput;
+    const TileKernels scalarKernels = tileKernelsFor(KernelIsa::kScalar);
+    frame.kernels = triangles.count <= kMaxGatherTriangles ? &kernels_ : &scalarKernels;
 
     const Clock::time_point passStart = Clock::now();
     scheduler.parallelFor(

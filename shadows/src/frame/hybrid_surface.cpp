@@ -158,9 +158,7 @@ void readHybridTile(const HybridPixels& pixels, const EyeView& view, const TileR
                 n = derivedNormal(pixels, view, x, y, c);
             }
             s.tri[p] = kUnknownTriangle;
-            s.point[p] = c.point;
-            s.normal[p] = n;
-            s.pointError[p] = DepthUnprojector::planeError(c, n);
+            s.setSurface(p, c.point, n, DepthUnprojector::planeError(c, n));
         }
     }
 }

@@ -11,7 +11,7 @@
 #include "frame/shadow_system_impl.h"
 #include "geometry/area_light.h"
 #include "geometry/triangle_setup.h"
-#include "trace/eye_raster.h"
+#include "trace/tile_kernels.h"
 
 namespace gnomon {
 namespace detail {
@@ -148,6 +148,7 @@ void ShadowSystemImpl::setOptions(const Options& o) {
     options = o;
     pendingNote_ = clampOptions(options);
     isa_ = chooseIsa(options.simd, pendingNote_);
+    kernels_ = tileKernelsFor(isa_);
 }
 
 RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskScheduler& scheduler,
@@ -255,7 +256,8 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     frame.options = &options;
     frame.srgb = &srgb_;
     frame.output = &output;
-    frame.eyeRaster = eyeRasterFor(isa_);
+    const TileKernels scalarKernels = tileKernelsFor(KernelIsa::kScalar);
+    frame.kernels = triangles.count <= kMaxGatherTriangles ? &kernels_ : &scalarKernels;
     frame.soft = soft_.tileInputs();
     // With the soft denoise or temporal pass, tiles keep their shadows and are shaded after it.
     const bool softPost = soft_.postProcessing();

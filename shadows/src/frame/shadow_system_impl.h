@@ -60,6 +60,7 @@ public:
 private:
     std::string pendingNote_;             // clamping note, reported once by the next frame
     KernelIsa isa_ = KernelIsa::kScalar;  // chosen when the options are set
+    TileKernels kernels_;                 // isa_'s tile kernels
     SrgbEncoder srgb_;
     EyeView view_;
     EyeGrid eyeGrid_;

@@ -183,8 +183,9 @@ void SoftFrame::capture(const TileFrame& frame, const TileRect& rect, const Tile
             std::copy_n(s.lit.data() + l * tilePixels + tileRow, w, lit_.data() + l * pixels + row);
         for (std::uint32_t x = 0; x < w; ++x) {
             const bool surface = s.tri[tileRow + x] != kNoTriangle;
-            guidePoint_[row + x] = s.point[tileRow + x];
-            guideNormal_[row + x] = surface ? s.normal[tileRow + x] : glm::vec3(0.0f);
+            guidePoint_[row + x] = s.point(std::uint32_t(tileRow + x));
+            guideNormal_[row + x] =
+                surface ? s.normal(std::uint32_t(tileRow + x)) : glm::vec3(0.0f);
         }
     }
 }

@@ -48,6 +48,8 @@ public:
     bool listed(std::uint32_t id) const { return refCount_[id] != 0; }
     /// Setup of a source triangle; valid only for triangles listed in some tile.
     const EyeTriangle& triangle(std::uint32_t id) const { return setup_[id]; }
+    /// The setups indexed by source triangle id, for kernels that gather them per pixel.
+    const EyeTriangle* triangles() const { return setup_.data(); }
     /// Input triangles skipped as non-finite or degenerate this frame.
     std::uint64_t skippedTriangles() const { return skipped_; }
     std::uint64_t references() const { return bins_.references(); }

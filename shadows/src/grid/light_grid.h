@@ -74,6 +74,14 @@ public:
     /// Setup of a source triangle; valid only for triangles listed in some cell.
     const LightTriangle& triangle(std::uint32_t id) const { return setup_[id]; }
 
+    // The same data by global cell index (face * cellsPerFace() + cell), for the SIMD shadow
+    // kernel (trace/shadow_local_kernel.inl), which gathers the minima per lane.
+    std::span<const std::uint32_t> cellTrianglesAt(std::uint32_t globalCell) const {
+        return bins_.cell(globalCell);
+    }
+    const float* cellMinima() const { return cellMin_.data(); }
+    const SpotCone& cone() const { return cone_; }  ///< spot lights only
+
     /// Any-hit: is the segment from the light to light + q (t in (0, 1)) blocked by a
     /// triangle of the cell other than `exclude`? q ends at the offset shading point
     /// (geometry/hit_offset.h); alpha-masked triangles are holes where their mask says so.

@@ -17,16 +17,20 @@ struct ToneRange {
 /// Linear [0, 1] to 8-bit sRGB through a table (4096 steps: finer than 8-bit sRGB needs near 0).
 class SrgbEncoder {
 public:
+    static constexpr int kSteps = 4096;
+
     SrgbEncoder();
     std::uint8_t encode(float linear) const {
         const float c = linear * float(kSteps);
         const int i = c > 0.0f ? (c < float(kSteps) ? int(c + 0.5f) : kSteps) : 0;
         return table_[std::size_t(i)];
     }
+    /// The same table as int32, which a SIMD kernel gathers (shade/shade_kernel.inl).
+    const std::int32_t* wideTable() const { return wide_.data(); }
 
 private:
-    static constexpr int kSteps = 4096;
     std::array<std::uint8_t, kSteps + 1> table_;
+    std::array<std::int32_t, kSteps + 1> wide_;
 };
 
 }  // namespace gnomon::detail

@@ -8,8 +8,13 @@
 // boilerplate and keeps lane-for-lane the same IEEE operations as the scalar code; the
 // measured comparison with Highway is still to be done (issue 3).
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace gnomon::detail {
 
@@ -80,6 +85,183 @@ struct Simd {
     }
     static void store(float* p, F v) { std::memcpy(p, &v, sizeof v); }
     static void store(std::uint32_t* p, U v) { std::memcpy(p, &v, sizeof v); }
+    static void store(std::uint8_t* p, U v) {  // the low byte of every lane
+        for (int i = 0; i < N; ++i)
+            p[i] = std::uint8_t(lane(v, i));
+    }
+
+    static std::uint32_t lane(U v, int i) {
+        if constexpr (N == 1) {
+            (void)i;
+            return v;
+        } else {
+            return v[i];
+        }
+    }
+    static float lane(F v, int i) {
+        if constexpr (N == 1) {
+            (void)i;
+            return v;
+        } else {
+            return v[i];
+        }
+    }
+
+    /// |v|: clears the sign bit, as std::fabs does.
+    static F abs(F v) {
+        if constexpr (N == 1) {
+            return std::fabs(v);
+        } else {
+            return F(I(v) & 0x7fffffff);
+        }
+    }
+    /// Correctly rounded square root in every lane, the same IEEE result as std::sqrt.
+    static F sqrt(F v) {
+        if constexpr (N == 1) {
+            return std::sqrt(v);
+        }
+#if defined(__AVX512F__)
+        else if constexpr (N == 16) {
+            // The zero-masked forms: GCC 12's unmasked ones read an undefined register and
+            // trip -Wmaybe-uninitialized.
+            return F(_mm512_maskz_sqrt_ps(__mmask16(0xffff), __m512(v)));
+        }
+#endif
+#if defined(__AVX__)
+        else if constexpr (N == 8) {
+            return F(_mm256_sqrt_ps(__m256(v)));
+        }
+#endif
+#if defined(__SSE2__)
+        else if constexpr (N == 4) {
+            return F(_mm_sqrt_ps(__m128(v)));
+        }
+#endif
+        else {
+            F r;
+            for (int i = 0; i < N; ++i)
+                r[i] = std::sqrt(v[i]);
+            return r;
+        }
+    }
+    /// Lane i = base[index[i]] (indices in elements, below 2^31): the gather instruction where
+    /// the translation unit has one, else one load per lane.
+    static F gather(const float* base, I index) {
+        if constexpr (N == 1) {
+            return base[index];
+        }
+#if defined(__AVX512F__)
+        else if constexpr (N == 16) {
+            return F(_mm512_mask_i32gather_ps(_mm512_setzero_ps(), __mmask16(0xffff),
+                                              __m512i(index), base, 4));
+        }
+#endif
+#if defined(__AVX2__)
+        else if constexpr (N == 8) {
+            return F(_mm256_i32gather_ps(base, __m256i(index), 4));
+        }
+#endif
+        else {
+            F r;
+            for (int i = 0; i < N; ++i)
+                r[i] = base[index[i]];
+            return r;
+        }
+    }
+    /// gather() for a table of int32.
+    static I gatherInt(const std::int32_t* base, I index) {
+        if constexpr (N == 1) {
+            return base[index];
+        }
+#if defined(__AVX512F__)
+        else if constexpr (N == 16) {
+            return I(_mm512_mask_i32gather_epi32(_mm512_setzero_si512(), __mmask16(0xffff),
+                                                 __m512i(index), base, 4));
+        }
+#endif
+#if defined(__AVX2__)
+        else if constexpr (N == 8) {
+            return I(_mm256_i32gather_epi32(base, __m256i(index), 4));
+        }
+#endif
+        else {
+            I r;
+            for (int i = 0; i < N; ++i)
+                r[i] = base[index[i]];
+            return r;
+        }
+    }
+    // std::min and std::max lane by lane (b < a ? b : a and a < b ? b : a): a NaN in b is
+    // ignored; for operands that are not NaN they agree with std::fmin and std::fmax.
+    static F min(F a, F b) {
+        return b < a ? b : a;
+    }
+    static F max(F a, F b) {
+        return a < b ? b : a;
+    }
+    /// Truncation towards zero, for lanes within the int32 range.
+    static I toInt(F v) {
+        if constexpr (N == 1) {
+            return std::int32_t(v);
+        } else {
+            return __builtin_convertvector(v, I);
+        }
+    }
+    /// (not a) and b, for comparison masks (one lane: 0/1 values, where ~ would not do).
+    static I andNot(I a, I b) {
+        if constexpr (N == 1) {
+            return std::int32_t(a == 0) & b;
+        } else {
+            return ~a & b;
+        }
+    }
+    /// Bit i set when lane i of a comparison mask is set (its sign bit, as movemask reads it).
+    static std::uint32_t bits(I mask) {
+        if constexpr (N == 1) {
+            return mask != 0;
+        }
+#if defined(__AVX512F__)
+        else if constexpr (N == 16) {
+            return signBits16(mask);
+        }
+#endif
+#if defined(__AVX__)
+        else if constexpr (N == 8) {
+            return std::uint32_t(_mm256_movemask_ps(__m256(mask)));
+        }
+#endif
+#if defined(__SSE2__)
+        else if constexpr (N == 4) {
+            return std::uint32_t(_mm_movemask_ps(__m128(mask)));
+        }
+#endif
+        else {
+            std::uint32_t r = 0;
+            for (int i = 0; i < N; ++i)
+                r |= std::uint32_t(mask[i] < 0) << i;
+            return r;
+        }
+    }
+    /// The number of set lanes of a comparison mask.
+    static std::uint32_t count(I mask) {
+        return std::uint32_t(__builtin_popcount(bits(mask)));
+    }
+    /// True when every lane of a comparison mask is set.
+    static bool all(I mask) {
+        return bits(mask) == (N == 32 ? ~0u : (1u << N) - 1u);
+    }
+    /// True when some lane of a comparison mask is set.
+    static bool any(I mask) {
+        return bits(mask) != 0;
+    }
+
+private:
+#if defined(__AVX512F__)
+    // AVX-512F has no movepi32_mask (AVX-512DQ has): a signed compare with zero reads the sign.
+    static std::uint32_t signBits16(I mask) {
+        return std::uint32_t(_mm512_cmplt_epi32_mask(__m512i(mask), _mm512_setzero_si512()));
+    }
+#endif
 };
 
 }  // namespace gnomon::detail

@@ -3,9 +3,13 @@
 // px * cx and det / plane (contraction off), so every width gives bit-identical hits — and a
 // shared edge still evaluates to exactly opposite values in its two triangles (no cracks).
 
-template <int N>
+// Alpha-masked triangles (kAlpha) look up their mask (geometry/alpha_sample.h) in every lane
+// that would otherwise take the hit, one lane at a time: only those lookups are counted in
+// `lookups`, as an eye ray tests the mask only where the triangle is the nearest so far.
+template <int N, bool kAlpha = false>
 void rasterizeRows(const EyeTriangle& et, std::uint32_t id, const TileRect& rect,
-                   std::uint32_t stride, float* t, std::uint32_t* tri) {
+                   std::uint32_t stride, float* t, std::uint32_t* tri,
+                   const TriangleInput* alpha = nullptr, std::uint64_t* lookups = nullptr) {
     using S = Simd<N>;
     using F = typename S::F;
     using I = typename S::I;
@@ -38,8 +42,21 @@ void rasterizeRows(const EyeTriangle& et, std::uint32_t id, const TileRect& rect
             const F tt = et.det / plane;
             const F old = S::load(tRow + lx);
             const I col = lane + lx;
-            const I hit = (col >= lx0) & (col <= lx1) & (e0 >= 0.0f) & (e1 >= 0.0f) &
-                          (e2 >= 0.0f) & (plane > 0.0f) & (tt < old);
+            I hit = (col >= lx0) & (col <= lx1) & (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) &
+                    (plane > 0.0f) & (tt < old);
+            if constexpr (kAlpha) {
+                if (!S::any(hit)) continue;
+                if constexpr (N == 1) {
+                    ++*lookups;
+                    hit = alphaSolidAt(*alpha, id, e0, e1, e2);
+                } else {
+                    for (int i = 0; i < N; ++i) {
+                        if (!hit[i]) continue;
+                        ++*lookups;
+                        if (!alphaSolidAt(*alpha, id, e0[i], e1[i], e2[i])) hit[i] = 0;
+                    }
+                }
+            }
             S::store(tRow + lx, hit ? tt : old);
             const typename S::U oldId = S::load(idRow + lx);
             S::store(idRow + lx, hit ? idv : oldId);

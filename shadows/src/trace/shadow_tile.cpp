@@ -2,7 +2,8 @@
 // light is shadowed without a ray; a point nearer the light than every triangle of its cell is
 // lit without a test; otherwise one any-hit ray against the cell's triangles. The ray starts
 // at the hit moved off its surface by its error bound (geometry/hit_offset.h). Each light
-// kind and cost has its own pixel loop, so nothing branches per pixel on them.
+// kind and cost has its own pixel loop, so nothing branches per pixel on them; traced point
+// and spot lights are a SIMD kernel (trace/shadow_local_kernel.inl).
 
 #include <glm/geometric.hpp>
 
@@ -57,7 +58,7 @@ struct LocalLight {
 
     bool decided(const TileScratch& s, std::uint32_t p, const glm::vec3& q,
                  std::uint8_t& value) const {
-        if (!(glm::dot(s.normal[p], q) < 0.0f)) {
+        if (!(glm::dot(s.normal(p), q) < 0.0f)) {
             value = kShadowed;  // faces away (or edge-on)
             return true;
         }
@@ -69,38 +70,13 @@ struct LocalLight {
     }
 };
 
-void traceLocal(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l,
-                const LightGrid& grid) {
-    const LocalLight light(frame.lights[l]);
-    const TriangleInput& in = *frame.triangles;
-    forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
-        std::uint8_t value;
-        const glm::vec3 q0 = s.point[p] - light.position;  // light to surface
-        if (light.decided(s, p, q0, value)) {
-            s.shadowBackFacing += glm::dot(s.normal[p], q0) >= 0.0f;
-            return value;
-        }
-        const float d = hitOffset(s.pointError[p], maxAbs(s.point[p]), maxAbs(q0));
-        const glm::vec3 toLight = -q0 / glm::length(q0);
-        const glm::vec3 q = shadowRayStart(s.point[p], s.normal[p], toLight, d) - light.position;
-        std::uint32_t face, cell;
-        if (!grid.locate(q, face, cell)) return kShadowed;  // outside the spot cone
-        if (const float m = grid.cellMinDistance(face, cell); glm::dot(q, q) < m * m) {
-            ++s.shadowEarlyLit;  // |q| < m without the sqrt
-            return kLit;
-        }
-        ++s.shadowTraced;
-        return grid.occluded(q, face, cell, s.tri[p], in) ? kShadowed : kLit;
-    });
-}
-
 void unshadowedLocal(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l) {
     const LocalLight light(frame.lights[l]);
     forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
         std::uint8_t value;
-        const glm::vec3 q = s.point[p] - light.position;
+        const glm::vec3 q = s.point(p) - light.position;
         if (light.decided(s, p, q, value)) {
-            s.shadowBackFacing += glm::dot(s.normal[p], q) >= 0.0f;
+            s.shadowBackFacing += glm::dot(s.normal(p), q) >= 0.0f;
             return value;
         }
         return kLit;
@@ -112,12 +88,12 @@ void traceSun(const TileFrame& frame, const TileRect& rect, TileScratch& s, std:
     const glm::vec3 w = grid.direction();
     const TriangleInput& in = *frame.triangles;
     forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
-        if (!(glm::dot(s.normal[p], w) < 0.0f)) {
+        if (!(glm::dot(s.normal(p), w) < 0.0f)) {
             ++s.shadowBackFacing;
             return kShadowed;
         }
-        const float d = hitOffset(s.pointError[p], maxAbs(s.point[p]), grid.testScale());
-        const glm::vec3 x = shadowRayStart(s.point[p], s.normal[p], -w, d);
+        const float d = hitOffset(s.pointError[p], maxAbs(s.point(p)), grid.testScale());
+        const glm::vec3 x = shadowRayStart(s.point(p), s.normal(p), -w, d);
         const float pu = grid.projectU(x), pv = grid.projectV(x);
         const std::uint32_t cell = grid.locate(pu, pv);
         if (glm::dot(w, x) <= grid.cellMinDepth(cell)) {
@@ -132,7 +108,7 @@ void traceSun(const TileFrame& frame, const TileRect& rect, TileScratch& s, std:
 void unshadowedSun(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l) {
     const glm::vec3 w = frame.lights[l].direction;
     forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
-        if (!(glm::dot(s.normal[p], w) < 0.0f)) {
+        if (!(glm::dot(s.normal(p), w) < 0.0f)) {
             ++s.shadowBackFacing;
             return kShadowed;
         }
@@ -164,7 +140,7 @@ void traceShadowTile(const TileFrame& frame, const TileRect& rect, TileScratch& 
                 if (sun)
                     traceSun(frame, rect, s, l, frame.sunGrids[plan.grid]);
                 else
-                    traceLocal(frame, rect, s, l, frame.lightGrids[plan.grid]);
+                    frame.kernels->localShadows(frame, rect, s, l, frame.lightGrids[plan.grid]);
                 break;
         }
     }

@@ -54,7 +54,7 @@ void traceSoftTile(const TileFrame& frame, const TileRect& rect, TileScratch& s,
                 continue;
             }
             ++s.shadowQueries;
-            const glm::vec3 point = s.point[p], normal = s.normal[p];
+            const glm::vec3 point = s.point(p), normal = s.normal(p);
             const glm::vec3 q0 = point - light.centre;  // light centre to surface
             std::uint32_t visible = 0;
             // Penumbra width by similar triangles from the blockers found (as PCSS estimates

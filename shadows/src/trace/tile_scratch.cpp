@@ -9,10 +9,9 @@ void TileScratch::resize(std::uint32_t tileSize, std::size_t lightCount) {
     const std::size_t pixels = std::size_t(stride) * tileSize;
     t.resize(pixels);
     tri.resize(pixels);
-    point.resize(pixels);
-    normal.resize(pixels);
-    pointError.resize(pixels);
-    bary.resize(pixels);
+    for (std::vector<float>* v :
+         {&pointX, &pointY, &pointZ, &normalX, &normalY, &normalZ, &pointError, &bary1, &bary2})
+        v->resize(pixels);
     lit.resize(pixels * std::max<std::size_t>(1, lightCount));
 }
 

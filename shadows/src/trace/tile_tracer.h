@@ -29,11 +29,13 @@ namespace gnomon::detail {
 struct TileScratch {
     std::vector<float> t;            ///< hit parameter along the unnormalised pixel ray; inf: none
     std::vector<std::uint32_t> tri;  ///< hit triangle id
-    std::vector<glm::vec3> point;    ///< world-space hit point (from barycentrics)
-    std::vector<glm::vec3> normal;   ///< unit geometric normal turned towards the eye
-    std::vector<float> pointError;   ///< bound of point's distance from its plane (hit_offset.h)
-    std::vector<glm::vec2> bary;     ///< barycentrics of v1 and v2
-    std::vector<std::uint8_t> lit;   ///< light-major: 255 lit, 0 shadowed
+    // The surface of every hit as a structure of arrays, so that a kernel loads and stores N
+    // pixels of one component at once (trace/eye_resolve_kernel.inl and its readers).
+    std::vector<float> pointX, pointY, pointZ;     ///< world-space hit point (from barycentrics)
+    std::vector<float> normalX, normalY, normalZ;  ///< unit geometric normal towards the eye
+    std::vector<float> pointError;    ///< bound of point's distance from its plane (hit_offset.h)
+    std::vector<float> bary1, bary2;  ///< barycentrics of v1 and v2
+    std::vector<std::uint8_t> lit;    ///< light-major: 255 lit, 0 shadowed
     /// Row length of every buffer above: the tile edge rounded up to 16, so that a kernel
     /// vector of up to 16 lanes never leaves its row.
     std::uint32_t stride = 0;
@@ -46,6 +48,15 @@ struct TileScratch {
 
     void resize(std::uint32_t tileSize, std::size_t lightCount);
     void resetCounters();
+
+    glm::vec3 point(std::uint32_t p) const { return {pointX[p], pointY[p], pointZ[p]}; }
+    glm::vec3 normal(std::uint32_t p) const { return {normalX[p], normalY[p], normalZ[p]}; }
+    glm::vec2 bary(std::uint32_t p) const { return {bary1[p], bary2[p]}; }
+    void setSurface(std::uint32_t p, const glm::vec3& x, const glm::vec3& n, float error) {
+        pointX[p] = x.x, pointY[p] = x.y, pointZ[p] = x.z;
+        normalX[p] = n.x, normalY[p] = n.y, normalZ[p] = n.z;
+        pointError[p] = error;
+    }
 };
 
 /// Pixel rectangle [x0, x1) x [y0, y1) of a tile.
@@ -54,13 +65,30 @@ struct TileRect {
     std::uint32_t x0, y0, x1, y1;
 };
 
-/// The eye kernel (trace/eye_raster.h): one triangle into a tile's hit buffers t and tri, rows
-/// `stride` long. Only pixels of the triangle's rectangle inside `rect` change, and only where
-/// the triangle is strictly nearer.
-using EyeRasterFn = void (*)(const EyeTriangle& et, std::uint32_t id, const TileRect& rect,
-                             std::uint32_t stride, float* t, std::uint32_t* tri);
-
+struct TileFrame;
 struct SoftTileInputs;
+
+/// The SIMD kernels of the tile pass for one ISA (trace/tile_kernels.h).
+struct TileKernels {
+    /// One triangle into a tile's hit buffers t and tri, rows `stride` long. Only pixels of the
+    /// triangle's rectangle inside `rect` change, and only where the triangle is strictly nearer.
+    void (*eyeRaster)(const EyeTriangle& et, std::uint32_t id, const TileRect& rect,
+                      std::uint32_t stride, float* t, std::uint32_t* tri) = nullptr;
+    /// The same for a triangle with an alpha mask: a lane takes the hit only where the mask is
+    /// solid; `lookups` counts the mask lookups.
+    void (*eyeRasterAlpha)(const TriangleInput& in, const EyeTriangle& et, std::uint32_t id,
+                           const TileRect& rect, std::uint32_t stride, float* t, std::uint32_t* tri,
+                           std::uint64_t& lookups) = nullptr;
+    /// Barycentrics, point, normal and error bound of every hit of the tile, and the depth and
+    /// triangle-id outputs (trace/eye_resolve_kernel.inl).
+    void (*eyeResolve)(const TileFrame& frame, const TileRect& rect, TileScratch& s) = nullptr;
+    /// Hard shadows of point or spot light `light` (traced, with its grid) into the tile's lit
+    /// values and the mask output (trace/shadow_local_kernel.inl).
+    void (*localShadows)(const TileFrame& frame, const TileRect& rect, TileScratch& s,
+                         std::size_t light, const LightGrid& grid) = nullptr;
+    /// Shading and tone mapping of the tile into the colour output (shade/shade_kernel.inl).
+    void (*shade)(const TileFrame& frame, const TileRect& rect, TileScratch& s) = nullptr;
+};
 
 /// What every tile of a frame reads.
 struct TileFrame {
@@ -75,7 +103,7 @@ struct TileFrame {
     ToneRange range;
     const SrgbEncoder* srgb = nullptr;
     const FrameOutput* output = nullptr;
-    EyeRasterFn eyeRaster = nullptr;       ///< for this CPU, chosen once per ShadowSystem
+    const TileKernels* kernels = nullptr;  ///< for this CPU, chosen once per ShadowSystem
     const SoftTileInputs* soft = nullptr;  ///< the soft lights (trace/soft_tile.h), or null
 };
 

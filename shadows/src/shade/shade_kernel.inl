@@ -1,0 +1,141 @@
+// Included inside an ISA namespace by trace/tile_kernels_isa.cpp; no includes of its own.
+// Diffuse shading of one tile, N pixels of a row at a time: interpolated vertex colour times
+// (ambient + sum over lights of colour * visible * max(0, N.L)), then tone mapping with the
+// previous frame's range and sRGB encoding through the widened table (shade/tone_map.h), so the
+// whole pixel is one gather and one store. Barycentrics come from the 3D hit, so interpolation
+// is perspective-correct. Every lane runs the scalar expression's operations in order
+// (glm::normalize is v * (1 / sqrt(v . v))), so all widths agree bit for bit.
+
+template <int N>
+void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
+    using S = Simd<N>;
+    using F = typename S::F;
+    using I = typename S::I;
+    using U = typename S::U;
+    // Background: a dark blue-grey, opaque, so the PNG reads as a picture in any viewer.
+    constexpr std::uint32_t kBackground = 26u | 30u << 8 | 40u << 16 | 255u << 24;
+
+    const std::uint32_t stride = s.stride;
+    const std::size_t tilePixels = std::size_t(stride) * frame.eyeGrid->tileSize();
+    const int w = int(rect.x1 - rect.x0), h = int(rect.y1 - rect.y0);
+    const TriangleInput& in = *frame.triangles;
+    const float* colors = reinterpret_cast<const float*>(in.colors);
+    const float* normals = reinterpret_cast<const float*>(in.normals);
+    const float ambient = frame.options->ambient;
+    const float lo = frame.range.min;
+    const float scale = 1.0f / std::max(frame.range.max - frame.range.min, 1e-12f);
+    const std::int32_t* srgb = frame.srgb->wideTable();
+    const float steps = float(SrgbEncoder::kSteps);
+    std::uint8_t* color = frame.output->color;
+    const std::size_t lightCount = frame.lights.size();
+    const I lane = S::laneIndex();
+    F minIntensity = S::splat(s.minIntensity), maxIntensity = S::splat(s.maxIntensity);
+
+    // SrgbEncoder::encode, as a table index.
+    auto encode = [&](F linear) {
+        const F c = linear * steps;
+        const F clamped = c > 0.0f ? (c < steps ? c + 0.5f : S::splat(steps)) : S::splat(0.0f);
+        return S::gatherInt(srgb, S::toInt(clamped));
+    };
+
+    for (int y = 0; y < h; ++y) {
+        for (int lx = 0; lx < w; lx += N) {
+            const std::uint32_t p = std::uint32_t(y) * stride + std::uint32_t(lx);
+            const int count = w - lx < N ? w - lx : N;
+            std::uint8_t* o = color
+                                  ? color + 4 * (std::size_t(int(rect.y0) + y) * frame.view->width +
+                                                 rect.x0 + std::size_t(lx))
+                                  : nullptr;
+            const U ids = S::load(s.tri.data() + p);
+            const I surface = ((lane + lx) < w) & (ids != kNoTriangle);
+            if (!S::any(surface)) {
+                if (o)
+                    for (int i = 0; i < count; ++i)
+                        std::memcpy(o + 4 * i, &kBackground, 4);
+                continue;
+            }
+            const I vertex = (surface ? I(ids) : lane & 0) * 9;
+            const F b1 = S::load(s.bary1.data() + p), b2 = S::load(s.bary2.data() + p);
+            const F b0 = (1.0f - b1) - b2;
+            F albedo[3], n[3];
+            for (int c = 0; c < 3; ++c) {
+                albedo[c] = colors ? (b0 * S::gather(colors + c, vertex) +
+                                      b1 * S::gather(colors + 3 + c, vertex)) +
+                                         b2 * S::gather(colors + 6 + c, vertex)
+                                   : S::splat(1.0f);
+            }
+            n[0] = S::load(s.normalX.data() + p);
+            n[1] = S::load(s.normalY.data() + p);
+            n[2] = S::load(s.normalZ.data() + p);
+            if (normals) {
+                F sn[3];
+                for (int c = 0; c < 3; ++c)
+                    sn[c] = (b0 * S::gather(normals + c, vertex) +
+                             b1 * S::gather(normals + 3 + c, vertex)) +
+                            b2 * S::gather(normals + 6 + c, vertex);
+                const F len = S::sqrt((sn[0] * sn[0] + sn[1] * sn[1]) + sn[2] * sn[2]);
+                // The shading normal is flipped to the side the eye sees, like the geometric one.
+                const I flip = ((sn[0] * n[0] + sn[1] * n[1]) + sn[2] * n[2]) < 0.0f;
+                const I use = len > 0.0f;
+                for (int c = 0; c < 3; ++c)
+                    n[c] = use ? (flip ? -sn[c] / len : sn[c] / len) : n[c];
+            }
+            F irradiance[3] = {S::splat(ambient), S::splat(ambient), S::splat(ambient)};
+            const F px = S::load(s.pointX.data() + p), py = S::load(s.pointY.data() + p),
+                    pz = S::load(s.pointZ.data() + p);
+            for (std::size_t l = 0; l < lightCount; ++l) {
+                const std::uint8_t* litRow = s.lit.data() + l * tilePixels + p;
+                U lit;
+                if constexpr (N == 1) {
+                    lit = litRow[0];
+                } else {
+                    for (int i = 0; i < N; ++i)
+                        lit[i] = litRow[i];
+                }
+                const I on = lit != 0u;
+                if (!S::any(on)) continue;
+                const Light& light = frame.lights[l];
+                F toLight[3];
+                if (light.type == LightType::kDirectional) {
+                    const glm::vec3 d = -glm::normalize(light.direction);
+                    for (int c = 0; c < 3; ++c)
+                        toLight[c] = S::splat(d[c]);
+                } else {
+                    const F dx = light.position.x - px, dy = light.position.y - py,
+                            dz = light.position.z - pz;
+                    const F inv = 1.0f / S::sqrt((dx * dx + dy * dy) + dz * dz);
+                    toLight[0] = dx * inv, toLight[1] = dy * inv, toLight[2] = dz * inv;
+                }
+                // Hard shadows are 0 or 255; a soft light's value is its visible fraction,
+                // which scales its intensity (1 exactly for 255, so hard shading is unchanged).
+                const F visible = lit == 255u ? S::splat(1.0f) : S::toFloat(I(lit)) / 255.0f;
+                const F cosine = (n[0] * toLight[0] + n[1] * toLight[1]) + n[2] * toLight[2];
+                const F weight = visible * (cosine > 0.0f ? cosine : S::splat(0.0f));
+                for (int c = 0; c < 3; ++c)
+                    irradiance[c] = on ? irradiance[c] + light.color[c] * weight : irradiance[c];
+            }
+            F c[3];
+            for (int k = 0; k < 3; ++k)
+                c[k] = albedo[k] * irradiance[k];
+            const F cMin = S::min(c[0], S::min(c[1], c[2]));
+            const F cMax = S::max(c[0], S::max(c[1], c[2]));
+            minIntensity = surface ? S::min(minIntensity, cMin) : minIntensity;
+            maxIntensity = surface ? S::max(maxIntensity, cMax) : maxIntensity;
+            if (o) {
+                const I rgba = encode((c[0] - lo) * scale) | encode((c[1] - lo) * scale) << 8 |
+                               encode((c[2] - lo) * scale) << 16 | std::int32_t(255u << 24);
+                const I pixel = surface ? rgba : I{} + std::int32_t(kBackground);
+                std::int32_t lanes[N];
+                std::memcpy(lanes, &pixel, sizeof pixel);
+                std::memcpy(o, lanes, 4 * std::size_t(count));
+            }
+        }
+    }
+    float lowest = s.minIntensity, highest = s.maxIntensity;
+    for (int i = 0; i < N; ++i) {
+        lowest = std::min(lowest, S::lane(minIntensity, i));
+        highest = std::max(highest, S::lane(maxIntensity, i));
+    }
+    s.minIntensity = lowest;
+    s.maxIntensity = highest;
+}

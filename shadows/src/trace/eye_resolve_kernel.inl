@@ -1,0 +1,108 @@
+// Included inside an ISA namespace by trace/tile_kernels_isa.cpp; no includes of its own.
+// The resolve step after the eye rays of a tile: for every hit, barycentrics from the triangle's
+// edge functions (over the plane function: the accurate denominator, geometry/triangle_setup.h),
+// the world point from barycentrics (it stays on its triangle's plane far better than
+// eye + t * d would), the eye-facing normal, the point's error bound (geometry/hit_offset.h),
+// and the depth and triangle-id outputs. N pixels of a row at a time; a pixel's triangle data
+// is gathered per lane, or loaded once when the N pixels share a triangle, which is the common
+// case (a visible triangle of the courtyard at 1920x1200 covers ~80 pixels). Every lane runs
+// the scalar expression's IEEE operations in the same order, so all widths agree bit for bit.
+
+template <int N>
+void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
+    using S = Simd<N>;
+    using F = typename S::F;
+    using I = typename S::I;
+    using U = typename S::U;
+    static_assert(sizeof(EyeTriangle) % sizeof(float) == 0, "EyeTriangle is gathered as floats");
+    constexpr int kSetupFloats = int(sizeof(EyeTriangle) / sizeof(float));
+    constexpr int kC0 = int(offsetof(EyeTriangle, c0) / sizeof(float));
+    constexpr int kCx = int(offsetof(EyeTriangle, cx) / sizeof(float));
+    constexpr int kCy = int(offsetof(EyeTriangle, cy) / sizeof(float));
+    constexpr int kNormal = int(offsetof(EyeTriangle, normal) / sizeof(float));
+
+    const EyeView& view = *frame.view;
+    const FrameOutput& out = *frame.output;
+    const float* setup = reinterpret_cast<const float*>(frame.eyeGrid->triangles());
+    const float* positions = reinterpret_cast<const float*>(frame.triangles->positions);
+    const std::uint32_t stride = s.stride;
+    const int w = int(rect.x1 - rect.x0), h = int(rect.y1 - rect.y0);
+    const I lane = S::laneIndex();
+    const F laneF = S::toFloat(lane);
+    const F inf = S::splat(INFINITY);
+
+    for (int y = 0; y < h; ++y) {
+        const float py = float(int(rect.y0) + y) + 0.5f;
+        // The image-plane offset of the row, as EyeView::direction computes it.
+        const float rowUp = (py - view.halfHeight) * view.pixelSize;
+        for (int lx = 0; lx < w; lx += N) {
+            const std::uint32_t p = std::uint32_t(y) * stride + std::uint32_t(lx);
+            const U ids = S::load(s.tri.data() + p);
+            const I hit = ((lane + lx) < w) & (ids != kNoTriangle);
+            const std::size_t o = std::size_t(int(rect.y0) + y) * view.width + rect.x0 + lx;
+            const int count = w - lx < N ? w - lx : N;
+            if (!S::any(hit)) {
+                for (int i = 0; i < count; ++i) {
+                    if (out.depth) out.depth[o + i] = INFINITY;
+                    if (out.triangleIds) out.triangleIds[o + i] = kNoTriangle;
+                }
+                continue;
+            }
+            // Lanes without a hit read triangle 0's data and are never used.
+            const I id = hit ? I(ids) : I{};
+            const std::uint32_t first = S::lane(U(id), 0);
+            const bool shared = S::all(id == I{} + std::int32_t(first));
+            const I setupIndex = id * kSetupFloats, vertexIndex = id * 9;
+            const float* firstSetup = setup + std::size_t(first) * kSetupFloats;
+            const float* firstVertex = positions + std::size_t(first) * 9;
+            auto setupField = [&](int k) {
+                return shared ? S::splat(firstSetup[k]) : S::gather(setup + k, setupIndex);
+            };
+            auto vertexField = [&](int k) {
+                return shared ? S::splat(firstVertex[k]) : S::gather(positions + k, vertexIndex);
+            };
+
+            const F px = (S::splat(float(int(rect.x0) + lx)) + laneF) + 0.5f;
+            F e[4];
+            for (int i = 0; i < 4; ++i)
+                e[i] = (setupField(kC0 + i) + py * setupField(kCy + i)) + px * setupField(kCx + i);
+            const F inv = 1.0f / e[3];
+            const F b1 = e[1] * inv, b2 = e[2] * inv;
+            const F b0 = (1.0f - b1) - b2;
+            const F ab0 = S::abs(b0), ab1 = S::abs(b1), ab2 = S::abs(b2);
+            F error = S::splat(0.0f);
+            float* pointOut[3] = {s.pointX.data(), s.pointY.data(), s.pointZ.data()};
+            float* normalOut[3] = {s.normalX.data(), s.normalY.data(), s.normalZ.data()};
+            for (int c = 0; c < 3; ++c) {
+                const F v0 = vertexField(c), v1 = vertexField(3 + c), v2 = vertexField(6 + c);
+                S::store(pointOut[c] + p, (b0 * v0 + b1 * v1) + b2 * v2);
+                const F n = setupField(kNormal + c);
+                S::store(normalOut[c] + p, n);
+                // interpolationError(): gamma(7) (|b0| |v0| + |b1| |v1| + |b2| |v2|) . |n|
+                const F bound =
+                    gamma(7) * ((ab0 * S::abs(v0) + ab1 * S::abs(v1)) + ab2 * S::abs(v2));
+                error = c == 0 ? S::abs(n) * bound : error + S::abs(n) * bound;
+            }
+            S::store(s.bary1.data() + p, b1);
+            S::store(s.bary2.data() + p, b2);
+            S::store(s.pointError.data() + p, error);
+
+            if (out.depth) {
+                // |direction(px, py)| of EyeView, component by component.
+                const F right = (px - view.halfWidth) * view.pixelSize;
+                F d2 = S::splat(0.0f);
+                for (int c = 0; c < 3; ++c) {
+                    const F dc = (view.forward[c] + right * view.right[c]) - rowUp * view.up[c];
+                    d2 = c == 0 ? dc * dc : d2 + dc * dc;
+                }
+                const F depth = hit ? S::load(s.t.data() + p) * S::sqrt(d2) : inf;
+                float lanes[N];
+                S::store(lanes, depth);
+                std::memcpy(out.depth + o, lanes, std::size_t(count) * sizeof(float));
+            }
+            if (out.triangleIds)
+                std::memcpy(out.triangleIds + o, s.tri.data() + p,
+                            std::size_t(count) * sizeof(std::uint32_t));
+        }
+    }
+}

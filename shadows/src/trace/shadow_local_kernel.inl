@@ -1,0 +1,240 @@
+// Included inside an ISA namespace by trace/tile_kernels_isa.cpp; no includes of its own.
+// Hard shadows of one point or spot light for a tile (paper 5.2), in two steps.
+//
+// 1. N pixels of a row at a time: a surface facing away from the light, or out of its range or
+//    cone, is shadowed without a ray; otherwise the ray starts at the hit moved off its plane
+//    along the ray (geometry/hit_offset.h), is located in the light grid (the cube face by the
+//    largest component, selected not computed, as LightGrid::locate does), and is lit at once
+//    when it ends nearer the light than every triangle of its cell.
+// 2. The remaining rays are any-hit tested against their cell's triangles N rays at a time:
+//    rays wait in a few open batches keyed by cell, since the rays of neighbouring pixels
+//    mostly share a light cell (a 200^2 cube face cell spans ~9x9 pixels at 1920x1200), and a
+//    batch is tested when it is full or its slot is needed. One triangle's setup is then
+//    loaded once for N rays; a batch stops at the first triangle list entry after which all
+//    its rays are blocked.
+// The spot cone is decided on the unmoved point: the moved ray's cell is clamped to the face,
+// which covers the cone, so a point just inside the cone edge is not shadowed by its offset.
+// Any order of the rays and triangles gives the same answers: each is a boolean OR.
+
+template <int N>
+struct ShadowBatches {
+    static constexpr int kSlots = N == 1 ? 1 : 8;
+    struct Slot {
+        std::uint32_t cell = 0, count = 0;
+        float qx[N], qy[N], qz[N];
+        std::uint32_t exclude[N], pixel[N];
+    };
+    Slot slot[kSlots];
+    int next = 0;  // round-robin victim when no slot holds the cell
+};
+
+template <int N>
+void testBatch(const LightGrid& grid, const TriangleInput& in, typename ShadowBatches<N>::Slot& b,
+               std::uint8_t* lit) {
+    using S = Simd<N>;
+    using F = typename S::F;
+    using I = typename S::I;
+    using U = typename S::U;
+    F qx, qy, qz;
+    U exclude;
+    if constexpr (N == 1) {
+        qx = b.qx[0], qy = b.qy[0], qz = b.qz[0], exclude = b.exclude[0];
+    } else {
+        std::memcpy(&qx, b.qx, sizeof qx);
+        std::memcpy(&qy, b.qy, sizeof qy);
+        std::memcpy(&qz, b.qz, sizeof qz);
+        std::memcpy(&exclude, b.exclude, sizeof exclude);
+    }
+    const I lane = S::laneIndex();
+    const I active = lane < std::int32_t(b.count);
+    I blocked = active & 0;
+    const std::span<const std::uint32_t> ids = grid.cellTrianglesAt(b.cell);
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+        const std::uint32_t id = ids[k];
+        // Setups are indexed by triangle id, so a cell's are scattered over the array: fetch
+        // a few ahead (measured on the courtyard: the loads of the setups were the hot spot).
+        if (k + 4 < ids.size()) __builtin_prefetch(&grid.triangle(ids[k + 4]));
+        const LightTriangle& t = grid.triangle(id);
+        // glm::dot's order: (x x' + y y') + z z'.
+        const F e0 = (qx * t.edge[0].x + qy * t.edge[0].y) + qz * t.edge[0].z;
+        const F e1 = (qx * t.edge[1].x + qy * t.edge[1].y) + qz * t.edge[1].z;
+        const F e2 = (qx * t.edge[2].x + qy * t.edge[2].y) + qz * t.edge[2].z;
+        const F plane = (qx * t.normal.x + qy * t.normal.y) + qz * t.normal.z;
+        // t = det / (q . normal) < 1, without the division.
+        I hit =
+            active & (exclude != id) & (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) & (t.det < plane);
+        if (!S::any(hit)) continue;
+        if (hasAlpha(in, id)) {
+            if constexpr (N == 1) {
+                hit = alphaSolidAt(in, id, e0, e1, e2);
+            } else {
+                for (int i = 0; i < N; ++i)
+                    if (hit[i] && !blocked[i] && !alphaSolidAt(in, id, e0[i], e1[i], e2[i]))
+                        hit[i] = 0;
+            }
+        }
+        blocked |= hit;
+        if (S::all(blocked == active)) break;  // every ray of the batch is blocked
+    }
+    for (std::uint32_t i = 0; i < b.count; ++i)
+        lit[b.pixel[i]] = S::lane(U(blocked), int(i)) ? 0 : 255;
+    b.count = 0;
+}
+
+template <int N>
+void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l,
+                    const LightGrid& grid) {
+    using S = Simd<N>;
+    using F = typename S::F;
+    using I = typename S::I;
+    using U = typename S::U;
+    constexpr std::uint32_t kLit = 255, kShadowed = 0, kBackground = 128;
+
+    const Light& light = frame.lights[l];
+    const TriangleInput& in = *frame.triangles;
+    const float range2 = light.range > 0.0f ? light.range * light.range : INFINITY;
+    const bool cube = grid.faceCount() == 6, spot = light.type == LightType::kSpot;
+    const SpotCone& cone = grid.cone();
+    const glm::vec3 lp = grid.position();
+    const float extent = grid.extent();
+    const std::uint32_t res = grid.resolution(), cellsPerFace = grid.cellsPerFace();
+    const float resF = float(res);
+    const LightFace& face0 = grid.face(0);
+    const float* cellMin = grid.cellMinima();
+
+    const std::uint32_t stride = s.stride;
+    const std::size_t tilePixels = std::size_t(stride) * frame.eyeGrid->tileSize();
+    const int w = int(rect.x1 - rect.x0), h = int(rect.y1 - rect.y0);
+    std::uint8_t* lit = s.lit.data() + l * tilePixels;
+    const I lane = S::laneIndex();
+    ShadowBatches<N> batches;
+
+    // A cell coordinate as LightGrid's cellCoord: (x / extent + 1) / 2 * res, clamped.
+    auto cellCoord = [&](F x) {
+        F c = ((x / extent + 1.0f) * 0.5f) * resF;
+        c = c > 0.0f ? c : 0.0f;  // also NaN
+        c = c >= resF ? resF - 1.0f : c;
+        return S::toInt(c);
+    };
+    auto add = [&](std::uint32_t cell, float qx, float qy, float qz, std::uint32_t exclude,
+                   std::uint32_t pixel) {
+        using Slot = typename ShadowBatches<N>::Slot;
+        Slot* b = nullptr;
+        for (Slot& candidate : batches.slot)
+            if (candidate.count > 0 && candidate.cell == cell) b = &candidate;
+        if (!b) {
+            for (Slot& candidate : batches.slot)
+                if (candidate.count == 0) b = &candidate;
+            if (!b) {
+                b = &batches.slot[batches.next];
+                batches.next = (batches.next + 1) % ShadowBatches<N>::kSlots;
+                testBatch<N>(grid, in, *b, lit);
+            }
+            b->cell = cell;
+        }
+        b->qx[b->count] = qx, b->qy[b->count] = qy, b->qz[b->count] = qz;
+        b->exclude[b->count] = exclude, b->pixel[b->count] = pixel;
+        if (++b->count == std::uint32_t(N)) testBatch<N>(grid, in, *b, lit);
+    };
+
+    std::uint64_t queries = 0, backFacing = 0, earlyLit = 0, traced = 0;
+    for (int y = 0; y < h; ++y) {
+        for (int lx = 0; lx < w; lx += N) {
+            const std::uint32_t p = std::uint32_t(y) * stride + std::uint32_t(lx);
+            const U ids = S::load(s.tri.data() + p);
+            const I surface = ((lane + lx) < w) & (ids != kNoTriangle);
+            U value = S::splat(kBackground);
+            if (!S::any(surface)) {
+                S::store(lit + p, value);
+                continue;
+            }
+            const F px = S::load(s.pointX.data() + p), py = S::load(s.pointY.data() + p),
+                    pz = S::load(s.pointZ.data() + p);
+            const F nx = S::load(s.normalX.data() + p), ny = S::load(s.normalY.data() + p),
+                    nz = S::load(s.normalZ.data() + p);
+            const F qx0 = px - lp.x, qy0 = py - lp.y, qz0 = pz - lp.z;  // light to surface
+            const F facing = (nx * qx0 + ny * qy0) + nz * qz0;
+            const F len2 = (qx0 * qx0 + qy0 * qy0) + qz0 * qz0;
+            I open = surface & (facing < 0.0f) & (len2 <= range2);
+            if (spot) {
+                const F d = (cone.axis.x * qx0 + cone.axis.y * qy0) + cone.axis.z * qz0;
+                open &= (d > 0.0f) & (d >= cone.cosHalfAngle * S::sqrt(len2));
+            }
+            queries += S::count(surface);
+            backFacing += S::count(surface & (facing >= 0.0f));
+            value = surface ? S::splat(kShadowed) : value;
+            I trace = lane & 0, cell = lane & 0;
+            F qx = S::splat(0.0f), qy = qx, qz = qx;
+            if (S::any(open)) {
+                // hitOffset(pointError, maxAbs(point), maxAbs(q0)), then shadowRayStart.
+                const F pointScale = S::max(S::abs(px), S::max(S::abs(py), S::abs(pz)));
+                const F testScale = S::max(S::abs(qx0), S::max(S::abs(qy0), S::abs(qz0)));
+                const F d =
+                    (S::load(s.pointError.data() + p) + (4.0f * kUnitRoundoff) * pointScale) +
+                    kTestRounding * testScale;
+                const F len = S::sqrt(len2);
+                const F tx = -qx0 / len, ty = -qy0 / len, tz = -qz0 / len;
+                const F cosine = (nx * tx + ny * ty) + nz * tz;
+                const F along = S::min(d / cosine, kMaxAlongRay * d);
+                const F normal = S::max(S::splat(0.0f), d - along * cosine);
+                qx = ((px + along * tx) + normal * nx) - lp.x;
+                qy = ((py + along * ty) + normal * ny) - lp.y;
+                qz = ((pz + along * tz) + normal * nz) - lp.z;
+                // The face and the face coordinates (u, v, depth).
+                I faceIndex = lane & 0;
+                F u, v, depth;
+                if (cube) {
+                    const F ax = S::abs(qx), ay = S::abs(qy), az = S::abs(qz);
+                    const I kx = (ax >= ay) & (ax >= az);
+                    const I ky = S::andNot(kx, ay >= az);
+                    const F qk = kx ? qx : (ky ? qy : qz);
+                    u = kx ? qy : (ky ? qz : qx);
+                    v = kx ? qz : (ky ? qx : qy);
+                    const I negative = qk < 0.0f;
+                    depth = negative ? -qk : qk;
+                    faceIndex = (kx ? lane & 0 : (ky ? (lane & 0) + 2 : (lane & 0) + 4)) +
+                                (negative ? (lane & 0) + 1 : lane & 0);
+                    open &= qk != 0.0f;  // q == 0: no direction (LightGrid::locate)
+                } else {
+                    u = (face0.u.x * qx + face0.u.y * qy) + face0.u.z * qz;
+                    v = (face0.v.x * qx + face0.v.y * qy) + face0.v.z * qz;
+                    depth = (face0.w.x * qx + face0.w.y * qy) + face0.w.z * qz;
+                    open &= depth > 0.0f;
+                }
+                cell = faceIndex * std::int32_t(cellsPerFace) +
+                       cellCoord(v / depth) * std::int32_t(res) + cellCoord(u / depth);
+                cell = open ? cell : lane & 0;
+                const F m = S::gather(cellMin, cell);
+                const I early = open & (((qx * qx + qy * qy) + qz * qz) < m * m);
+                trace = S::andNot(early, open);
+                earlyLit += S::count(early);
+                traced += S::count(trace);
+                value = early ? S::splat(kLit) : value;
+            }
+            // Stored before the traced lanes join their batches: a batch may be tested (and
+            // write its lanes) right away.
+            S::store(lit + p, value);
+            if (S::any(trace)) {
+                for (int i = 0; i < N; ++i) {
+                    if (!S::lane(U(trace), i)) continue;
+                    add(S::lane(U(cell), i), S::lane(qx, i), S::lane(qy, i), S::lane(qz, i),
+                        S::lane(ids, i), p + std::uint32_t(i));
+                }
+            }
+        }
+    }
+    for (auto& b : batches.slot)
+        if (b.count > 0) testBatch<N>(grid, in, b, lit);
+
+    s.shadowQueries += queries;
+    s.shadowBackFacing += backFacing;
+    s.shadowEarlyLit += earlyLit;
+    s.shadowTraced += traced;
+    if (std::uint8_t* mask = frame.output->masks) {
+        const std::size_t imagePixels = std::size_t(frame.view->width) * frame.view->height;
+        for (int y = 0; y < h; ++y)
+            std::memcpy(mask + l * imagePixels + std::size_t(int(rect.y0) + y) * frame.view->width +
+                            rect.x0,
+                        lit + std::size_t(y) * stride, std::size_t(w));
+    }
+}

@@ -1,0 +1,50 @@
+// Compiled once per ISA (shadows/CMakeLists.txt sets GNOMON_ISA and GNOMON_ISA_LANES and the
+// matching -m flags); each copy lives in its own namespace and instantiates its own lane count.
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+
+#include "geometry/alpha_sample.h"
+#include "geometry/hit_offset.h"
+#include "grid/spot_cone.h"
+#include "shade/tone_map.h"
+#include "simd/simd_width.h"
+#include "trace/tile_kernels.h"
+
+#ifndef GNOMON_ISA
+#error "GNOMON_ISA (namespace) and GNOMON_ISA_LANES must be defined by the build"
+#endif
+
+namespace gnomon::detail::GNOMON_ISA {
+
+#include "shade/shade_kernel.inl"
+#include "trace/eye_raster_kernel.inl"
+#include "trace/eye_resolve_kernel.inl"
+#include "trace/shadow_local_kernel.inl"
+
+void rasterizeEyeTriangle(const EyeTriangle& et, std::uint32_t id, const TileRect& rect,
+                          std::uint32_t stride, float* t, std::uint32_t* tri) {
+    rasterizeRows<GNOMON_ISA_LANES>(et, id, rect, stride, t, tri);
+}
+
+void rasterizeAlphaEyeTriangle(const TriangleInput& in, const EyeTriangle& et, std::uint32_t id,
+                               const TileRect& rect, std::uint32_t stride, float* t,
+                               std::uint32_t* tri, std::uint64_t& lookups) {
+    rasterizeRows<GNOMON_ISA_LANES, true>(et, id, rect, stride, t, tri, &in, &lookups);
+}
+
+void resolveEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
+    resolveRows<GNOMON_ISA_LANES>(frame, rect, s);
+}
+
+void traceLocalShadows(const TileFrame& frame, const TileRect& rect, TileScratch& s,
+                       std::size_t light, const LightGrid& grid) {
+    traceLocalRows<GNOMON_ISA_LANES>(frame, rect, s, light, grid);
+}
+
+void shadeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
+    shadeRows<GNOMON_ISA_LANES>(frame, rect, s);
+}
+
+}  // namespace gnomon::detail::GNOMON_ISA
