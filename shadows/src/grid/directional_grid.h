@@ -62,6 +62,16 @@ public:
         return bins_.cell(cell);
     }
     float cellMinDepth(std::uint32_t cell) const { return cellMin_[cell]; }
+
+    // The projection and cell data as the SIMD shadow kernel (trace/shadow_sun_kernel.inl)
+    // evaluates them: projectU(p) = axisU() . p; locate() maps (x - minU()) * scaleU().
+    const glm::vec3& axisU() const { return u_; }
+    const glm::vec3& axisV() const { return v_; }
+    float minU() const { return minU_; }
+    float minV() const { return minV_; }
+    float scaleU() const { return scaleU_; }
+    float scaleV() const { return scaleV_; }
+    const float* cellMinima() const { return cellMin_.data(); }
     const SunTriangle& triangle(std::uint32_t id) const { return setup_[id]; }
 
     /// Any-hit: is the ray from p against the light blocked by a triangle of the cell other

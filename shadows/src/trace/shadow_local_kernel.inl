@@ -6,45 +6,22 @@
 //    along the ray (geometry/hit_offset.h), is located in the light grid (the cube face by the
 //    largest component, selected not computed, as LightGrid::locate does), and is lit at once
 //    when it ends nearer the light than every triangle of its cell.
-// 2. The remaining rays are any-hit tested against their cell's triangles N rays at a time:
-//    rays wait in a few open batches keyed by cell, since the rays of neighbouring pixels
-//    mostly share a light cell (a 200^2 cube face cell spans ~9x9 pixels at 1920x1200), and a
-//    batch is tested when it is full or its slot is needed. One triangle's setup is then
-//    loaded once for N rays; a batch stops at the first triangle list entry after which all
-//    its rays are blocked.
+// 2. The remaining rays are any-hit tested against their cell's triangles N rays at a time,
+//    gathered by cell in open batches (trace/shadow_batch.inl); a batch stops at the first
+//    triangle after which all its rays are blocked.
 // The spot cone is decided on the unmoved point: the moved ray's cell is clamped to the face,
 // which covers the cone, so a point just inside the cone edge is not shadowed by its offset.
 // Any order of the rays and triangles gives the same answers: each is a boolean OR.
 
-template <int N>
-struct ShadowBatches {
-    static constexpr int kSlots = N == 1 ? 1 : 8;
-    struct Slot {
-        std::uint32_t cell = 0, count = 0;
-        float qx[N], qy[N], qz[N];
-        std::uint32_t exclude[N], pixel[N];
-    };
-    Slot slot[kSlots];
-    int next = 0;  // round-robin victim when no slot holds the cell
-};
-
-template <int N>
-void testBatch(const LightGrid& grid, const TriangleInput& in, typename ShadowBatches<N>::Slot& b,
-               std::uint8_t* lit) {
+template <int N, class Slot>
+void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std::uint8_t* lit) {
     using S = Simd<N>;
     using F = typename S::F;
     using I = typename S::I;
     using U = typename S::U;
-    F qx, qy, qz;
-    U exclude;
-    if constexpr (N == 1) {
-        qx = b.qx[0], qy = b.qy[0], qz = b.qz[0], exclude = b.exclude[0];
-    } else {
-        std::memcpy(&qx, b.qx, sizeof qx);
-        std::memcpy(&qy, b.qy, sizeof qy);
-        std::memcpy(&qz, b.qz, sizeof qz);
-        std::memcpy(&exclude, b.exclude, sizeof exclude);
-    }
+    const F qx = batchLanes<N>(b.ray[0]), qy = batchLanes<N>(b.ray[1]),
+            qz = batchLanes<N>(b.ray[2]);
+    const U exclude = batchLanes<N>(b.exclude);
     const I lane = S::laneIndex();
     const I active = lane < std::int32_t(b.count);
     I blocked = active & 0;
@@ -76,9 +53,7 @@ void testBatch(const LightGrid& grid, const TriangleInput& in, typename ShadowBa
         blocked |= hit;
         if (S::all(blocked == active)) break;  // every ray of the batch is blocked
     }
-    for (std::uint32_t i = 0; i < b.count; ++i)
-        lit[b.pixel[i]] = S::lane(U(blocked), int(i)) ? 0 : 255;
-    b.count = 0;
+    finishBatch<N>(b, blocked, lit);
 }
 
 template <int N>
@@ -107,7 +82,8 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
     const int w = int(rect.x1 - rect.x0), h = int(rect.y1 - rect.y0);
     std::uint8_t* lit = s.lit.data() + l * tilePixels;
     const I lane = S::laneIndex();
-    ShadowBatches<N> batches;
+    ShadowBatches<N, 3> batches;
+    auto test = [&](auto& b) { testLocalBatch<N>(grid, in, b, lit); };
 
     // A cell coordinate as LightGrid's cellCoord: (x / extent + 1) / 2 * res, clamped.
     auto cellCoord = [&](F x) {
@@ -116,27 +92,6 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
         c = c >= resF ? resF - 1.0f : c;
         return S::toInt(c);
     };
-    auto add = [&](std::uint32_t cell, float qx, float qy, float qz, std::uint32_t exclude,
-                   std::uint32_t pixel) {
-        using Slot = typename ShadowBatches<N>::Slot;
-        Slot* b = nullptr;
-        for (Slot& candidate : batches.slot)
-            if (candidate.count > 0 && candidate.cell == cell) b = &candidate;
-        if (!b) {
-            for (Slot& candidate : batches.slot)
-                if (candidate.count == 0) b = &candidate;
-            if (!b) {
-                b = &batches.slot[batches.next];
-                batches.next = (batches.next + 1) % ShadowBatches<N>::kSlots;
-                testBatch<N>(grid, in, *b, lit);
-            }
-            b->cell = cell;
-        }
-        b->qx[b->count] = qx, b->qy[b->count] = qy, b->qz[b->count] = qz;
-        b->exclude[b->count] = exclude, b->pixel[b->count] = pixel;
-        if (++b->count == std::uint32_t(N)) testBatch<N>(grid, in, *b, lit);
-    };
-
     std::uint64_t queries = 0, backFacing = 0, earlyLit = 0, traced = 0;
     for (int y = 0; y < h; ++y) {
         for (int lx = 0; lx < w; lx += N) {
@@ -217,14 +172,14 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
             if (S::any(trace)) {
                 for (int i = 0; i < N; ++i) {
                     if (!S::lane(U(trace), i)) continue;
-                    add(S::lane(U(cell), i), S::lane(qx, i), S::lane(qy, i), S::lane(qz, i),
-                        S::lane(ids, i), p + std::uint32_t(i));
+                    const float ray[3] = {S::lane(qx, i), S::lane(qy, i), S::lane(qz, i)};
+                    batches.add(S::lane(U(cell), i), ray, S::lane(ids, i), p + std::uint32_t(i),
+                                test);
                 }
             }
         }
     }
-    for (auto& b : batches.slot)
-        if (b.count > 0) testBatch<N>(grid, in, b, lit);
+    batches.flush(test);
 
     s.shadowQueries += queries;
     s.shadowBackFacing += backFacing;

@@ -2,8 +2,8 @@
 // light is shadowed without a ray; a point nearer the light than every triangle of its cell is
 // lit without a test; otherwise one any-hit ray against the cell's triangles. The ray starts
 // at the hit moved off its surface by its error bound (geometry/hit_offset.h). Each light
-// kind and cost has its own pixel loop, so nothing branches per pixel on them; traced point
-// and spot lights are a SIMD kernel (trace/shadow_local_kernel.inl).
+// kind and cost has its own pixel loop, so nothing branches per pixel on them; traced lights
+// are SIMD kernels (trace/shadow_local_kernel.inl, trace/shadow_sun_kernel.inl).
 
 #include <glm/geometric.hpp>
 
@@ -83,28 +83,6 @@ void unshadowedLocal(const TileFrame& frame, const TileRect& rect, TileScratch& 
     });
 }
 
-void traceSun(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l,
-              const DirectionalGrid& grid) {
-    const glm::vec3 w = grid.direction();
-    const TriangleInput& in = *frame.triangles;
-    forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
-        if (!(glm::dot(s.normal(p), w) < 0.0f)) {
-            ++s.shadowBackFacing;
-            return kShadowed;
-        }
-        const float d = hitOffset(s.pointError[p], maxAbs(s.point(p)), grid.testScale());
-        const glm::vec3 x = shadowRayStart(s.point(p), s.normal(p), -w, d);
-        const float pu = grid.projectU(x), pv = grid.projectV(x);
-        const std::uint32_t cell = grid.locate(pu, pv);
-        if (glm::dot(w, x) <= grid.cellMinDepth(cell)) {
-            ++s.shadowEarlyLit;  // upstream of every triangle of the cell
-            return kLit;
-        }
-        ++s.shadowTraced;
-        return grid.occluded(x, pu, pv, cell, s.tri[p], in) ? kShadowed : kLit;
-    });
-}
-
 void unshadowedSun(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l) {
     const glm::vec3 w = frame.lights[l].direction;
     forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
@@ -138,7 +116,7 @@ void traceShadowTile(const TileFrame& frame, const TileRect& rect, TileScratch& 
                 break;
             case LightCost::kTraced:
                 if (sun)
-                    traceSun(frame, rect, s, l, frame.sunGrids[plan.grid]);
+                    frame.kernels->sunShadows(frame, rect, s, l, frame.sunGrids[plan.grid]);
                 else
                     frame.kernels->localShadows(frame, rect, s, l, frame.lightGrids[plan.grid]);
                 break;

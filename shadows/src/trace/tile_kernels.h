@@ -22,6 +22,8 @@ namespace gnomon::detail {
     void resolveEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s);           \
     void traceLocalShadows(const TileFrame& frame, const TileRect& rect, TileScratch& s,         \
                            std::size_t light, const LightGrid& grid);                            \
+    void traceSunShadows(const TileFrame& frame, const TileRect& rect, TileScratch& s,           \
+                         std::size_t light, const DirectionalGrid& grid);                        \
     void shadeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s);                \
     }
 GNOMON_DECLARE_TILE_KERNELS(scalar)
@@ -37,7 +39,7 @@ inline constexpr std::size_t kMaxGatherTriangles = 100'000'000;
 inline TileKernels tileKernelsFor(KernelIsa isa) {
 #define GNOMON_TILE_KERNELS(isa)                                                                \
     TileKernels{isa::rasterizeEyeTriangle, isa::rasterizeAlphaEyeTriangle, isa::resolveEyeTile, \
-                isa::traceLocalShadows, isa::shadeTile}
+                isa::traceLocalShadows,    isa::traceSunShadows,           isa::shadeTile}
 #if defined(GNOMON_SCALAR_KERNELS_ONLY)
     (void)isa;
     return GNOMON_TILE_KERNELS(scalar);

@@ -21,7 +21,9 @@ namespace gnomon::detail::GNOMON_ISA {
 #include "shade/shade_kernel.inl"
 #include "trace/eye_raster_kernel.inl"
 #include "trace/eye_resolve_kernel.inl"
+#include "trace/shadow_batch.inl"
 #include "trace/shadow_local_kernel.inl"
+#include "trace/shadow_sun_kernel.inl"
 
 void rasterizeEyeTriangle(const EyeTriangle& et, std::uint32_t id, const TileRect& rect,
                           std::uint32_t stride, float* t, std::uint32_t* tri) {
@@ -41,6 +43,11 @@ void resolveEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s
 void traceLocalShadows(const TileFrame& frame, const TileRect& rect, TileScratch& s,
                        std::size_t light, const LightGrid& grid) {
     traceLocalRows<GNOMON_ISA_LANES>(frame, rect, s, light, grid);
+}
+
+void traceSunShadows(const TileFrame& frame, const TileRect& rect, TileScratch& s,
+                     std::size_t light, const DirectionalGrid& grid) {
+    traceSunRows<GNOMON_ISA_LANES>(frame, rect, s, light, grid);
 }
 
 void shadeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {

@@ -86,6 +86,9 @@ struct TileKernels {
     /// values and the mask output (trace/shadow_local_kernel.inl).
     void (*localShadows)(const TileFrame& frame, const TileRect& rect, TileScratch& s,
                          std::size_t light, const LightGrid& grid) = nullptr;
+    /// The same for a traced directional light (trace/shadow_sun_kernel.inl).
+    void (*sunShadows)(const TileFrame& frame, const TileRect& rect, TileScratch& s,
+                       std::size_t light, const DirectionalGrid& grid) = nullptr;
     /// Shading and tone mapping of the tile into the colour output (shade/shade_kernel.inl).
     void (*shade)(const TileFrame& frame, const TileRect& rect, TileScratch& s) = nullptr;
 };

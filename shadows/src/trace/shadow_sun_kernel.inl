@@ -1,0 +1,155 @@
+// Included inside an ISA namespace by trace/tile_kernels_isa.cpp; no includes of its own.
+// Hard shadows of one directional light for a tile (issue 4, grid/directional_grid.h), in the
+// two steps of the point-light kernel (trace/shadow_local_kernel.inl): N pixels at a time,
+// facing test, the ray's start moved off the surface towards the light (geometry/hit_offset.h),
+// its light-plane cell, and lit at once when it lies upstream of every triangle of the cell;
+// then any-hit tests of the rest, N rays of one cell at a time (trace/shadow_batch.inl). The
+// expressions are DirectionalGrid's (projectU/V, locate, occluded), operation for operation.
+
+template <int N, class Slot>
+void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
+                  std::uint8_t* lit) {
+    using S = Simd<N>;
+    using F = typename S::F;
+    using I = typename S::I;
+    using U = typename S::U;
+    const F x = batchLanes<N>(b.ray[0]), y = batchLanes<N>(b.ray[1]), z = batchLanes<N>(b.ray[2]);
+    const F pu = batchLanes<N>(b.ray[3]), pv = batchLanes<N>(b.ray[4]);
+    const U exclude = batchLanes<N>(b.exclude);
+    const I active = S::laneIndex() < std::int32_t(b.count);
+    I blocked = active & 0;
+    const std::span<const std::uint32_t> ids = grid.cellTriangles(b.cell);
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+        const std::uint32_t id = ids[k];
+        if (k + 4 < ids.size()) __builtin_prefetch(&grid.triangle(ids[k + 4]));
+        const SunTriangle& t = grid.triangle(id);
+        const F e0 = t.du[0] * (pv - t.bv[0]) - t.dv[0] * (pu - t.bu[0]);
+        const F e1 = t.du[1] * (pv - t.bv[1]) - t.dv[1] * (pu - t.bu[1]);
+        const F e2 = t.du[2] * (pv - t.bv[2]) - t.dv[2] * (pu - t.bu[2]);
+        // Upstream of the ray's start: normal . (p - v0) > slack.
+        const F up =
+            (t.normal.x * (x - t.v0.x) + t.normal.y * (y - t.v0.y)) + t.normal.z * (z - t.v0.z);
+        I hit =
+            active & (exclude != id) & (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) & (up > t.slack);
+        if (!S::any(hit)) continue;
+        if (hasAlpha(in, id)) {
+            if constexpr (N == 1) {
+                hit = alphaSolidAt(in, id, e0, e1, e2);
+            } else {
+                for (int i = 0; i < N; ++i)
+                    if (hit[i] && !blocked[i] && !alphaSolidAt(in, id, e0[i], e1[i], e2[i]))
+                        hit[i] = 0;
+            }
+        }
+        blocked |= hit;
+        if (S::all(blocked == active)) break;  // every ray of the batch is blocked
+    }
+    finishBatch<N>(b, blocked, lit);
+}
+
+template <int N>
+void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l,
+                  const DirectionalGrid& grid) {
+    using S = Simd<N>;
+    using F = typename S::F;
+    using I = typename S::I;
+    using U = typename S::U;
+    constexpr std::uint32_t kLit = 255, kShadowed = 0, kBackground = 128;
+
+    const TriangleInput& in = *frame.triangles;
+    const glm::vec3 w = grid.direction(), gu = grid.axisU(), gv = grid.axisV();
+    const float testScale = grid.testScale();
+    const float minU = grid.minU(), minV = grid.minV(), scaleU = grid.scaleU(),
+                scaleV = grid.scaleV();
+    const std::uint32_t res = grid.resolution();
+    const float resF = float(res);
+    const float* cellMin = grid.cellMinima();
+
+    const std::uint32_t stride = s.stride;
+    const std::size_t tilePixels = std::size_t(stride) * frame.eyeGrid->tileSize();
+    const int width = int(rect.x1 - rect.x0), h = int(rect.y1 - rect.y0);
+    std::uint8_t* lit = s.lit.data() + l * tilePixels;
+    const I lane = S::laneIndex();
+    ShadowBatches<N, 5> batches;
+    auto test = [&](auto& b) { testSunBatch<N>(grid, in, b, lit); };
+    // DirectionalGrid's cellCoord: (x - lo) * scale, clamped to [0, res - 1].
+    auto cellCoord = [&](F x, float lo, float scale) {
+        F c = (x - lo) * scale;
+        c = c > 0.0f ? c : 0.0f;  // also NaN
+        c = c >= resF ? resF - 1.0f : c;
+        return S::toInt(c);
+    };
+
+    std::uint64_t queries = 0, backFacing = 0, earlyLit = 0, traced = 0;
+    for (int y = 0; y < h; ++y) {
+        for (int lx = 0; lx < width; lx += N) {
+            const std::uint32_t p = std::uint32_t(y) * stride + std::uint32_t(lx);
+            const U ids = S::load(s.tri.data() + p);
+            const I surface = ((lane + lx) < width) & (ids != kNoTriangle);
+            U value = S::splat(kBackground);
+            if (!S::any(surface)) {
+                S::store(lit + p, value);
+                continue;
+            }
+            const F px = S::load(s.pointX.data() + p), py = S::load(s.pointY.data() + p),
+                    pz = S::load(s.pointZ.data() + p);
+            const F nx = S::load(s.normalX.data() + p), ny = S::load(s.normalY.data() + p),
+                    nz = S::load(s.normalZ.data() + p);
+            const I open = surface & (((nx * w.x + ny * w.y) + nz * w.z) < 0.0f);
+            queries += S::count(surface);
+            backFacing += S::count(S::andNot(open, surface));
+            value = surface ? S::splat(kShadowed) : value;
+            I trace = lane & 0, cell = lane & 0;
+            F x = S::splat(0.0f), yy = x, z = x, pu = x, pv = x;
+            if (S::any(open)) {
+                // hitOffset(pointError, maxAbs(point), testScale), then shadowRayStart to -w.
+                const F pointScale = S::max(S::abs(px), S::max(S::abs(py), S::abs(pz)));
+                const F d =
+                    (S::load(s.pointError.data() + p) + (4.0f * kUnitRoundoff) * pointScale) +
+                    kTestRounding * testScale;
+                const float tx = -w.x, ty = -w.y, tz = -w.z;
+                const F cosine = (nx * tx + ny * ty) + nz * tz;
+                const F along = S::min(d / cosine, kMaxAlongRay * d);
+                const F normal = S::max(S::splat(0.0f), d - along * cosine);
+                x = (px + along * tx) + normal * nx;
+                yy = (py + along * ty) + normal * ny;
+                z = (pz + along * tz) + normal * nz;
+                pu = (gu.x * x + gu.y * yy) + gu.z * z;
+                pv = (gv.x * x + gv.y * yy) + gv.z * z;
+                cell =
+                    cellCoord(pv, minV, scaleV) * std::int32_t(res) + cellCoord(pu, minU, scaleU);
+                cell = open ? cell : lane & 0;
+                const I early =
+                    open & (((w.x * x + w.y * yy) + w.z * z) <= S::gather(cellMin, cell));
+                trace = S::andNot(early, open);
+                earlyLit += S::count(early);
+                traced += S::count(trace);
+                value = early ? S::splat(kLit) : value;
+            }
+            // Stored before the traced lanes join their batches (which may run at once).
+            S::store(lit + p, value);
+            if (S::any(trace)) {
+                for (int i = 0; i < N; ++i) {
+                    if (!S::lane(U(trace), i)) continue;
+                    const float ray[5] = {S::lane(x, i), S::lane(yy, i), S::lane(z, i),
+                                          S::lane(pu, i), S::lane(pv, i)};
+                    batches.add(S::lane(U(cell), i), ray, S::lane(ids, i), p + std::uint32_t(i),
+                                test);
+                }
+            }
+        }
+    }
+    batches.flush(test);
+
+    s.shadowQueries += queries;
+    s.shadowBackFacing += backFacing;
+    s.shadowEarlyLit += earlyLit;
+    s.shadowTraced += traced;
+    if (std::uint8_t* mask = frame.output->masks) {
+        const std::size_t imagePixels = std::size_t(frame.view->width) * frame.view->height;
+        for (int y = 0; y < h; ++y)
+            std::memcpy(mask + l * imagePixels + std::size_t(int(rect.y0) + y) * frame.view->width +
+                            rect.x0,
+                        lit + std::size_t(y) * stride, std::size_t(width));
+    }
+}
