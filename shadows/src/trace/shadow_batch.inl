@@ -8,40 +8,59 @@
 
 template <int N, int kFloats>
 struct ShadowBatches {
-    static constexpr int kSlots = N == 1 ? 1 : 8;
+    // Open cells: measured on the courtyard at 1920x1200 (one point light, 358k traced rays),
+    // 8 slots tested 65.6k batches and 1.86M triangle-list entries per frame, 16 slots 45.1k
+    // and 1.17M, 32 slots 36.2k and 0.82M. The slot search is N keys per compare.
+    static constexpr int kSlots = N == 1 ? 1 : 32;
+    static constexpr std::uint32_t kEmpty = ~0u;  // no cell index reaches it
     struct Slot {
-        std::uint32_t cell = 0, count = 0;
+        std::uint32_t cell = kEmpty, count = 0;
         float ray[kFloats][N];
         std::uint32_t exclude[N], pixel[N];
     };
+    std::uint32_t keys[kSlots];  // keys[i] == slot[i].cell, kEmpty while it holds no ray
     Slot slot[kSlots];
     int next = 0;  // round-robin victim when no slot holds the cell
+
+    ShadowBatches() {
+        for (std::uint32_t& k : keys)
+            k = kEmpty;
+    }
+
+    int find(std::uint32_t key) const {
+        using S = Simd<N>;
+        for (int c = 0; c < kSlots; c += N)
+            if (const std::uint32_t hit = S::bits(S::load(keys + c) == key))
+                return c + __builtin_ctz(hit);
+        return -1;
+    }
 
     template <class Test>
     void add(std::uint32_t cell, const float (&ray)[kFloats], std::uint32_t exclude,
              std::uint32_t pixel, Test&& test) {
-        Slot* b = nullptr;
-        for (Slot& candidate : slot)
-            if (candidate.count > 0 && candidate.cell == cell) b = &candidate;
-        if (!b) {
-            for (Slot& candidate : slot)
-                if (candidate.count == 0) b = &candidate;
-            if (!b) {
-                b = &slot[next];
+        int i = find(cell);
+        if (i < 0) {
+            i = find(kEmpty);
+            if (i < 0) {
+                i = next;
                 next = (next + 1) % kSlots;
-                test(*b);
+                test(slot[i]);
             }
-            b->cell = cell;
+            slot[i].cell = keys[i] = cell;
         }
+        Slot& b = slot[i];
         for (int k = 0; k < kFloats; ++k)
-            b->ray[k][b->count] = ray[k];
-        b->exclude[b->count] = exclude, b->pixel[b->count] = pixel;
-        if (++b->count == std::uint32_t(N)) test(*b);
+            b.ray[k][b.count] = ray[k];
+        b.exclude[b.count] = exclude, b.pixel[b.count] = pixel;
+        if (++b.count == std::uint32_t(N)) {
+            test(b);
+            keys[i] = kEmpty;
+        }
     }
     template <class Test>
     void flush(Test&& test) {
-        for (Slot& b : slot)
-            if (b.count > 0) test(b);
+        for (int i = 0; i < kSlots; ++i)
+            if (slot[i].count > 0) test(slot[i]);
     }
 };
 
