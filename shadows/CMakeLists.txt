@@ -1,5 +1,6 @@
 # gnomon::shadows — the module. GLM and the standard library only; never the engine.
 add_library(gnomon_shadows
+  src/frame/light_grids.cpp
   src/frame/shadow_system.cpp
   src/grid/bin_sort.cpp
   src/grid/eye_grid.cpp

@@ -1,6 +1,6 @@
 // Grid memory stays within the bound docs/robustness.md states, computed here from the grid
 // types' sizes: per triangle (setup), per cell (list starts, distance bounds), per reference
-// (four 32-bit arrays, grown with 50% headroom) and a fixed histogram per grid. It is held at
+// (three 32-bit arrays, grown with 50% headroom) and a fixed histogram per grid. It is held at
 // the peak: a frame with fewer references keeps the capacity of the largest one. If a grid
 // gains a buffer, this test fails until the bound (and the doc) say what it costs.
 
@@ -31,12 +31,12 @@ std::size_t bands(std::size_t cells) {
     return (cells >> shift) + 1;
 }
 
-/// One BinSort: offsets per triangle, list starts per cell, the chunk x band histogram, and
-/// four arrays of `refs` entries (cell of each reference twice, triangle once, the lists).
-std::size_t binSortBound(std::size_t triangles, std::size_t cells, std::size_t refs) {
+/// One BinSort: list starts per cell, the chunk x band histogram, and three arrays of `refs`
+/// entries (cell and triangle of each reference grouped by band, the lists).
+std::size_t binSortBound(std::size_t cells, std::size_t refs) {
     const std::size_t b = bands(cells);
     const std::size_t grown = refs + refs / 2;  // grid/grow.h headroom
-    return 4 * ((triangles + 1) + (cells + 1) + BinSort::kChunks * b + (b + 1) + 4 * grown);
+    return 4 * ((cells + 1) + BinSort::kChunks * b + (b + 1) + 3 * grown);
 }
 
 struct GridShape {
@@ -49,7 +49,7 @@ struct GridShape {
 /// `eyeRefs` in the eye grid and `lightRefs` over all light grids.
 std::size_t gridBound(const GridShape& g, std::size_t eyeRefs, std::size_t lightRefs) {
     std::size_t bytes = g.triangles * (sizeof(detail::EyeTriangle) + 4) + 8 * g.workers +
-                        binSortBound(g.triangles, g.tiles, eyeRefs);
+                        binSortBound(g.tiles, eyeRefs);
     // Light references are summed over the grids; the per-reference cost is linear, so all of
     // them may be charged to the first grid's BinSort (the others get only their fixed part).
     bool charged = false;
@@ -59,16 +59,15 @@ std::size_t gridBound(const GridShape& g, std::size_t eyeRefs, std::size_t light
         return r;
     };
     for (std::size_t cells : g.lightCells) {
+        // Setup, face rectangles, reference count and the packed distance bound.
         const std::size_t perTriangle = sizeof(detail::LightTriangle) +
-                                        detail::LightGrid::kMaxFaces * sizeof(detail::FaceRect) + 4;
-        bytes +=
-            g.triangles * perTriangle + 4 * cells + binSortBound(g.triangles, cells, chargeRefs());
+                                        detail::LightGrid::kMaxFaces * sizeof(detail::FaceRect) + 8;
+        bytes += g.triangles * perTriangle + 4 * cells + binSortBound(cells, chargeRefs());
     }
     for (std::size_t cells : g.sunCells) {
         // Setup, reference count and a 4-entry cell rectangle per triangle.
         const std::size_t perTriangle = sizeof(detail::SunTriangle) + 4 + 16;
-        bytes +=
-            g.triangles * perTriangle + 4 * cells + binSortBound(g.triangles, cells, chargeRefs());
+        bytes += g.triangles * perTriangle + 4 * cells + binSortBound(cells, chargeRefs());
     }
     return bytes;
 }
@@ -95,8 +94,8 @@ void expectWithinBound(const std::string& label, const TestScene& scene, const C
                 label.c_str(), g.triangles, refs, m.stats.gridBytes, bound);
     EXPECT_LE(m.stats.gridBytes, bound)
         << label << ": grid memory beyond the bound of docs/robustness.md; update both";
-    // Every reference really costs its four 32-bit entries: the per-reference term is not slack.
-    EXPECT_GE(m.stats.gridBytes, 16 * refs) << label;
+    // Every reference really costs its three 32-bit entries: the per-reference term is not slack.
+    EXPECT_GE(m.stats.gridBytes, 12 * refs) << label;
 }
 
 TEST(GridMemory, WithinTheStatedBoundForDefaultAndOddGrids) {

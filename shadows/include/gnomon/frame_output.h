@@ -34,8 +34,11 @@ struct LightStats {
         kCulled,      ///< its range or cone reaches no visible surface: nothing was done
     };
     Cost cost = Cost::kTraced;
-    double buildMs = 0.0;            ///< building its grid (wall clock)
-    std::uint32_t cells = 0;         ///< cells of its grid (all faces)
+    double buildMs = 0.0;     ///< building its grid (wall clock)
+    std::uint32_t cells = 0;  ///< cells of its grid (all faces)
+    /// Cells per edge of its grid (per face of a point light's cube): the option's value, or
+    /// less when the grid was over Options::maxGridReferences. 0 for soft and untraced lights.
+    std::uint32_t resolution = 0;
     std::uint64_t triangleRefs = 0;  ///< triangle references in its grid
     std::size_t gridBytes = 0;       ///< memory its grid holds
 };

@@ -38,6 +38,15 @@ struct Options {
     /// component; ties in light order); the others light the scene without shadows. 0: all.
     /// For engines that need a bounded frame time with many lights.
     std::uint32_t maxShadowedLights = 0;
+    /// Most triangle references (one triangle listed in one cell) any one grid may hold, in
+    /// [65536, 4294967295]; default 2^25 (~0.4-0.8 GB per grid at 12 bytes per reference plus
+    /// 50% growth headroom). References grow with the square of a light's resolution for
+    /// triangles larger than a cell. A point, spot or directional light's grid over the budget
+    /// is rebuilt at half the resolution until it fits (noted in RenderResult::message,
+    /// LightStats::resolution says what was used); an eye grid or a soft-shadow grid over it
+    /// fails the frame with Status::kOutOfMemory. docs/robustness.md gives the memory per
+    /// reference.
+    std::uint64_t maxGridReferences = std::uint64_t(1) << 25;
     /// Kernel instruction set; a path the CPU cannot run falls back to the widest it can.
     SimdPath simd = SimdPath::kAuto;
     /// Ambient term added to every lit or shadowed surface (linear, times the albedo).

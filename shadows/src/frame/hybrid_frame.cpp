@@ -59,65 +59,6 @@ std::uint64_t countUnusable(const TriangleInput& in, TaskScheduler& scheduler,
 
 }  // namespace
 
-void ShadowSystemImpl::buildLightGrids(const TriangleInput& triangles,
-                                       std::span<const Light> lights, const Box& receivers,
-                                       TaskScheduler& scheduler) {
-    // Hybrid frames trace hard shadows in kSoft mode too (an area light's from its centre).
-    const bool hard = options.shadows != ShadowMode::kOff;
-    planLights(lights, receivers, hard, options.maxShadowedLights, plans_, planOrder_);
-    lightGridsUsed_ = sunGridsUsed_ = 0;
-    lightStats_.resize(lights.size());
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-        LightPlan& plan = plans_[i];
-        LightStats& ls = lightStats_[i];
-        ls = LightStats{};
-        ls.cost = plan.cost == LightCost::kTraced       ? LightStats::Cost::kTraced
-                  : plan.cost == LightCost::kUnshadowed ? LightStats::Cost::kUnshadowed
-                                                        : LightStats::Cost::kCulled;
-        if (plan.cost != LightCost::kTraced) continue;
-        const Light& l = lights[i];
-        const Clock::time_point lightStart = Clock::now();
-        if (l.type == LightType::kDirectional) {
-            if (sunGrids_.size() <= sunGridsUsed_) sunGrids_.resize(sunGridsUsed_ + 1);
-            plan.grid = std::uint32_t(sunGridsUsed_++);
-            DirectionalGrid& g = sunGrids_[plan.grid];
-            g.build(triangles, l, receivers, options.directionalResolution, scheduler);
-            ls.cells = g.cellCount();
-            ls.triangleRefs = g.references();
-            ls.gridBytes = g.memoryBytes();
-        } else {
-            if (lightGrids_.size() <= lightGridsUsed_) lightGrids_.resize(lightGridsUsed_ + 1);
-            plan.grid = std::uint32_t(lightGridsUsed_++);
-            LightGrid& g = lightGrids_[plan.grid];
-            g.build(
-                triangles, l,
-                l.type == LightType::kPoint ? options.cubeFaceResolution : options.spotResolution,
-                scheduler);
-            ls.cells = g.faceCount() * g.cellsPerFace();
-            ls.triangleRefs = g.references();
-            ls.gridBytes = g.memoryBytes();
-        }
-        ls.buildMs = msSince(lightStart);
-    }
-}
-
-void ShadowSystemImpl::addLightGridStats(FrameStats& st) const {
-    for (std::size_t i = 0; i < lightGrids_.size(); ++i) {
-        if (i < lightGridsUsed_) st.lightTriangleRefs += lightGrids_[i].references();
-        st.gridBytes += lightGrids_[i].memoryBytes();
-    }
-    for (std::size_t i = 0; i < sunGrids_.size(); ++i) {
-        if (i < sunGridsUsed_) st.lightTriangleRefs += sunGrids_[i].references();
-        st.gridBytes += sunGrids_[i].memoryBytes();
-    }
-    for (const LightPlan& plan : plans_) {
-        st.lightsTraced += plan.cost == LightCost::kTraced;
-        st.lightsUnshadowed += plan.cost == LightCost::kUnshadowed;
-        st.lightsCulled += plan.cost == LightCost::kCulled;
-    }
-    st.lights = lightStats_;
-}
-
 RenderResult ShadowSystemImpl::renderShadowMasks(const HybridInput& input, TaskScheduler& scheduler,
                                                  const HybridOutput& output, FrameStats* stats) {
     const Clock::time_point frameStart = Clock::now();
@@ -141,7 +82,13 @@ RenderResult ShadowSystemImpl::renderShadowMasks(const HybridInput& input, TaskS
     // Build: where the engine's surfaces are, which lights reach them, one grid per traced light.
     const std::size_t lightCount = input.lights.size();
     h.receivers = hybridReceivers(h.pixels, h.view, scheduler, h.tallies);
-    buildLightGrids(triangles, input.lights, h.receivers, scheduler);
+    // Hybrid frames trace hard shadows in kSoft mode too (an area light's from its centre).
+    planLights(input.lights, h.receivers, options.shadows != ShadowMode::kOff,
+               options.maxShadowedLights, plans_, planOrder_);
+    if (RenderResult r = buildLightGrids(triangles, input.lights, h.receivers, scheduler); !r.ok())
+        return r;
+    else if (!r.message.empty())
+        result.message += (result.message.empty() ? "" : "; ") + r.message;
     h.tiles.build(TriangleInput{}, h.view, options.eyeTileSize, scheduler);
     const double buildMs = msSince(buildStart);
 

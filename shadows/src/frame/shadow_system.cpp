@@ -2,7 +2,6 @@
 // collect statistics. Each step lives in its own file; this one only puts them in order.
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <new>
@@ -43,6 +42,13 @@ std::string clampOptions(Options& o) {
     clampU(o.softSamples, 1, 4096, "softSamples");
     clampU(o.softGridResolution, 1, 4096, "softGridResolution");
     clampU(o.softGridSlices, 1, 64, "softGridSlices");
+    const std::uint64_t refs =
+        std::clamp<std::uint64_t>(o.maxGridReferences, 65536, BinSort::kMaxReferences);
+    if (refs != o.maxGridReferences) {
+        note += std::string(note.empty() ? "" : "; ") + "options.maxGridReferences " +
+                std::to_string(o.maxGridReferences) + " clamped to " + std::to_string(refs);
+        o.maxGridReferences = refs;
+    }
     if (!(o.ambient >= 0.0f) || !std::isfinite(o.ambient)) {
         note += std::string(note.empty() ? "" : "; ") + "options.ambient clamped to 0";
         o.ambient = 0.0f;
@@ -179,62 +185,25 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
 
     // Build: the eye grid, where its triangles can be seen (the receivers), which lights
     // reach them, then one grid per traced light. Each build is itself parallel over triangles.
-    eyeGrid_.build(triangles, view_, options.eyeTileSize, scheduler);
+    if (!eyeGrid_.build(triangles, view_, options.eyeTileSize, scheduler,
+                        options.maxGridReferences))
+        return {Status::kOutOfMemory, "the eye grid would hold " +
+                                          std::to_string(eyeGrid_.references()) +
+                                          " triangle references, over options.maxGridReferences (" +
+                                          std::to_string(options.maxGridReferences) +
+                                          "); raise it or options.eyeTileSize"};
     receivers_.build(triangles, eyeGrid_, view_, scheduler);
     planLights(input.lights, receivers_.box(), hard, options.maxShadowedLights, plans_, planOrder_);
     soft_.plan(input.lights, plans_, options);  // area lights in soft mode: their own grids
-    // Every traced light's grid, built concurrently: each build is itself a parallelFor, run
-    // nested inside the outer one, so the serial steps of one grid (prefix sums, allocation
-    // checks) overlap the parallel steps of the others. Grids are assigned and grown first:
-    // nothing is resized while builds run.
-    lightGridsUsed_ = sunGridsUsed_ = 0;
-    lightStats_.resize(lightCount);
-    tracedLights_.clear();
-    for (std::size_t i = 0; i < lightCount; ++i) {
-        LightPlan& plan = plans_[i];
-        LightStats& ls = lightStats_[i];
-        ls = LightStats{};
-        ls.cost = plan.cost == LightCost::kTraced       ? LightStats::Cost::kTraced
-                  : plan.cost == LightCost::kUnshadowed ? LightStats::Cost::kUnshadowed
-                                                        : LightStats::Cost::kCulled;
-        if (plan.cost != LightCost::kTraced || plan.soft) continue;
-        plan.grid = input.lights[i].type == LightType::kDirectional
-                        ? std::uint32_t(sunGridsUsed_++)
-                        : std::uint32_t(lightGridsUsed_++);
-        tracedLights_.push_back(std::uint32_t(i));
-    }
-    std::atomic<bool> outOfMemory{false};
-    if (sunGrids_.size() < sunGridsUsed_) sunGrids_.resize(sunGridsUsed_);
-    if (lightGrids_.size() < lightGridsUsed_) lightGrids_.resize(lightGridsUsed_);
-    scheduler.parallelFor(
-        tracedLights_.size(), 1, [&](std::size_t b, std::size_t e, std::uint32_t) {
-            for (std::size_t k = b; k < e; ++k) {
-                const std::uint32_t i = tracedLights_[k];
-                const Light& l = input.lights[i];
-                LightStats& ls = lightStats_[i];
-                const Clock::time_point lightStart = Clock::now();
-                if (l.type == LightType::kDirectional) {
-                    DirectionalGrid& g = sunGrids_[plans_[i].grid];
-                    g.build(triangles, l, receivers_.box(), options.directionalResolution,
-                            scheduler);
-                    ls.cells = g.cellCount();
-                    ls.triangleRefs = g.references();
-                    ls.gridBytes = g.memoryBytes();
-                } else {
-                    LightGrid& g = lightGrids_[plans_[i].grid];
-                    g.build(triangles, l,
-                            l.type == LightType::kPoint ? options.cubeFaceResolution
-                                                        : options.spotResolution,
-                            scheduler);
-                    ls.cells = g.faceCount() * g.cellsPerFace();
-                    ls.triangleRefs = g.references();
-                    ls.gridBytes = g.memoryBytes();
-                }
-                ls.buildMs = msSince(lightStart);
-            }
-        });
-    soft_.build(triangles, input.lights, plans_, receivers_.box(), options, view_, scheduler,
-                lightStats_);
+    if (RenderResult r = buildLightGrids(triangles, input.lights, receivers_.box(), scheduler);
+        !r.ok())
+        return r;
+    else if (!r.message.empty())
+        result.message += (result.message.empty() ? "" : "; ") + r.message;
+    if (std::string e = soft_.build(triangles, input.lights, plans_, receivers_.box(), options,
+                                    view_, scheduler, lightStats_);
+        !e.empty())
+        return {Status::kOutOfMemory, std::move(e)};
     const double buildMs = msSince(buildStart);
 
     // Tile pass.
@@ -323,21 +292,8 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     st.eyeTriangleRefs = eyeGrid_.references();
     st.skippedTriangles = eyeGrid_.skippedTriangles();
     st.gridBytes = eyeGrid_.memoryBytes() + gather_.memoryBytes();
-    for (std::size_t i = 0; i < lightGrids_.size(); ++i) {
-        if (i < lightGridsUsed_) st.lightTriangleRefs += lightGrids_[i].references();
-        st.gridBytes += lightGrids_[i].memoryBytes();
-    }
-    for (std::size_t i = 0; i < sunGrids_.size(); ++i) {
-        if (i < sunGridsUsed_) st.lightTriangleRefs += sunGrids_[i].references();
-        st.gridBytes += sunGrids_[i].memoryBytes();
-    }
-    for (const LightPlan& plan : plans_) {
-        st.lightsTraced += plan.cost == LightCost::kTraced;
-        st.lightsUnshadowed += plan.cost == LightCost::kUnshadowed;
-        st.lightsCulled += plan.cost == LightCost::kCulled;
-    }
+    addLightGridStats(st);
     soft_.addStats(std::span(scratch_.data(), workers), st);
-    st.lights = lightStats_;
     st.totalMs = msSince(frameStart);
     if (stats) *stats = st;
     return result;

@@ -68,6 +68,7 @@ private:
     std::vector<LightPlan> plans_;
     std::vector<LightStats> lightStats_;
     std::vector<std::uint32_t> tracedLights_;
+    std::vector<char> gridBuilt_;  // per light: its grid fit the budget (written by its build)
     std::vector<std::uint32_t> planOrder_;
     std::vector<LightGrid> lightGrids_;  // grown, never shrunk: kept warm across frames
     std::vector<DirectionalGrid> sunGrids_;
@@ -76,10 +77,11 @@ private:
     HybridState hybrid_;                // hybrid frames only
     SoftFrame soft_;                    // soft shadows of area lights (ShadowMode::kSoft)
 
-    // Plans every light against `receivers` and builds the grid of each traced one (with its
-    // lightStats_ entry).
-    void buildLightGrids(const TriangleInput& triangles, std::span<const Light> lights,
-                         const Box& receivers, TaskScheduler& scheduler);
+    // Builds, concurrently, the grid of every light plans_ traces that is not soft, with its
+    // lightStats_ entry (frame/light_grids.cpp). An error names a light whose grid cannot fit
+    // Options::maxGridReferences; an ok result's message notes resolutions reduced to fit.
+    RenderResult buildLightGrids(const TriangleInput& triangles, std::span<const Light> lights,
+                                 const Box& receivers, TaskScheduler& scheduler);
     // The light grids' totals into `st`: references, memory, costs and the per-light entries.
     void addLightGridStats(FrameStats& st) const;
 };

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "geometry/area_light.h"
 #include "grid/grow.h"
@@ -97,15 +98,15 @@ void SoftFrame::plan(std::span<const Light> lights, std::span<LightPlan> plans,
     }
 }
 
-void SoftFrame::build(const TriangleInput& triangles, std::span<const Light> lights,
-                      std::span<const LightPlan> plans, const Box& receivers,
-                      const Options& options, const EyeView& view, TaskScheduler& scheduler,
-                      std::span<LightStats> lightStats) {
+std::string SoftFrame::build(const TriangleInput& triangles, std::span<const Light> lights,
+                             std::span<const LightPlan> plans, const Box& receivers,
+                             const Options& options, const EyeView& view, TaskScheduler& scheduler,
+                             std::span<LightStats> lightStats) {
     (void)plans;
     post_ = false;
     if (used_ == 0) {
         accumulated_ = 0;
-        return;
+        return {};
     }
     if (grids_.size() < used_) grids_.resize(used_);
     if (regular_.size() < used_) regular_.resize(used_);
@@ -115,8 +116,13 @@ void SoftFrame::build(const TriangleInput& triangles, std::span<const Light> lig
         const std::uint32_t i = slotLight_[k];
         const Clock::time_point t0 = Clock::now();
         SoftGrid& g = grids_[k];
-        g.build(triangles, makeAreaLight(lights[i]), receivers, options.softGridResolution,
-                options.softGridSlices, scheduler);
+        if (!g.build(triangles, makeAreaLight(lights[i]), receivers, options.softGridResolution,
+                     options.softGridSlices, scheduler, options.maxGridReferences))
+            return "lights[" + std::to_string(i) + "]: its soft-shadow grid would hold " +
+                   std::to_string(g.references()) +
+                   " references, over options.maxGridReferences (" +
+                   std::to_string(options.maxGridReferences) +
+                   "); lower options.softGridResolution or softGridSlices";
         slots_[k] = SoftLightInputs{};
         slots_[k].grid = &g;
         if (options.softRegularGridStats) {
@@ -154,7 +160,7 @@ void SoftFrame::build(const TriangleInput& triangles, std::span<const Light> lig
     // Each still frame draws new samples; without accumulation the seed stays, and with it the
     // noise (screen-stable).
     inputs_.seed = options.softSeed + (accumulated_ > 0 ? accumulated_ - 1 : 0u);
-    if (!post_) return;
+    if (!post_) return {};
 
     const std::size_t pixels = std::size_t(width_) * height_;
     resizeWithHeadroom(raw_, used_ * pixels);
@@ -170,6 +176,7 @@ void SoftFrame::build(const TriangleInput& triangles, std::span<const Light> lig
         slots_[k].raw = raw_.data() + k * pixels;
         if (denoise_) slots_[k].penumbra = penumbra_.data() + k * pixels;
     }
+    return {};
 }
 
 void SoftFrame::capture(const TileFrame& frame, const TileRect& rect, const TileScratch& s) {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -35,10 +36,12 @@ public:
 
     /// Builds the grid of every soft light and readies this frame's tile inputs (the scramble
     /// seed, the temporal state). `lightStats` (one per light, or empty) gets the soft lights'
-    /// grid figures.
-    void build(const TriangleInput& triangles, std::span<const Light> lights,
-               std::span<const LightPlan> plans, const Box& receivers, const Options& options,
-               const EyeView& view, TaskScheduler& scheduler, std::span<LightStats> lightStats);
+    /// grid figures. Returns an error naming the light when a grid is over
+    /// Options::maxGridReferences (empty on success).
+    std::string build(const TriangleInput& triangles, std::span<const Light> lights,
+                      std::span<const LightPlan> plans, const Box& receivers,
+                      const Options& options, const EyeView& view, TaskScheduler& scheduler,
+                      std::span<LightStats> lightStats);
 
     /// Null when the frame has no soft light.
     const SoftTileInputs* tileInputs() const { return used_ > 0 ? &inputs_ : nullptr; }

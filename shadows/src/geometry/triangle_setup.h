@@ -1,10 +1,14 @@
 #pragma once
 // Shared pieces of triangle setup relative to a centre of projection (the eye or a light).
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+
+#include "geometry/min_num.h"
 
 namespace gnomon::detail {
 
@@ -46,19 +50,26 @@ inline EdgeSetup edgeSetup(const glm::vec3& a, const glm::vec3& b, const glm::ve
     return s;
 }
 
+/// Same answer as std::isfinite on each component, without its branches: a float is finite
+/// iff its exponent bits are not all ones (the build tests every vertex of every triangle, where
+/// the three short-circuited calls cost ~100 instructions per triangle).
 inline bool isFinite(const glm::vec3& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    constexpr std::uint32_t kExponent = 0x7f800000u;
+    const std::uint32_t x = std::bit_cast<std::uint32_t>(v.x) & kExponent;
+    const std::uint32_t y = std::bit_cast<std::uint32_t>(v.y) & kExponent;
+    const std::uint32_t z = std::bit_cast<std::uint32_t>(v.z) & kExponent;
+    return (x != kExponent) & (y != kExponent) & (z != kExponent);
 }
 
 /// True for triangles that cannot be traced: a non-finite coordinate or zero area.
 inline bool isUnusableTriangle(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2) {
-    if (!isFinite(v0) || !isFinite(v1) || !isFinite(v2)) return true;
+    if (!(isFinite(v0) & isFinite(v1) & isFinite(v2))) return true;
     const glm::vec3 n = glm::cross(v1 - v0, v2 - v0);
     return !(n.x != 0.0f || n.y != 0.0f || n.z != 0.0f) || !isFinite(n);
 }
 
 inline float maxAbs(const glm::vec3& v) {
-    return std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
+    return maxNum(std::fabs(v.x), maxNum(std::fabs(v.y), std::fabs(v.z)));
 }
 
 }  // namespace gnomon::detail

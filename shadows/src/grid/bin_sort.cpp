@@ -5,50 +5,33 @@
 #include "grid/grow.h"
 
 namespace gnomon::detail {
-namespace {
 
-// Triangles [chunkBegin(k), chunkBegin(k + 1)) form chunk k.
-std::size_t chunkBegin(std::size_t k, std::size_t n) {
-    return k * n / BinSort::kChunks;
-}
-
-}  // namespace
-
-void BinSort::prepare(std::span<const std::uint32_t> refCount, std::uint32_t cellCount) {
-    const std::size_t n = refCount.size();
-    triangleCount_ = n;
+void BinSort::setBands(std::size_t triangleCount, std::uint32_t cellCount) {
+    triangleCount_ = triangleCount;
     cellCount_ = cellCount;
     bandShift_ = 0;
     while ((cellCount_ >> bandShift_) >= kMaxBands)
         ++bandShift_;
     bandCount_ = (cellCount_ >> bandShift_) + 1;
-    offset_.resize(n + 1);
-    // Serial: one add per triangle, far below the cost of the scatter it feeds.
-    std::uint32_t total = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        offset_[i] = total;
-        total += refCount[i];
-    }
-    offset_[n] = total;
-    total_ = total;
-    resizeWithHeadroom(pairCell_, total);
+    chunkBand_.resize(std::size_t(kChunks) * bandCount_);  // each chunk clears its own row
 }
 
-void BinSort::sortByCell(TaskScheduler& scheduler) {
-    const std::size_t n = triangleCount_;
-    const std::uint32_t bands = bandCount_;
-    chunkBand_.assign(std::size_t(kChunks) * bands, 0);
+bool BinSort::allocate(std::uint64_t maxReferences) {
+    total_ = 0;
+    for (std::uint64_t r : chunkRefs_)
+        total_ += r;
+    if (total_ > std::min(maxReferences, kMaxReferences)) return false;
+    resizeWithHeadroom(bandedCell_, total_);
+    resizeWithHeadroom(bandedTri_, total_);
+    resizeWithHeadroom(items_, total_);
+    start_.resize(std::size_t(cellCount_) + 1);
+    return true;
+}
 
-    // Level 1a: per chunk, references per band.
-    scheduler.parallelFor(kChunks, 1, [&](std::size_t b, std::size_t e, std::uint32_t) {
-        for (std::size_t k = b; k < e; ++k) {
-            std::uint32_t* hist = chunkBand_.data() + k * bands;
-            for (std::uint32_t r = offset_[chunkBegin(k, n)]; r < offset_[chunkBegin(k + 1, n)];
-                 ++r)
-                ++hist[pairCell_[r] >> bandShift_];
-        }
-    });
-    // Level 1b: offsets in (band, chunk) order, which keeps triangle order within a band.
+// Level 1b: offsets in (band, chunk) order, which keeps triangle order within a band. Serial:
+// kChunks x bands (16k) additions, below the cost of waking a worker for them.
+void BinSort::offsetBands() {
+    const std::uint32_t bands = bandCount_;
     bandStart_.resize(bands + 1);
     std::uint32_t running = 0;
     for (std::uint32_t band = 0; band < bands; ++band) {
@@ -61,26 +44,11 @@ void BinSort::sortByCell(TaskScheduler& scheduler) {
         }
     }
     bandStart_[bands] = running;
-    // Level 1c: scatter into bands.
-    resizeWithHeadroom(bandedCell_, total_);
-    resizeWithHeadroom(bandedTri_, total_);
-    scheduler.parallelFor(kChunks, 1, [&](std::size_t b, std::size_t e, std::uint32_t) {
-        for (std::size_t k = b; k < e; ++k) {
-            std::uint32_t* cursor = chunkBand_.data() + k * bands;
-            for (std::size_t i = chunkBegin(k, n); i < chunkBegin(k + 1, n); ++i) {
-                for (std::uint32_t r = offset_[i]; r < offset_[i + 1]; ++r) {
-                    const std::uint32_t dst = cursor[pairCell_[r] >> bandShift_]++;
-                    bandedCell_[dst] = pairCell_[r];
-                    bandedTri_[dst] = std::uint32_t(i);
-                }
-            }
-        }
-    });
+}
 
+void BinSort::sortByCell(TaskScheduler& scheduler) {
     // Level 2: each band sorted by cell, independently. start_[c] is first used as a count.
-    start_.resize(std::size_t(cellCount_) + 1);
-    resizeWithHeadroom(items_, total_);
-    scheduler.parallelFor(bands, 1, [&](std::size_t b, std::size_t e, std::uint32_t) {
+    scheduler.parallelFor(bandCount_, 1, [&](std::size_t b, std::size_t e, std::uint32_t) {
         for (std::size_t band = b; band < e; ++band) {
             const std::uint32_t c0 = std::uint32_t(band) << bandShift_;
             if (c0 >= cellCount_) continue;
@@ -103,13 +71,12 @@ void BinSort::sortByCell(TaskScheduler& scheduler) {
             start_[c0] = r0;
         }
     });
-    start_[cellCount_] = total_;
+    start_[cellCount_] = std::uint32_t(total_);
 }
 
 std::size_t BinSort::memoryBytes() const {
-    return (offset_.capacity() + pairCell_.capacity() + chunkBand_.capacity() +
-            bandStart_.capacity() + bandedCell_.capacity() + bandedTri_.capacity() +
-            start_.capacity() + items_.capacity()) *
+    return (chunkBand_.capacity() + bandStart_.capacity() + bandedCell_.capacity() +
+            bandedTri_.capacity() + start_.capacity() + items_.capacity()) *
            sizeof(std::uint32_t);
 }
 

@@ -7,7 +7,12 @@
 //
 // Two levels keep the histograms small: references are first scattered into bands of
 // consecutive cells (chunk x band histograms), then each band is sorted by cell on its own.
+// A triangle hands its cells over as runs of consecutive cells (a row of its rectangle), so
+// the band histograms are counted per run, not per reference, and no per-reference array of
+// cells in triangle order is needed (it cost a pass and 4 bytes per reference).
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -18,16 +23,24 @@ namespace gnomon::detail {
 
 class BinSort {
 public:
-    /// Rebuilds the lists. `refCount[i]` is the number of cells triangle i goes into; `emit(i,
-    /// out)` writes those cell indices (each < cellCount) into out[0 .. refCount[i]).
-    template <class Emit>
-    void build(std::span<const std::uint32_t> refCount, std::uint32_t cellCount,
-               TaskScheduler& scheduler, Emit&& emit);
+    /// List entries are 32-bit offsets: no grid can hold more references than this.
+    static constexpr std::uint64_t kMaxReferences = 0xFFFFFFFFull;
+
+    /// Rebuilds the lists. `refCount[i]` is the number of cells triangle i goes into;
+    /// `spans(i, sink)` calls `sink(firstCell, count)` for runs of consecutive cells that
+    /// together are those refCount[i] cells (each cell < cellCount, cellCount < 2^31), in any
+    /// order; it is called twice per triangle, from any worker. Returns false, with no list
+    /// built and nothing allocated, when the references (summed in 64 bits) exceed
+    /// `maxReferences` (capped at kMaxReferences); the lists must not be read after that.
+    template <class Spans>
+    bool build(std::span<const std::uint32_t> refCount, std::uint32_t cellCount,
+               std::uint64_t maxReferences, TaskScheduler& scheduler, Spans&& spans);
 
     std::span<const std::uint32_t> cell(std::uint32_t c) const {
         return {items_.data() + start_[c], items_.data() + start_[c + 1]};
     }
     std::uint32_t cellCount() const { return cellCount_; }
+    /// References of the last build, or of the last attempt when it did not fit.
     std::uint64_t references() const { return total_; }
     std::size_t memoryBytes() const;
 
@@ -37,31 +50,84 @@ public:
     static constexpr std::uint32_t kMaxBands = 256;
 
 private:
-    void prepare(std::span<const std::uint32_t> refCount, std::uint32_t cellCount);
+    void setBands(std::size_t triangleCount, std::uint32_t cellCount);
+    // Sums the chunks' references; if they fit in maxReferences, sizes the buffers for them.
+    bool allocate(std::uint64_t maxReferences);
+    void offsetBands();
     void sortByCell(TaskScheduler& scheduler);
+    // Triangles [chunkBegin(k), chunkBegin(k + 1)) form chunk k.
+    std::size_t chunkBegin(std::size_t k) const { return k * triangleCount_ / kChunks; }
 
-    std::uint32_t cellCount_ = 0, bandShift_ = 0, bandCount_ = 0, total_ = 0;
+    std::uint32_t cellCount_ = 0, bandShift_ = 0, bandCount_ = 0;
+    std::uint64_t total_ = 0;
     std::size_t triangleCount_ = 0;
-    std::vector<std::uint32_t> offset_;      // exclusive prefix of refCount, size n + 1
-    std::vector<std::uint32_t> pairCell_;    // cell of each reference, in triangle order
-    std::vector<std::uint32_t> chunkBand_;   // kChunks x bandCount: counts, then offsets
-    std::vector<std::uint32_t> bandStart_;   // bandCount + 1
-    std::vector<std::uint32_t> bandedCell_;  // references grouped by band (stable)
+    std::array<std::uint64_t, kChunks> chunkRefs_{};  // references per chunk
+    std::vector<std::uint32_t> chunkBand_;            // kChunks x bandCount: counts, then offsets
+    std::vector<std::uint32_t> bandStart_;            // bandCount + 1
+    std::vector<std::uint32_t> bandedCell_;           // references grouped by band (stable)
     std::vector<std::uint32_t> bandedTri_;
     std::vector<std::uint32_t> start_;  // per cell list start, size cellCount + 1
     std::vector<std::uint32_t> items_;  // triangle ids, grouped by cell
 };
 
-template <class Emit>
-void BinSort::build(std::span<const std::uint32_t> refCount, std::uint32_t cellCount,
-                    TaskScheduler& scheduler, Emit&& emit) {
-    prepare(refCount, cellCount);
-    constexpr std::size_t kGrain = 1024;
-    scheduler.parallelFor(triangleCount_, kGrain, [&](std::size_t b, std::size_t e, std::uint32_t) {
-        for (std::size_t i = b; i < e; ++i)
-            if (refCount[i] != 0) emit(i, pairCell_.data() + offset_[i]);
+template <class Spans>
+bool BinSort::build(std::span<const std::uint32_t> refCount, std::uint32_t cellCount,
+                    std::uint64_t maxReferences, TaskScheduler& scheduler, Spans&& spans) {
+    setBands(refCount.size(), cellCount);
+    const std::uint32_t bands = bandCount_, shift = bandShift_;
+
+    // Level 1a: per chunk, references per band (a run at a time) and in all, the latter summed
+    // in 64 bits: a 32-bit total wrapped past 2^32 references, and the scatter then wrote past
+    // buffers sized by the wrapped value. A band count may wrap only when the total is over.
+    scheduler.parallelFor(kChunks, 1, [&](std::size_t b, std::size_t e, std::uint32_t) {
+        for (std::size_t k = b; k < e; ++k) {
+            std::uint32_t* hist = chunkBand_.data() + k * bands;
+            std::fill(hist, hist + bands, 0u);
+            std::uint64_t sum = 0;
+            for (std::size_t i = chunkBegin(k); i < chunkBegin(k + 1); ++i) {
+                if (refCount[i] == 0) continue;
+                sum += refCount[i];
+                spans(i, [&](std::uint32_t first, std::uint32_t count) {
+                    for (std::uint32_t c = first, end = first + count; c < end;) {
+                        const std::uint32_t band = c >> shift;
+                        const std::uint32_t stop = std::min(end, (band + 1) << shift);
+                        hist[band] += stop - c;
+                        c = stop;
+                    }
+                });
+            }
+            chunkRefs_[k] = sum;
+        }
+    });
+    if (!allocate(maxReferences)) return false;
+    offsetBands();
+    // Level 1c: scatter into bands, in triangle order within each (band, chunk).
+    scheduler.parallelFor(kChunks, 1, [&](std::size_t b, std::size_t e, std::uint32_t) {
+        for (std::size_t k = b; k < e; ++k) {
+            std::uint32_t* cursor = chunkBand_.data() + k * bands;
+            std::uint32_t* __restrict cells = bandedCell_.data();
+            std::uint32_t* __restrict tris = bandedTri_.data();
+            for (std::size_t i = chunkBegin(k); i < chunkBegin(k + 1); ++i) {
+                if (refCount[i] == 0) continue;
+                const std::uint32_t id = std::uint32_t(i);
+                spans(i, [&](std::uint32_t first, std::uint32_t count) {
+                    for (std::uint32_t c = first, end = first + count; c < end;) {
+                        const std::uint32_t band = c >> shift;
+                        const std::uint32_t stop = std::min(end, (band + 1) << shift);
+                        const std::uint32_t dst = cursor[band], len = stop - c;
+                        cursor[band] = dst + len;
+                        for (std::uint32_t j = 0; j < len; ++j) {
+                            cells[dst + j] = c + j;
+                            tris[dst + j] = id;
+                        }
+                        c = stop;
+                    }
+                });
+            }
+        }
     });
     sortByCell(scheduler);
+    return true;
 }
 
 }  // namespace gnomon::detail

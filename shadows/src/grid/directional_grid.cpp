@@ -8,6 +8,7 @@
 
 #include "geometry/alpha_sample.h"
 #include "geometry/hit_offset.h"
+#include "geometry/min_num.h"
 #include "geometry/triangle_setup.h"
 
 namespace gnomon::detail {
@@ -43,9 +44,10 @@ std::uint32_t DirectionalGrid::locate(float pu, float pv) const {
            cellCoord(pu, minU_, scaleU_, resolution_);
 }
 
-void DirectionalGrid::build(const TriangleInput& input, const Light& light, const Box& receivers,
-                            std::uint32_t resolution, TaskScheduler& scheduler) {
-    resolution_ = std::clamp<std::uint32_t>(resolution, 1, 4096);
+bool DirectionalGrid::build(const TriangleInput& input, const Light& light, const Box& receivers,
+                            std::uint32_t resolution, TaskScheduler& scheduler,
+                            std::uint64_t maxReferences) {
+    requested_ = std::clamp<std::uint32_t>(resolution, 1, 4096);
     w_ = glm::normalize(light.direction);
     const glm::vec3 helper = std::fabs(w_.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
     u_ = glm::normalize(glm::cross(helper, w_));
@@ -70,16 +72,40 @@ void DirectionalGrid::build(const TriangleInput& input, const Light& light, cons
             maxV = std::fmax(maxV, projectV(p));
             maxDepth = std::fmax(maxDepth, glm::dot(w_, p));
         }
-        // A box of zero width on the plane (a receiver seen edge-on) still needs cells.
-        const float tiny = 1e-6f * (1.0f + std::fmax(std::fabs(minU_), std::fabs(minV_)));
-        scaleU_ = float(resolution_) / std::fmax(maxU - minU_, tiny);
-        scaleV_ = float(resolution_) / std::fmax(maxV - minV_, tiny);
     }
+    // A box of zero width on the plane (a receiver seen edge-on) still needs cells.
+    const float tiny = 1e-6f * (1.0f + std::fmax(std::fabs(minU_), std::fabs(minV_)));
 
     const std::size_t n = input.count;
     setup_.resize(n);
     refCount_.resize(n);
     rect_.resize(4 * n);
+    // Over the budget, the grid is rebuilt at half the resolution (as LightGrid::build).
+    for (resolution_ = requested_;; resolution_ /= 2) {
+        if (!empty_) {
+            scaleU_ = float(resolution_) / std::fmax(maxU - minU_, tiny);
+            scaleV_ = float(resolution_) / std::fmax(maxV - minV_, tiny);
+        }
+        if (setupAndBin(input, centre, maxU, maxV, maxDepth, maxReferences, scheduler)) break;
+        if (resolution_ == 1) return false;
+    }
+
+    cellMin_.resize(cellCount());
+    scheduler.parallelFor(cellCount(), 4096, [&](std::size_t b, std::size_t e, std::uint32_t) {
+        for (std::size_t c = b; c < e; ++c) {
+            float m = std::numeric_limits<float>::infinity();
+            for (std::uint32_t id : bins_.cell(std::uint32_t(c)))
+                m = minNum(m, setup_[id].minDepth);
+            cellMin_[c] = m;
+        }
+    });
+    return true;
+}
+
+bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& centre, float maxU,
+                                  float maxV, float maxDepth, std::uint64_t maxReferences,
+                                  TaskScheduler& scheduler) {
+    const std::size_t n = input.count;
     const std::uint32_t res = resolution_;
     scheduler.parallelFor(n, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t) {
         for (std::size_t i = b; i < e; ++i) {
@@ -142,22 +168,12 @@ void DirectionalGrid::build(const TriangleInput& input, const Light& light, cons
         }
     });
 
-    bins_.build(refCount_, cellCount(), scheduler, [&](std::size_t i, std::uint32_t* out) {
-        const std::uint32_t* r = rect_.data() + 4 * i;
-        for (std::uint32_t y = r[1]; y <= r[3]; ++y)
-            for (std::uint32_t x = r[0]; x <= r[2]; ++x)
-                *out++ = y * res + x;
-    });
-
-    cellMin_.resize(cellCount());
-    scheduler.parallelFor(cellCount(), 4096, [&](std::size_t b, std::size_t e, std::uint32_t) {
-        for (std::size_t c = b; c < e; ++c) {
-            float m = std::numeric_limits<float>::infinity();
-            for (std::uint32_t id : bins_.cell(std::uint32_t(c)))
-                m = std::fmin(m, setup_[id].minDepth);
-            cellMin_[c] = m;
-        }
-    });
+    return bins_.build(refCount_, cellCount(), maxReferences, scheduler,
+                       [&](std::size_t i, auto&& sink) {
+                           const std::uint32_t* r = rect_.data() + 4 * i;
+                           for (std::uint32_t y = r[1]; y <= r[3]; ++y)
+                               sink(y * res + r[0], r[2] - r[0] + 1);
+                       });
 }
 
 bool DirectionalGrid::occluded(const glm::vec3& p, float pu, float pv, std::uint32_t cell,

@@ -42,13 +42,18 @@ struct SunTriangle {
 class DirectionalGrid {
 public:
     /// Rebuilds the grid over `receivers` (an empty box gives an empty grid). `resolution` is
-    /// the cells per edge, in [1, 4096].
-    void build(const TriangleInput& triangles, const Light& light, const Box& receivers,
-               std::uint32_t resolution, TaskScheduler& scheduler);
+    /// the cells per edge, in [1, 4096]; while the references would exceed `maxReferences` it
+    /// is halved (resolution() tells what was built). Returns false, leaving a grid that must
+    /// not be queried, when even one cell holds too many.
+    bool build(const TriangleInput& triangles, const Light& light, const Box& receivers,
+               std::uint32_t resolution, TaskScheduler& scheduler,
+               std::uint64_t maxReferences = BinSort::kMaxReferences);
 
     /// Unit travel direction of the light.
     const glm::vec3& direction() const { return w_; }
     std::uint32_t resolution() const { return resolution_; }
+    /// The resolution asked for (clamped to [1, 4096]); above resolution() when over budget.
+    std::uint32_t requestedResolution() const { return requested_; }
     bool empty() const { return empty_; }
 
     /// Light-plane coordinates of a world point.
@@ -78,7 +83,12 @@ public:
     std::size_t memoryBytes() const;
 
 private:
-    std::uint32_t resolution_ = 0;
+    // Setup, cell rectangles and lists of every triangle at resolution_ (scales set).
+    bool setupAndBin(const TriangleInput& triangles, const glm::vec3& centre, float maxU,
+                     float maxV, float maxDepth, std::uint64_t maxReferences,
+                     TaskScheduler& scheduler);
+
+    std::uint32_t resolution_ = 0, requested_ = 0;
     bool empty_ = true;
     glm::vec3 u_{1, 0, 0}, v_{0, 1, 0}, w_{0, 0, 1};
     float minU_ = 0.0f, minV_ = 0.0f, scaleU_ = 1.0f, scaleV_ = 1.0f, testScale_ = 0.0f;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/min_num.h"
 #include "geometry/near_clip.h"
 #include "geometry/triangle_setup.h"
 
@@ -56,10 +57,10 @@ bool setupTriangle(const glm::vec3* v, bool closed, const EyeView& view, EyeTria
     for (std::uint32_t i = 0; i < poly.count; ++i) {
         const float px = view.halfWidth + poly.v[i].x / poly.v[i].z * inv;
         const float py = view.halfHeight - poly.v[i].y / poly.v[i].z * inv;
-        minX = std::fmin(minX, px);
-        maxX = std::fmax(maxX, px);
-        minY = std::fmin(minY, py);
-        maxY = std::fmax(maxY, py);
+        minX = minNum(minX, px);
+        maxX = maxNum(maxX, px);
+        minY = minNum(minY, py);
+        maxY = maxNum(maxY, py);
     }
     // Pixel x is covered when its centre x + 0.5 lies in [minX, maxX].
     const int w = int(view.width), h = int(view.height);
@@ -86,8 +87,8 @@ bool setupTriangle(const glm::vec3* v, bool closed, const EyeView& view, EyeTria
 
 }  // namespace
 
-void EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32_t tileSize,
-                    TaskScheduler& scheduler) {
+bool EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32_t tileSize,
+                    TaskScheduler& scheduler, std::uint64_t maxReferences) {
     tileSize_ = std::max<std::uint32_t>(1, tileSize);
     tilesX_ = (view.width + tileSize_ - 1) / tileSize_;
     tilesY_ = (view.height + tileSize_ - 1) / tileSize_;
@@ -119,14 +120,15 @@ void EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32
     for (std::uint64_t s : workerSkipped_)
         skipped_ += s;
 
-    bins_.build(refCount_, tilesX_ * tilesY_, scheduler, [&](std::size_t i, std::uint32_t* out) {
-        const EyeTriangle& t = setup_[i];
-        for (std::uint32_t ty = std::uint32_t(t.y0) / tileSize_;
-             ty <= std::uint32_t(t.y1) / tileSize_; ++ty)
-            for (std::uint32_t tx = std::uint32_t(t.x0) / tileSize_;
-                 tx <= std::uint32_t(t.x1) / tileSize_; ++tx)
-                *out++ = ty * tilesX_ + tx;
-    });
+    return bins_.build(refCount_, tilesX_ * tilesY_, maxReferences, scheduler,
+                       [&](std::size_t i, auto&& sink) {
+                           const EyeTriangle& t = setup_[i];
+                           const std::uint32_t tx0 = std::uint32_t(t.x0) / tileSize_;
+                           const std::uint32_t tx1 = std::uint32_t(t.x1) / tileSize_;
+                           for (std::uint32_t ty = std::uint32_t(t.y0) / tileSize_;
+                                ty <= std::uint32_t(t.y1) / tileSize_; ++ty)
+                               sink(ty * tilesX_ + tx0, tx1 - tx0 + 1);
+                       });
 }
 
 std::size_t EyeGrid::memoryBytes() const {

@@ -33,8 +33,10 @@ struct EyeTriangle {
 class EyeGrid {
 public:
     /// Rebuilds the grid for this frame. `tileSize` is the tile edge in pixels (>= 1).
-    void build(const TriangleInput& triangles, const EyeView& view, std::uint32_t tileSize,
-               TaskScheduler& scheduler);
+    /// Returns false, leaving a grid that must not be queried, when the references exceed
+    /// `maxReferences` (references() then tells how many they were).
+    bool build(const TriangleInput& triangles, const EyeView& view, std::uint32_t tileSize,
+               TaskScheduler& scheduler, std::uint64_t maxReferences = BinSort::kMaxReferences);
 
     std::uint32_t tileSize() const { return tileSize_; }
     std::uint32_t tilesX() const { return tilesX_; }

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <glm/geometric.hpp>
 
 #include "geometry/alpha_sample.h"
 #include "geometry/hit_offset.h"
+#include "geometry/min_num.h"
 #include "geometry/near_clip.h"
 #include "geometry/point_triangle_distance.h"
 #include "geometry/triangle_setup.h"
@@ -43,9 +45,9 @@ std::uint32_t cellCoord(float x, float extent, std::uint32_t res) {
 
 }  // namespace
 
-void LightGrid::build(const TriangleInput& input, const Light& light, std::uint32_t resolution,
-                      TaskScheduler& scheduler) {
-    resolution_ = std::clamp<std::uint32_t>(resolution, 1, 4096);
+bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint32_t resolution,
+                      TaskScheduler& scheduler, std::uint64_t maxReferences) {
+    requested_ = std::clamp<std::uint32_t>(resolution, 1, 4096);
     position_ = light.position;
     const bool cube = light.type == LightType::kPoint;
     if (cube) {
@@ -71,90 +73,138 @@ void LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
 
     const std::size_t n = input.count;
     setup_.resize(n);
+    minDistance_.resize(n);
     rects_.resize(n * kMaxFaces);
     refCount_.resize(n);
-    const std::uint32_t res = resolution_;
+    // Over the budget, the grid is rebuilt at half the resolution: references of triangles
+    // larger than a cell fall with the square of it, and a coarser grid is still exact.
+    for (resolution_ = requested_;; resolution_ /= 2) {
+        setupTriangles(input, cube, scheduler);
+        if (binTriangles(maxReferences, scheduler)) break;
+        if (resolution_ == 1) return false;
+    }
 
-    scheduler.parallelFor(n, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t) {
-        for (std::size_t i = b; i < e; ++i) {
-            refCount_[i] = 0;
-            const glm::vec3* v = input.positions + 3 * i;
-            if (isUnusableTriangle(v[0], v[1], v[2])) continue;
-            const glm::vec3 rel[3] = {v[0] - position_, v[1] - position_, v[2] - position_};
-            const EdgeSetup s = edgeSetup(rel[0], rel[1], rel[2]);
-            if (!(s.det != 0.0f) || !std::isfinite(s.det)) continue;
-            // det > 0: the light sees the back face. Closed meshes keep only those (paper 5.2).
-            const bool closed = input.flags && (input.flags[i] & kTriangleClosed) &&
-                                !hasAlpha(input, std::uint32_t(i));
-            if (closed && s.det < 0.0f) continue;
-            const float sign = s.det > 0.0f ? 1.0f : -1.0f;
-
-            std::uint32_t refs = 0;
-            float scale = std::fmax(maxAbs(rel[0]), std::fmax(maxAbs(rel[1]), maxAbs(rel[2])));
-            for (std::uint32_t f = 0; f < faceCount_; ++f) {
-                FaceRect& r = rects_[i * kMaxFaces + f];
-                r = {1, 1, 0, 0};
-                const glm::vec3 fc[3] = {toFace(faces_[f], cube, f, rel[0]),
-                                         toFace(faces_[f], cube, f, rel[1]),
-                                         toFace(faces_[f], cube, f, rel[2])};
-                const ClippedPolygon poly = clipToNear(fc, kRelativeNear * scale);
-                if (poly.count == 0) continue;
-                float minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY;
-                for (std::uint32_t k = 0; k < poly.count; ++k) {
-                    const float x = poly.v[k].x / poly.v[k].z, y = poly.v[k].y / poly.v[k].z;
-                    minX = std::fmin(minX, x);
-                    maxX = std::fmax(maxX, x);
-                    minY = std::fmin(minY, y);
-                    maxY = std::fmax(maxY, y);
-                }
-                minX -= kBoundsGrowth * (extent_ + std::fabs(minX));
-                minY -= kBoundsGrowth * (extent_ + std::fabs(minY));
-                maxX += kBoundsGrowth * (extent_ + std::fabs(maxX));
-                maxY += kBoundsGrowth * (extent_ + std::fabs(maxY));
-                if (maxX < -extent_ || maxY < -extent_ || minX > extent_ || minY > extent_)
-                    continue;
-                r.x0 = std::uint16_t(cellCoord(minX, extent_, res));
-                r.x1 = std::uint16_t(cellCoord(maxX, extent_, res));
-                r.y0 = std::uint16_t(cellCoord(minY, extent_, res));
-                r.y1 = std::uint16_t(cellCoord(maxY, extent_, res));
-                refs += (r.x1 - r.x0 + 1u) * (r.y1 - r.y0 + 1u);
-            }
-            if (refs == 0) continue;
-            refCount_[i] = refs;
-            LightTriangle& t = setup_[i];
-            for (int k = 0; k < 3; ++k)
-                t.edge[k] = sign * s.n[k];
-            t.normal = sign * s.normal;
-            // det = a . normal rounds (with a's own rounding) by gamma(4) |a| |normal|; the
-            // test's other side, q . normal, is covered by the shading point's offset.
-            t.det = std::fabs(s.det) + kTestRounding * scale * glm::length(s.normal);
-            // Shrunk by a bound on its own rounding (relative to the coordinates' size, since the
-            // closest point is computed from them), so the stored value stays a lower bound.
-            const float d = originTriangleDistance(rel[0], rel[1], rel[2]);
-            t.minDistance = std::fmax(0.0f, d - 1e-5f * (d + scale));
-        }
-    });
-
-    const std::uint32_t perFace = cellsPerFace();
-    bins_.build(refCount_, faceCount_ * perFace, scheduler, [&](std::size_t i, std::uint32_t* out) {
-        for (std::uint32_t f = 0; f < faceCount_; ++f) {
-            const FaceRect& r = rects_[i * kMaxFaces + f];
-            for (std::uint32_t y = r.y0; y <= r.y1 && r.x0 <= r.x1; ++y)
-                for (std::uint32_t x = r.x0; x <= r.x1; ++x)
-                    *out++ = f * perFace + y * res + x;
-        }
-    });
-
-    const std::uint32_t cells = faceCount_ * perFace;
+    const std::uint32_t cells = faceCount_ * cellsPerFace();
     cellMin_.resize(cells);
     scheduler.parallelFor(cells, 4096, [&](std::size_t b, std::size_t e, std::uint32_t) {
+        const float* dist = minDistance_.data();
         for (std::size_t c = b; c < e; ++c) {
             float m = std::numeric_limits<float>::infinity();
             for (std::uint32_t id : bins_.cell(std::uint32_t(c)))
-                m = std::fmin(m, setup_[id].minDistance);
+                m = minNum(m, dist[id]);
             cellMin_[c] = m;
         }
     });
+    return true;
+}
+
+void LightGrid::setupTriangles(const TriangleInput& input, bool cube, TaskScheduler& scheduler) {
+    const std::uint32_t res = resolution_;
+    const float extent = extent_;
+    // The cell rectangle of one face from the face coordinates of the three vertices; false when
+    // the face is not touched. The first test is exactly clipToNear's (a vertex is kept iff
+    // depth >= near), so skipping a face all of whose vertices fail it changes nothing.
+    auto faceRect = [&](const glm::vec3(&fc)[3], float near, FaceRect& r) {
+        if (!(fc[0].z >= near) && !(fc[1].z >= near) && !(fc[2].z >= near)) return false;
+        const ClippedPolygon poly = clipToNear(fc, near);
+        float minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY;
+        for (std::uint32_t k = 0; k < poly.count; ++k) {
+            const float x = poly.v[k].x / poly.v[k].z, y = poly.v[k].y / poly.v[k].z;
+            minX = minNum(minX, x);
+            maxX = maxNum(maxX, x);
+            minY = minNum(minY, y);
+            maxY = maxNum(maxY, y);
+        }
+        minX -= kBoundsGrowth * (extent + std::fabs(minX));
+        minY -= kBoundsGrowth * (extent + std::fabs(minY));
+        maxX += kBoundsGrowth * (extent + std::fabs(maxX));
+        maxY += kBoundsGrowth * (extent + std::fabs(maxY));
+        if (maxX < -extent || maxY < -extent || minX > extent || minY > extent) return false;
+        r.x0 = std::uint16_t(cellCoord(minX, extent, res));
+        r.x1 = std::uint16_t(cellCoord(maxX, extent, res));
+        r.y0 = std::uint16_t(cellCoord(minY, extent, res));
+        r.y1 = std::uint16_t(cellCoord(maxY, extent, res));
+        return true;
+    };
+
+    scheduler.parallelFor(
+        input.count, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t) {
+            for (std::size_t i = b; i < e; ++i) {
+                refCount_[i] = 0;
+                const glm::vec3* v = input.positions + 3 * i;
+                if (isUnusableTriangle(v[0], v[1], v[2])) continue;
+                const glm::vec3 rel[3] = {v[0] - position_, v[1] - position_, v[2] - position_};
+                const EdgeSetup s = edgeSetup(rel[0], rel[1], rel[2]);
+                if (!(s.det != 0.0f) || !std::isfinite(s.det)) continue;
+                // det > 0: the light sees the back face. Closed meshes keep only those (paper 5.2).
+                const bool closed = input.flags && (input.flags[i] & kTriangleClosed) &&
+                                    !hasAlpha(input, std::uint32_t(i));
+                if (closed && s.det < 0.0f) continue;
+                const float sign = s.det > 0.0f ? 1.0f : -1.0f;
+
+                const float scale = maxNum(maxAbs(rel[0]), maxNum(maxAbs(rel[1]), maxAbs(rel[2])));
+                const float near = kRelativeNear * scale;
+                std::uint32_t refs = 0;
+                FaceRect* rects = rects_.data() + i * kMaxFaces;
+                auto count = [&](std::uint32_t f, const glm::vec3(&fc)[3]) {
+                    FaceRect& r = rects[f];
+                    r = {1, 1, 0, 0};
+                    if (faceRect(fc, near, r)) refs += (r.x1 - r.x0 + 1u) * (r.y1 - r.y0 + 1u);
+                };
+                if (cube) {
+                    // Face 2k + 1 looks down -axis k: its coordinates are those of face 2k with the
+                    // depth negated (toFace); components are selected at compile time (glm's
+                    // run-time operator[] is a switch per access).
+                    auto axis = [&]<int K>(std::integral_constant<int, K>) {
+                        constexpr int A = (K + 1) % 3, C = (K + 2) % 3;
+                        glm::vec3 fc[3];
+                        for (int j = 0; j < 3; ++j)
+                            fc[j] = {rel[j][A], rel[j][C], rel[j][K]};
+                        count(2 * K, fc);
+                        for (int j = 0; j < 3; ++j)
+                            fc[j].z = -fc[j].z;
+                        count(2 * K + 1, fc);
+                    };
+                    axis(std::integral_constant<int, 0>{});
+                    axis(std::integral_constant<int, 1>{});
+                    axis(std::integral_constant<int, 2>{});
+                } else {
+                    const glm::vec3 fc[3] = {toFace(faces_[0], false, 0, rel[0]),
+                                             toFace(faces_[0], false, 0, rel[1]),
+                                             toFace(faces_[0], false, 0, rel[2])};
+                    count(0, fc);
+                }
+                if (refs == 0) continue;
+                refCount_[i] = refs;
+                LightTriangle& t = setup_[i];
+                for (int k = 0; k < 3; ++k)
+                    t.edge[k] = sign * s.n[k];
+                t.normal = sign * s.normal;
+                // det = a . normal rounds (with a's own rounding) by gamma(4) |a| |normal|; the
+                // test's other side, q . normal, is covered by the shading point's offset.
+                t.det = std::fabs(s.det) + kTestRounding * scale * glm::length(s.normal);
+                // Shrunk by a bound on its own rounding (relative to the coordinates' size, since
+                // the closest point is computed from them), so the stored value stays a lower
+                // bound.
+                const float d = originTriangleDistance(rel[0], rel[1], rel[2]);
+                t.minDistance = std::fmax(0.0f, d - 1e-5f * (d + scale));
+                minDistance_[i] = t.minDistance;
+            }
+        });
+}
+
+bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler) {
+    const std::uint32_t res = resolution_, perFace = cellsPerFace(), faces = faceCount_;
+    return bins_.build(refCount_, faces * perFace, maxReferences, scheduler,
+                       [&](std::size_t i, auto&& sink) {
+                           const FaceRect* rects = rects_.data() + i * kMaxFaces;
+                           for (std::uint32_t f = 0; f < faces; ++f) {
+                               const FaceRect& r = rects[f];
+                               if (r.x0 > r.x1) continue;
+                               for (std::uint32_t y = r.y0; y <= r.y1; ++y)
+                                   sink(f * perFace + y * res + r.x0, r.x1 - r.x0 + 1u);
+                           }
+                       });
 }
 
 bool LightGrid::locate(const glm::vec3& q, std::uint32_t& face, std::uint32_t& cell) const {
@@ -200,8 +250,8 @@ bool LightGrid::occluded(const glm::vec3& q, std::uint32_t face, std::uint32_t c
 
 std::size_t LightGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(LightTriangle) + rects_.capacity() * sizeof(FaceRect) +
-           refCount_.capacity() * sizeof(std::uint32_t) + cellMin_.capacity() * sizeof(float) +
-           bins_.memoryBytes();
+           refCount_.capacity() * sizeof(std::uint32_t) +
+           (minDistance_.capacity() + cellMin_.capacity()) * sizeof(float) + bins_.memoryBytes();
 }
 
 }  // namespace gnomon::detail

@@ -47,12 +47,17 @@ class LightGrid {
 public:
     static constexpr std::uint32_t kMaxFaces = 6;
 
-    /// Rebuilds the grid. `resolution` is the cells per face edge, in [1, 4096].
-    void build(const TriangleInput& triangles, const Light& light, std::uint32_t resolution,
-               TaskScheduler& scheduler);
+    /// Rebuilds the grid. `resolution` is the cells per face edge, in [1, 4096]; while the
+    /// references would exceed `maxReferences` it is halved (resolution() tells what was
+    /// built). Returns false, leaving a grid that must not be queried, when even one cell per
+    /// face holds too many.
+    bool build(const TriangleInput& triangles, const Light& light, std::uint32_t resolution,
+               TaskScheduler& scheduler, std::uint64_t maxReferences = BinSort::kMaxReferences);
 
     std::uint32_t faceCount() const { return faceCount_; }
     std::uint32_t resolution() const { return resolution_; }
+    /// The resolution asked for (clamped to [1, 4096]); above resolution() when over budget.
+    std::uint32_t requestedResolution() const { return requested_; }
     const glm::vec3& position() const { return position_; }
     const LightFace& face(std::uint32_t f) const { return faces_[f]; }
     float extent() const { return extent_; }
@@ -85,7 +90,11 @@ public:
     std::size_t memoryBytes() const;
 
 private:
-    std::uint32_t faceCount_ = 0, resolution_ = 0;
+    // Setup, face rectangles and reference counts of every triangle at resolution_.
+    void setupTriangles(const TriangleInput& triangles, bool cube, TaskScheduler& scheduler);
+    bool binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler);
+
+    std::uint32_t faceCount_ = 0, resolution_ = 0, requested_ = 0;
     float extent_ = 1.0f;  // tan of the half-angle a face covers
     SpotCone cone_;        // spot lights only
     glm::vec3 position_{0.0f};
@@ -93,6 +102,9 @@ private:
     std::vector<LightTriangle> setup_;  // indexed by source triangle id
     std::vector<FaceRect> rects_;       // kMaxFaces per source triangle
     std::vector<std::uint32_t> refCount_;
+    // setup_[i].minDistance again, packed: the per-cell minimum reads it once per reference,
+    // in cell order, where the 56-byte setups missed the cache.
+    std::vector<float> minDistance_;
     std::vector<float> cellMin_;
     BinSort bins_;
 };

@@ -58,8 +58,9 @@ glm::vec3 SoftGrid::toFrame(const glm::vec3& q) const {
     return {glm::dot(light_.u, q), glm::dot(light_.v, q), glm::dot(light_.w, q)};
 }
 
-void SoftGrid::build(const TriangleInput& input, const AreaLight& light, const Box& receivers,
-                     std::uint32_t resolution, std::uint32_t slices, TaskScheduler& scheduler) {
+bool SoftGrid::build(const TriangleInput& input, const AreaLight& light, const Box& receivers,
+                     std::uint32_t resolution, std::uint32_t slices, TaskScheduler& scheduler,
+                     std::uint64_t maxReferences) {
     light_ = light;
     resolution_ = std::clamp<std::uint32_t>(resolution, 1, 4096);
     slices_ = std::clamp<std::uint32_t>(slices, 1, 64);
@@ -233,18 +234,18 @@ void SoftGrid::build(const TriangleInput& input, const AreaLight& light, const B
         }
     });
 
-    bins_.build(refCount_, kFaces * cellsPerFace(), scheduler,
-                [&](std::size_t i, std::uint32_t* out) {
-                    const FaceBox* fb = boxes_.data() + i * kFaces;
-                    for (std::uint32_t f = 0; f < kFaces; ++f) {
-                        const FaceBox& r = fb[f];
-                        if (r.x0 > r.x1) continue;
-                        for (std::uint32_t z = r.z0; z <= r.z1; ++z)
-                            for (std::uint32_t y = r.y0; y <= r.y1; ++y)
-                                for (std::uint32_t x = r.x0; x <= r.x1; ++x)
-                                    *out++ = cellIndex(f, x, y, z);
-                    }
-                });
+    const bool fits = bins_.build(refCount_, kFaces * cellsPerFace(), maxReferences, scheduler,
+                                  [&](std::size_t i, auto&& sink) {
+                                      const FaceBox* fb = boxes_.data() + i * kFaces;
+                                      for (std::uint32_t f = 0; f < kFaces; ++f) {
+                                          const FaceBox& r = fb[f];
+                                          if (r.x0 > r.x1) continue;
+                                          for (std::uint32_t z = r.z0; z <= r.z1; ++z)
+                                              for (std::uint32_t y = r.y0; y <= r.y1; ++y)
+                                                  sink(cellIndex(f, r.x0, y, z), r.x1 - r.x0 + 1u);
+                                      }
+                                  });
+    if (!fits) return false;
 
     // The near list and the count of inserted triangles, in id order.
     near_.clear();
@@ -253,6 +254,7 @@ void SoftGrid::build(const TriangleInput& input, const AreaLight& light, const B
         if (nearFlag_[i]) near_.push_back(std::uint32_t(i));
         inserted_ += (nearFlag_[i] || refCount_[i] != 0) ? 1 : 0;
     }
+    return true;
 }
 
 std::uint64_t SoftGrid::activeCells() const {

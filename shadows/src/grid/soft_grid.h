@@ -63,8 +63,11 @@ public:
     /// Rebuilds the grid of `light` (hasArea) over the frame's triangles. Casters farther along
     /// a face than every receiver in `receivers` are left out. `resolution` in [1, 4096] cells
     /// per face edge, `slices` in [1, 64].
-    void build(const TriangleInput& triangles, const AreaLight& light, const Box& receivers,
-               std::uint32_t resolution, std::uint32_t slices, TaskScheduler& scheduler);
+    /// Returns false, leaving a grid that must not be queried, when its references would
+    /// exceed `maxReferences`.
+    bool build(const TriangleInput& triangles, const AreaLight& light, const Box& receivers,
+               std::uint32_t resolution, std::uint32_t slices, TaskScheduler& scheduler,
+               std::uint64_t maxReferences = BinSort::kMaxReferences);
 
     const AreaLight& light() const { return light_; }
     float nearHalf() const { return nearHalf_; }
