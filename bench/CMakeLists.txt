@@ -1,3 +1,6 @@
+# gnomon-simd-bench (our SIMD width abstraction against Highway) needs neither Embree nor OSMesa.
+include(${CMAKE_CURRENT_SOURCE_DIR}/simd_bench.cmake)
+
 # gnomon-bench: Gnomon beside Embree 3 and Mesa llvmpipe (README "Performance"). A program,
 # not a test: the only ctest entry below is a smoke run that checks the report is written.
 # Embree, OSMesa and meshoptimizer are optional for the library and required here: when one

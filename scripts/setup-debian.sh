@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libcli11-dev
   libglfw3-dev libosmesa6-dev libimgui-dev libgl-dev xvfb  # presenters, courtyard demo
   libembree-dev libosmesa6-dev libmeshoptimizer-dev
+  libbenchmark-dev libhwy-dev  # gnomon-simd-bench: Google Benchmark, Highway (docs/simd.md)
   clang libclang-rt-14-dev llvm  # scripts/run-sanitizers.sh: sanitizers, libFuzzer, symbolizer
   "$@"
 )
