@@ -13,17 +13,32 @@
 // every width gives the scalar code's bits, lane for lane. Lanes are walked N at a time, each
 // group down the list until all of its lanes are occluded (for N = 16: the whole packet).
 
-/// True when every lane of the comparison mask `m` is set. N = 1 comparisons give 0/1, wider
-/// ones 0/-1; the & reduction compiles to a log2(N) tree of vector ands (GCC 12).
+/// Lane i of a comparison mask (0/-1 lanes; N = 1: 0/1) as bit i. Simd<N> has no mask
+/// operations, and GCC 12 compiles a plain loop over the lanes to N lane extractions; in the
+/// any-hit loop, where the early exit tests the mask per triangle, that halved the AVX-512
+/// speed (docs/simd.md). Each width's one-instruction form: movmskps (SSE2, AVX) and vptestmd
+/// (AVX-512F). It belongs in simd/simd_width.h as Simd<N>::bits when this kernel is wired.
 template <int N>
-bool allLanesSet(typename Simd<N>::I m) {
+std::uint32_t laneBits(typename Simd<N>::I m) {
     if constexpr (N == 1) {
-        return m != 0;
+        return std::uint32_t(m != 0);
+#if defined(__AVX512F__)
+    } else if constexpr (N == 16) {
+        return __builtin_ia32_ptestmd512(m, m, 0xFFFF);
+#endif
+#if defined(__AVX__)
+    } else if constexpr (N == 8) {
+        return std::uint32_t(__builtin_ia32_movmskps256(typename Simd<8>::F(m)));
+#endif
+#if defined(__SSE2__)
+    } else if constexpr (N == 4) {
+        return std::uint32_t(__builtin_ia32_movmskps(typename Simd<4>::F(m)));
+#endif
     } else {
-        std::int32_t all = -1;
+        std::uint32_t bits = 0;
         for (int i = 0; i < N; ++i)
-            all &= m[i];
-        return all == -1;
+            bits |= std::uint32_t(m[i] != 0) << i;
+        return bits;
     }
 }
 
@@ -54,14 +69,9 @@ std::uint32_t occludedLanes16(const float* qx, const float* qy, const float* qz,
             const F plane = (x * t.normal.x + y * t.normal.y) + z * t.normal.z;
             // t = det / (q . normal) < 1, without the division, as in LightGrid::occluded.
             occluded |= (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) & (t.det < plane) & (own != id);
-            if (allLanesSet<N>(occluded)) break;
+            if (laneBits<N>(occluded) == (1u << N) - 1) break;
         }
-        if constexpr (N == 1) {
-            blocked |= std::uint32_t(occluded != 0) << base;
-        } else {
-            for (int i = 0; i < N; ++i)
-                blocked |= std::uint32_t(occluded[i] != 0) << (base + i);
-        }
+        blocked |= laneBits<N>(occluded) << base;
     }
     return blocked;
 }
