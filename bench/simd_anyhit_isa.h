@@ -1,14 +1,12 @@
 #pragma once
 // Our side's per-ISA glue for the any-hit kernel (trace/shadow_anyhit_kernel.inl), as the module
 // does it for the eye kernel (trace/eye_raster.h): simd_anyhit_isa.cpp compiled once per ISA
-// into a namespace of that name, and a table from the ISA to the entry point. Also the eye
-// kernel variant of simd_eye_hoisted_isa.cpp (an experiment, docs/simd.md).
+// into a namespace of that name, and a table from the ISA to the entry point.
 
 #include <cstdint>
 
 #include "grid/light_grid.h"
 #include "simd/kernel_isa.h"
-#include "trace/tile_tracer.h"
 
 namespace gnomon::detail {
 
@@ -21,9 +19,6 @@ using OccludedLanesFn = std::uint32_t (*)(const float* qx, const float* qy, cons
     std::uint32_t occludedLanes16(const float* qx, const float* qy, const float* qz,        \
                                   const std::uint32_t* exclude, const LightTriangle* setup, \
                                   const std::uint32_t* ids, std::uint32_t count);           \
-    void rasterizeEyeTriangleHoisted(const EyeTriangle& et, std::uint32_t id,               \
-                                     const TileRect& rect, std::uint32_t stride, float* t,  \
-                                     std::uint32_t* tri);                                   \
     }
 GNOMON_DECLARE_ANYHIT(scalar)
 GNOMON_DECLARE_ANYHIT(sse2)
@@ -43,20 +38,6 @@ inline OccludedLanesFn occludedLanesFor(KernelIsa isa) {
             return avx512::occludedLanes16;
     }
     return scalar::occludedLanes16;
-}
-
-inline EyeRasterFn eyeRasterHoistedFor(KernelIsa isa) {
-    switch (isa) {
-        case KernelIsa::kScalar:
-            return scalar::rasterizeEyeTriangleHoisted;
-        case KernelIsa::kSse2:
-            return sse2::rasterizeEyeTriangleHoisted;
-        case KernelIsa::kAvx2:
-            return avx2::rasterizeEyeTriangleHoisted;
-        case KernelIsa::kAvx512:
-            return avx512::rasterizeEyeTriangleHoisted;
-    }
-    return scalar::rasterizeEyeTriangleHoisted;
 }
 
 }  // namespace gnomon::detail

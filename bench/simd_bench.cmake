@@ -12,13 +12,11 @@ if(NOT TARGET benchmark::benchmark OR NOT TARGET hwy::hwy)
   return()
 endif()
 
-# Our side's per-target glue: the any-hit kernel (and the eye-kernel experiment of
-# simd_eye_hoisted_isa.cpp) compiled once per ISA with the flags the module's
-# gnomon_add_kernels uses (shadows/CMakeLists.txt).
+# Our side's per-target glue: the any-hit kernel compiled once per ISA with the flags the
+# module's gnomon_add_kernels uses (shadows/CMakeLists.txt).
 set(_gnomon_simd_isa_objects "")
 function(gnomon_add_bench_anyhit isa lanes)
-  add_library(gnomon_bench_anyhit_${isa} OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/simd_anyhit_isa.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/simd_eye_hoisted_isa.cpp)
+  add_library(gnomon_bench_anyhit_${isa} OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/simd_anyhit_isa.cpp)
   target_include_directories(gnomon_bench_anyhit_${isa} PRIVATE
     ${PROJECT_SOURCE_DIR}/shadows/include ${PROJECT_SOURCE_DIR}/shadows/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(gnomon_bench_anyhit_${isa} PRIVATE glm::glm gnomon_warnings)

@@ -73,14 +73,6 @@ std::vector<Variant> variants() {
         v.push_back({std::string("ours/") + detail::kernelIsaName(isa), detail::eyeRasterFor(isa),
                      detail::occludedLanesFor(isa), -1});
     }
-    // The eye kernel with its slopes hoisted (simd_eye_hoisted_isa.cpp); the any-hit kernel is
-    // ours unchanged.
-    for (KernelIsa isa :
-         {KernelIsa::kScalar, KernelIsa::kSse2, KernelIsa::kAvx2, KernelIsa::kAvx512}) {
-        if (isa > best) break;
-        v.push_back({std::string("ours-hoisted/") + detail::kernelIsaName(isa),
-                     detail::eyeRasterHoistedFor(isa), detail::occludedLanesFor(isa), -1});
-    }
     hwyForceTarget(0);
     const std::vector<std::int64_t> targets = hwyRunnableTargets();
     for (auto it = targets.rbegin(); it != targets.rend(); ++it)
@@ -193,10 +185,8 @@ int main(int argc, char** argv) {
     if (verifyOnly) return 0;
     for (const Variant& v : vs)
         benchmark::RegisterBenchmark(("eye/" + v.name).c_str(), benchEye, v, &eye);
-    for (const Variant& v : vs) {
-        if (v.name.rfind("ours-hoisted/", 0) == 0) continue;  // same any-hit kernel as ours/
+    for (const Variant& v : vs)
         benchmark::RegisterBenchmark(("anyhit/" + v.name).c_str(), benchAnyhit, v, &shadow);
-    }
     benchmark::AddCustomContext("ours_isa",
                                 gnomon::detail::kernelIsaName(gnomon::detail::detectKernelIsa()));
     benchmark::AddCustomContext("hwy_dynamic_target", hwyDispatchedTarget());
