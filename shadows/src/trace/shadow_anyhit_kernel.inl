@@ -16,15 +16,17 @@
 /// Lane i of a comparison mask (0/-1 lanes; N = 1: 0/1) as bit i. Simd<N> has no mask
 /// operations, and GCC 12 compiles a plain loop over the lanes to N lane extractions; in the
 /// any-hit loop, where the early exit tests the mask per triangle, that halved the AVX-512
-/// speed (docs/simd.md). Each width's one-instruction form: movmskps (SSE2, AVX) and vptestmd
-/// (AVX-512F). It belongs in simd/simd_width.h as Simd<N>::bits when this kernel is wired.
+/// speed (docs/simd.md). Each width's one-instruction form: movmskps (SSE2, AVX) and vpcmpd
+/// into a k mask (AVX-512F). It belongs in simd/simd_width.h as Simd<N>::bits when this kernel is
+/// wired.
 template <int N>
 std::uint32_t laneBits(typename Simd<N>::I m) {
     if constexpr (N == 1) {
         return std::uint32_t(m != 0);
 #if defined(__AVX512F__)
     } else if constexpr (N == 16) {
-        return __builtin_ia32_ptestmd512(m, m, 0xFFFF);
+        // vpcmpd != 0 into a k mask; this builtin has the same form in GCC and Clang.
+        return __builtin_ia32_cmpd512_mask(m, typename Simd<16>::I{}, 4, 0xFFFF);
 #endif
 #if defined(__AVX__)
     } else if constexpr (N == 8) {
