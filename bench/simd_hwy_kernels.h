@@ -12,7 +12,7 @@
 
 namespace gnomon::bench {
 
-/// Same contract as detail::EyeRasterFn.
+/// Same contract as the module's per-ISA rasterizeEyeTriangle (trace/eye_raster_kernel.inl).
 void hwyRasterizeEye(const detail::EyeTriangle& et, std::uint32_t id, const detail::TileRect& rect,
                      std::uint32_t stride, float* t, std::uint32_t* tri);
 /// Same contract as detail::OccludedLanesFn (trace/shadow_anyhit_kernel.inl).

@@ -17,12 +17,38 @@
 #include "simd_bench_inputs.h"
 #include "simd_hwy_kernels.h"
 #include "simd_reference.h"
+// The module's per-ISA eye entry points are declared in trace/eye_raster.h, or, since the tile
+// pass was moved into kernels (issue 3), in trace/tile_kernels.h: same names and signature.
+#if __has_include("trace/tile_kernels.h")
+#include "trace/tile_kernels.h"
+#else
 #include "trace/eye_raster.h"
+#endif
 
 namespace gnomon::bench {
 namespace {
 
 using detail::KernelIsa;
+
+// The module's eye entry point type (declared as a TileKernels member or as EyeRasterFn,
+// depending on the module's version).
+using EyeFn = void (*)(const detail::EyeTriangle& et, std::uint32_t id,
+                       const detail::TileRect& rect, std::uint32_t stride, float* t,
+                       std::uint32_t* tri);
+
+EyeFn moduleEyeRaster(KernelIsa isa) {
+    switch (isa) {
+        case KernelIsa::kScalar:
+            return detail::scalar::rasterizeEyeTriangle;
+        case KernelIsa::kSse2:
+            return detail::sse2::rasterizeEyeTriangle;
+        case KernelIsa::kAvx2:
+            return detail::avx2::rasterizeEyeTriangle;
+        case KernelIsa::kAvx512:
+            return detail::avx512::rasterizeEyeTriangle;
+    }
+    return detail::scalar::rasterizeEyeTriangle;
+}
 
 constexpr std::uint32_t kEyeTriangles = 512;
 constexpr std::uint32_t kPackets = 1024;
@@ -37,7 +63,7 @@ struct EyeBuffers {
     }
 };
 
-void runEyeTile(const EyeTileInput& in, detail::EyeRasterFn fn, EyeBuffers& out) {
+void runEyeTile(const EyeTileInput& in, EyeFn fn, EyeBuffers& out) {
     out.clear();
     for (std::uint32_t id = 0; id < in.triangles.size(); ++id)
         fn(in.triangles[id], id, in.rect, in.stride, out.t.data(), out.tri.data());
@@ -59,7 +85,7 @@ std::uint64_t runPackets(const ShadowInput& in, detail::OccludedLanesFn fn,
 // dispatch picks unforced).
 struct Variant {
     std::string name;
-    detail::EyeRasterFn eye;
+    EyeFn eye;
     detail::OccludedLanesFn anyhit;
     std::int64_t hwyTarget;  // < 0: ours
 };
@@ -70,7 +96,7 @@ std::vector<Variant> variants() {
     for (KernelIsa isa :
          {KernelIsa::kScalar, KernelIsa::kSse2, KernelIsa::kAvx2, KernelIsa::kAvx512}) {
         if (isa > best) break;
-        v.push_back({std::string("ours/") + detail::kernelIsaName(isa), detail::eyeRasterFor(isa),
+        v.push_back({std::string("ours/") + detail::kernelIsaName(isa), moduleEyeRaster(isa),
                      detail::occludedLanesFor(isa), -1});
     }
     hwyForceTarget(0);
