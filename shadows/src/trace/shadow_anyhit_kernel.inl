@@ -1,0 +1,79 @@
+// Included inside an ISA namespace (as trace/eye_raster_kernel.inl is); needs simd/simd_width.h
+// and grid/light_grid.h (LightTriangle) before it, no includes of its own.
+//
+// The shadow any-hit kernel for a packet of 16 rays that share one light-grid cell (paper 5.2):
+// LightGrid::occluded's test, q . edge[i] >= 0 for i = 0..2 and q . normal > det, run on the
+// lanes against each listed triangle's setup broadcast to all of them. Not wired into the
+// shadow tile yet (issue 3): the caller gathers the packet, and must keep using the scalar
+// LightGrid::occluded for cells that list an alpha-masked triangle, whose hits need the mask
+// lookup. Measured against the same kernel in Highway by bench/simd_width_bench.cpp
+// (docs/simd.md).
+//
+// Each dot product is glm::dot's (q.x * e.x + q.y * e.y) + q.z * e.z with contraction off, so
+// every width gives the scalar code's bits, lane for lane. Lanes are walked N at a time, each
+// group down the list until all of its lanes are occluded (for N = 16: the whole packet).
+
+/// Lane i of a comparison mask (0/-1 lanes; N = 1: 0/1) as bit i. Simd<N> has no mask
+/// operations, and GCC 12 compiles a plain loop over the lanes to N lane extractions; in the
+/// any-hit loop, where the early exit tests the mask per triangle, that halved the AVX-512
+/// speed (docs/simd.md). Each width's one-instruction form: movmskps (SSE2, AVX) and vpcmpd
+/// into a k mask (AVX-512F). It belongs in simd/simd_width.h as Simd<N>::bits when this kernel is
+/// wired.
+template <int N>
+std::uint32_t laneBits(typename Simd<N>::I m) {
+    if constexpr (N == 1) {
+        return std::uint32_t(m != 0);
+#if defined(__AVX512F__)
+    } else if constexpr (N == 16) {
+        // vpcmpd != 0 into a k mask; this builtin has the same form in GCC and Clang.
+        return __builtin_ia32_cmpd512_mask(m, typename Simd<16>::I{}, 4, 0xFFFF);
+#endif
+#if defined(__AVX__)
+    } else if constexpr (N == 8) {
+        return std::uint32_t(__builtin_ia32_movmskps256(typename Simd<8>::F(m)));
+#endif
+#if defined(__SSE2__)
+    } else if constexpr (N == 4) {
+        return std::uint32_t(__builtin_ia32_movmskps(typename Simd<4>::F(m)));
+#endif
+    } else {
+        std::uint32_t bits = 0;
+        for (int i = 0; i < N; ++i)
+            bits |= std::uint32_t(m[i] != 0) << i;
+        return bits;
+    }
+}
+
+/// Bit i of the result is set when ray i is blocked. qx, qy, qz: 16 light-relative ray
+/// vectors, SoA, each from the light to its (offset) shading point, so only t in (0, 1) counts;
+/// exclude: per ray the triangle it starts on (never tested against it), or any id not listed.
+/// ids: `count` triangle ids into `setup` (the cell's list, LightGrid::cellTriangles).
+template <int N>
+std::uint32_t occludedLanes16(const float* qx, const float* qy, const float* qz,
+                              const std::uint32_t* exclude, const LightTriangle* setup,
+                              const std::uint32_t* ids, std::uint32_t count) {
+    static_assert(16 % N == 0, "the packet is 16 rays");
+    using S = Simd<N>;
+    using F = typename S::F;
+    using I = typename S::I;
+    using U = typename S::U;
+    std::uint32_t blocked = 0;
+    for (int base = 0; base < 16; base += N) {
+        const F x = S::load(qx + base), y = S::load(qy + base), z = S::load(qz + base);
+        const U own = S::load(exclude + base);
+        I occluded = S::splat(std::int32_t(0));
+        for (std::uint32_t k = 0; k < count; ++k) {
+            const std::uint32_t id = ids[k];
+            const LightTriangle& t = setup[id];
+            const F e0 = (x * t.edge[0].x + y * t.edge[0].y) + z * t.edge[0].z;
+            const F e1 = (x * t.edge[1].x + y * t.edge[1].y) + z * t.edge[1].z;
+            const F e2 = (x * t.edge[2].x + y * t.edge[2].y) + z * t.edge[2].z;
+            const F plane = (x * t.normal.x + y * t.normal.y) + z * t.normal.z;
+            // t = det / (q . normal) < 1, without the division, as in LightGrid::occluded.
+            occluded |= (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) & (t.det < plane) & (own != id);
+            if (laneBits<N>(occluded) == (1u << N) - 1) break;
+        }
+        blocked |= laneBits<N>(occluded) << base;
+    }
+    return blocked;
+}
