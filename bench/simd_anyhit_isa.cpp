@@ -13,7 +13,7 @@
 
 namespace gnomon::detail::GNOMON_ISA {
 
-#include "trace/shadow_anyhit_kernel.inl"
+#include "simd_anyhit_kernel.inl"
 
 std::uint32_t occludedLanes16(const float* qx, const float* qy, const float* qz,
                               const std::uint32_t* exclude, const LightTriangle* setup,

@@ -1,5 +1,5 @@
 #pragma once
-// Our side's per-ISA glue for the any-hit kernel (trace/shadow_anyhit_kernel.inl), as the module
+// Our side's per-ISA glue for the any-hit kernel (bench/simd_anyhit_kernel.inl), as the module
 // does it for the eye kernel (trace/eye_raster.h): simd_anyhit_isa.cpp compiled once per ISA
 // into a namespace of that name, and a table from the ISA to the entry point.
 

@@ -66,7 +66,7 @@ void RasterizeEye(const detail::EyeTriangle& et, std::uint32_t id, const detail:
     }
 }
 
-// trace/shadow_anyhit_kernel.inl, operation for operation.
+// bench/simd_anyhit_kernel.inl, operation for operation.
 std::uint32_t OccludedLanes16(const float* qx, const float* qy, const float* qz,
                               const std::uint32_t* exclude, const detail::LightTriangle* setup,
                               const std::uint32_t* ids, std::uint32_t count) {

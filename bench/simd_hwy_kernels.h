@@ -15,7 +15,7 @@ namespace gnomon::bench {
 /// Same contract as the module's per-ISA rasterizeEyeTriangle (trace/eye_raster_kernel.inl).
 void hwyRasterizeEye(const detail::EyeTriangle& et, std::uint32_t id, const detail::TileRect& rect,
                      std::uint32_t stride, float* t, std::uint32_t* tri);
-/// Same contract as detail::OccludedLanesFn (trace/shadow_anyhit_kernel.inl).
+/// Same contract as detail::OccludedLanesFn (bench/simd_anyhit_kernel.inl).
 std::uint32_t hwyOccludedLanes16(const float* qx, const float* qy, const float* qz,
                                  const std::uint32_t* exclude, const detail::LightTriangle* setup,
                                  const std::uint32_t* ids, std::uint32_t count);

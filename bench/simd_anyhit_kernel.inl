@@ -3,11 +3,10 @@
 //
 // The shadow any-hit kernel for a packet of 16 rays that share one light-grid cell (paper 5.2):
 // LightGrid::occluded's test, q . edge[i] >= 0 for i = 0..2 and q . normal > det, run on the
-// lanes against each listed triangle's setup broadcast to all of them. Not wired into the
-// shadow tile yet (issue 3): the caller gathers the packet, and must keep using the scalar
-// LightGrid::occluded for cells that list an alpha-masked triangle, whose hits need the mask
-// lookup. Measured against the same kernel in Highway by bench/simd_width_bench.cpp
-// (docs/simd.md).
+// lanes against each listed triangle's setup broadcast to all of them. The bench's own copy of
+// the test the module runs on its per-cell ray batches (shadows/src/trace/shadow_local_kernel.inl,
+// testLocalBatch, which adds the alpha lookups), kept stand-alone so that it can be measured
+// against the same kernel in Highway by bench/simd_width_bench.cpp (docs/simd.md).
 //
 // Each dot product is glm::dot's (q.x * e.x + q.y * e.y) + q.z * e.z with contraction off, so
 // every width gives the scalar code's bits, lane for lane. Lanes are walked N at a time, each
