@@ -24,6 +24,8 @@ if(TARGET gnomon::engine)
 endif()
 # Soft shadows of area lights (issue 5): the grid, its traversal, convergence to the reference.
 list(APPEND _gnomon_shadow_tests soft_grid soft_shadow)
+# Debug outputs (FrameOutput::shadowQueryKinds, lightCellRefs) against the reference.
+list(APPEND _gnomon_shadow_tests shadow_query_kinds)
 target_sources(gnomon_shadows_test_support PRIVATE soft_reference.cpp)
 foreach(t IN LISTS _gnomon_shadow_tests)
   add_executable(${t}_test ${t}_test.cpp)

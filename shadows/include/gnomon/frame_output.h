@@ -7,6 +7,21 @@
 
 namespace gnomon {
 
+/// What decided one pixel's shadow query for one light (FrameOutput::shadowQueryKinds), for
+/// debug views and tests: which of the paper's 5.2 shortcuts answered it, or the ray's answer.
+enum class ShadowQueryKind : std::uint8_t {
+    kBackground = 0,      ///< the eye ray hits nothing (mask 128)
+    kFacesAway = 1,       ///< faces away from the light (soft: all of it): shadowed, no ray
+    kOutside = 2,         ///< beyond the light's range or outside a spot cone: shadowed, no ray
+    kEarlyLit = 3,        ///< nearer the light than every triangle of its cell: lit, no ray
+    kTracedLit = 4,       ///< an any-hit ray through the cell found nothing: lit
+    kTracedShadowed = 5,  ///< an any-hit ray found an occluder: shadowed
+    kUnshadowed = 6,      ///< lit without a ray: the light is not shadowed this frame (budget, off)
+    kCulled = 7,          ///< the light reaches no visible surface this frame: shadowed, no work
+    kSoftTraced = 8,      ///< soft area light: sample rays traced; masks hold the visible fraction
+};
+inline constexpr int kShadowQueryKindCount = 9;
+
 /// Caller-owned output buffers for one frame, row 0 at the top, width x height pixels.
 struct FrameOutput {
     /// width * height * 4 bytes: sRGB-encoded RGBA8, opaque (alpha 255) everywhere; background
@@ -22,6 +37,14 @@ struct FrameOutput {
     std::uint8_t* masks = nullptr;
     /// width * height triangle ids of the visible hit, kNoTriangle on background.
     std::uint32_t* triangleIds = nullptr;
+    /// lightCount * width * height bytes, light-major like masks: the ShadowQueryKind of each
+    /// pixel and light. Debug output; null (the default) writes nothing and costs nothing.
+    std::uint8_t* shadowQueryKinds = nullptr;
+    /// lightCount * width * height values, light-major like masks: the triangles listed in the
+    /// light-grid cell the pixel's shadow ray falls into (hard shadows; saturating at 65535),
+    /// 0 where no cell was looked up (background, facing away, outside, unshadowed, culled,
+    /// soft area lights). Debug output; null writes nothing.
+    std::uint16_t* lightCellRefs = nullptr;
 };
 
 inline constexpr std::uint32_t kNoTriangle = 0xffffffffu;
@@ -64,6 +87,11 @@ struct FrameStats {
     /// One entry per light, in light order; owned by the ShadowSystem, valid until its next
     /// frame.
     std::span<const LightStats> lights;
+    /// Triangles listed in each eye-grid tile (row-major, eyeTilesX per row, eyeTileSize
+    /// pixels per edge): the eye-tile occupancy. Owned by the ShadowSystem, valid until its
+    /// next frame.
+    std::span<const std::uint32_t> eyeTileTriangles;
+    std::uint32_t eyeTilesX = 0, eyeTileSize = 0;
 
     // Soft shadows (ShadowMode::kSoft, paper 5.3 and Table 5).
     std::uint64_t softRays = 0;            ///< soft-shadow rays traced (samples facing the surface)

@@ -338,6 +338,12 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     }
     soft_.addStats(std::span(scratch_.data(), workers), st);
     st.lights = lightStats_;
+    eyeTileTriangles_.resize(eyeGrid_.tileCount());  // grows only with the image
+    for (std::uint32_t tile = 0; tile < eyeGrid_.tileCount(); ++tile)
+        eyeTileTriangles_[tile] = std::uint32_t(eyeGrid_.tileTriangles(tile).size());
+    st.eyeTileTriangles = eyeTileTriangles_;
+    st.eyeTilesX = eyeGrid_.tilesX();
+    st.eyeTileSize = eyeGrid_.tileSize();
     st.totalMs = msSince(frameStart);
     if (stats) *stats = st;
     return result;

@@ -67,6 +67,7 @@ private:
     ReceiverBounds receivers_;
     std::vector<LightPlan> plans_;
     std::vector<LightStats> lightStats_;
+    std::vector<std::uint32_t> eyeTileTriangles_;  // FrameStats::eyeTileTriangles
     std::vector<std::uint32_t> tracedLights_;
     std::vector<std::uint32_t> planOrder_;
     std::vector<LightGrid> lightGrids_;  // grown, never shrunk: kept warm across frames

@@ -9,6 +9,7 @@
 #include "geometry/hit_offset.h"
 #include "geometry/triangle_setup.h"
 #include "grid/spot_cone.h"
+#include "trace/shadow_query_kind.h"
 #include "trace/soft_tile.h"
 #include "trace/tile_tracer.h"
 
@@ -27,13 +28,16 @@ void forEachPixel(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
     const std::size_t imagePixels = std::size_t(frame.view->width) * frame.view->height;
     std::uint8_t* lit = s.lit.data() + l * tilePixels;
     std::uint8_t* mask = frame.output->masks ? frame.output->masks + l * imagePixels : nullptr;
+    const QueryRecorder rec(frame, rect, stride, l);  // query kind
     for (std::uint32_t y = 0; y < h; ++y) {
         for (std::uint32_t x = 0; x < w; ++x) {
             const std::uint32_t p = y * stride + x;
             std::uint8_t value = kBackground;
             if (s.tri[p] != kNoTriangle) {
                 ++s.shadowQueries;
-                value = query(p);
+                value = query(p, rec);
+            } else {
+                rec.kind(p, ShadowQueryKind::kBackground);  // query kind
             }
             lit[p] = value;
             if (mask) mask[std::size_t(rect.y0 + y) * frame.view->width + rect.x0 + x] = value;
@@ -73,36 +77,46 @@ void traceLocal(const TileFrame& frame, const TileRect& rect, TileScratch& s, st
                 const LightGrid& grid) {
     const LocalLight light(frame.lights[l]);
     const TriangleInput& in = *frame.triangles;
-    forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
+    forEachPixel(frame, rect, s, l, [&](std::uint32_t p, const QueryRecorder& rec) {
         std::uint8_t value;
         const glm::vec3 q0 = s.point[p] - light.position;  // light to surface
         if (light.decided(s, p, q0, value)) {
             s.shadowBackFacing += glm::dot(s.normal[p], q0) >= 0.0f;
+            rec.decided(p, glm::dot(s.normal[p], q0) >= 0.0f);  // query kind
             return value;
         }
         const float d = hitOffset(s.pointError[p], maxAbs(s.point[p]), maxAbs(q0));
         const glm::vec3 toLight = -q0 / glm::length(q0);
         const glm::vec3 q = shadowRayStart(s.point[p], s.normal[p], toLight, d) - light.position;
         std::uint32_t face, cell;
-        if (!grid.locate(q, face, cell)) return kShadowed;  // outside the spot cone
+        if (!grid.locate(q, face, cell)) {
+            rec.kind(p, ShadowQueryKind::kOutside);  // query kind
+            return kShadowed;                        // outside the spot cone
+        }
         if (const float m = grid.cellMinDistance(face, cell); glm::dot(q, q) < m * m) {
             ++s.shadowEarlyLit;  // |q| < m without the sqrt
+            rec.cell(p, ShadowQueryKind::kEarlyLit,
+                     grid.cellTriangles(face, cell).size());  // query kind
             return kLit;
         }
         ++s.shadowTraced;
-        return grid.occluded(q, face, cell, s.tri[p], in) ? kShadowed : kLit;
+        const bool occluded = grid.occluded(q, face, cell, s.tri[p], in);
+        rec.traced(p, occluded, grid.cellTriangles(face, cell).size());  // query kind
+        return occluded ? kShadowed : kLit;
     });
 }
 
 void unshadowedLocal(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l) {
     const LocalLight light(frame.lights[l]);
-    forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
+    forEachPixel(frame, rect, s, l, [&](std::uint32_t p, const QueryRecorder& rec) {
         std::uint8_t value;
         const glm::vec3 q = s.point[p] - light.position;
         if (light.decided(s, p, q, value)) {
             s.shadowBackFacing += glm::dot(s.normal[p], q) >= 0.0f;
+            rec.decided(p, glm::dot(s.normal[p], q) >= 0.0f);  // query kind
             return value;
         }
+        rec.kind(p, ShadowQueryKind::kUnshadowed);  // query kind
         return kLit;
     });
 }
@@ -111,9 +125,10 @@ void traceSun(const TileFrame& frame, const TileRect& rect, TileScratch& s, std:
               const DirectionalGrid& grid) {
     const glm::vec3 w = grid.direction();
     const TriangleInput& in = *frame.triangles;
-    forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
+    forEachPixel(frame, rect, s, l, [&](std::uint32_t p, const QueryRecorder& rec) {
         if (!(glm::dot(s.normal[p], w) < 0.0f)) {
             ++s.shadowBackFacing;
+            rec.kind(p, ShadowQueryKind::kFacesAway);  // query kind
             return kShadowed;
         }
         const float d = hitOffset(s.pointError[p], maxAbs(s.point[p]), grid.testScale());
@@ -122,20 +137,25 @@ void traceSun(const TileFrame& frame, const TileRect& rect, TileScratch& s, std:
         const std::uint32_t cell = grid.locate(pu, pv);
         if (glm::dot(w, x) <= grid.cellMinDepth(cell)) {
             ++s.shadowEarlyLit;  // upstream of every triangle of the cell
+            rec.cell(p, ShadowQueryKind::kEarlyLit, grid.cellTriangles(cell).size());  // query kind
             return kLit;
         }
         ++s.shadowTraced;
-        return grid.occluded(x, pu, pv, cell, s.tri[p], in) ? kShadowed : kLit;
+        const bool occluded = grid.occluded(x, pu, pv, cell, s.tri[p], in);
+        rec.traced(p, occluded, grid.cellTriangles(cell).size());  // query kind
+        return occluded ? kShadowed : kLit;
     });
 }
 
 void unshadowedSun(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l) {
     const glm::vec3 w = frame.lights[l].direction;
-    forEachPixel(frame, rect, s, l, [&](std::uint32_t p) {
+    forEachPixel(frame, rect, s, l, [&](std::uint32_t p, const QueryRecorder& rec) {
         if (!(glm::dot(s.normal[p], w) < 0.0f)) {
             ++s.shadowBackFacing;
+            rec.kind(p, ShadowQueryKind::kFacesAway);  // query kind
             return kShadowed;
         }
+        rec.kind(p, ShadowQueryKind::kUnshadowed);  // query kind
         return kLit;
     });
 }
@@ -152,7 +172,10 @@ void traceShadowTile(const TileFrame& frame, const TileRect& rect, TileScratch& 
         const bool sun = frame.lights[l].type == LightType::kDirectional;
         switch (plan.cost) {
             case LightCost::kCulled:
-                forEachPixel(frame, rect, s, l, [](std::uint32_t) { return kShadowed; });
+                forEachPixel(frame, rect, s, l, [](std::uint32_t p, const QueryRecorder& rec) {
+                    rec.kind(p, ShadowQueryKind::kCulled);  // query kind
+                    return kShadowed;
+                });
                 break;
             case LightCost::kUnshadowed:
                 if (sun)

@@ -15,6 +15,7 @@
 #include "geometry/hit_offset.h"
 #include "geometry/triangle_setup.h"
 #include "trace/area_sampling.h"
+#include "trace/shadow_query_kind.h"
 #include "trace/soft_tile.h"
 #include "trace/soft_traversal.h"
 
@@ -41,6 +42,7 @@ void traceSoftTile(const TileFrame& frame, const TileRect& rect, TileScratch& s,
     std::uint8_t* lit = s.lit.data() + l * tilePixels;
     std::uint8_t* mask = frame.output->masks ? frame.output->masks + l * imagePixels : nullptr;
     SoftPacket packet;
+    const QueryRecorder rec(frame, rect, stride, l);  // query kind
 
     for (std::uint32_t y = 0; y < rect.y1 - rect.y0; ++y) {
         for (std::uint32_t x = 0; x < rect.x1 - rect.x0; ++x) {
@@ -51,6 +53,7 @@ void traceSoftTile(const TileFrame& frame, const TileRect& rect, TileScratch& s,
                 if (mask) mask[o] = kBackground;
                 if (inputs.raw) inputs.raw[o] = 0.0f;
                 if (inputs.penumbra) inputs.penumbra[o] = -1.0f;
+                rec.kind(p, ShadowQueryKind::kBackground);  // query kind
                 continue;
             }
             ++s.shadowQueries;
@@ -65,7 +68,11 @@ void traceSoftTile(const TileFrame& frame, const TileRect& rect, TileScratch& s,
             // (sample - point) . normal <= 0), or beyond the light's range: nothing to trace.
             if (!(light.support(normal) - glm::dot(normal, q0) > 0.0f)) {
                 ++s.shadowBackFacing;
-            } else if (glm::dot(q0, q0) <= range2) {
+                rec.kind(p, ShadowQueryKind::kFacesAway);  // query kind
+            } else if (!(glm::dot(q0, q0) <= range2)) {
+                rec.kind(p, ShadowQueryKind::kOutside);  // query kind
+            } else {
+                rec.kind(p, ShadowQueryKind::kSoftTraced);  // query kind
                 const float d = hitOffset(s.pointError[p], maxAbs(point), maxAbs(q0) + extent);
                 packet.o = (point + d * normal) - light.centre;
                 packet.oL = grid.toFrame(packet.o);
