@@ -6,6 +6,7 @@ find_package(nlohmann_json REQUIRED)
 
 # Everything but main(), so tests/demo can unit-test the parsing, defaults and report.
 add_library(gnomon_render_lib STATIC
+  common/cli_parse.cpp
   gnomon-render/cli_options.cpp
   gnomon-render/json_report.cpp
   gnomon-render/light_spec.cpp
@@ -13,10 +14,13 @@ add_library(gnomon_render_lib STATIC
   gnomon-render/output_files.cpp
   gnomon-render/scene_defaults.cpp
 )
-target_include_directories(gnomon_render_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gnomon-render)
+# common/: the command-line plumbing gnomon-render and courtyard share.
+target_include_directories(gnomon_render_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gnomon-render
+                                                    ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(gnomon_render_lib
   PUBLIC gnomon::engine nlohmann_json::nlohmann_json
-  PRIVATE CLI11::CLI11 gnomon_warnings)
+  PUBLIC CLI11::CLI11
+  PRIVATE gnomon_warnings)
 
 add_executable(gnomon-render gnomon-render/main.cpp)
 # Lets the default scene be found from build/ as well as from the repository root.

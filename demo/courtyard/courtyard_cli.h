@@ -7,6 +7,7 @@
 #include <string>
 
 #include "debug_view.h"
+#include "gnomon/options.h"
 
 namespace gnomon::walkthrough {
 
@@ -21,7 +22,8 @@ struct CourtyardOptions {
     bool ui = true;
     double timeStep = 1.0 / 30.0;  ///< headless seconds per frame
     double start = 0.0;            ///< seconds into the walkthrough of the first frame
-    bool shadows = true;
+    gnomon::ShadowMode shadows = gnomon::ShadowMode::kHard;
+    std::uint32_t samples = 8;           ///< soft-shadow rays per pixel, 1..64
     DebugView view = DebugView::kColor;  ///< what is shown first (the panel can change it)
     bool vsync = false;
     bool json = false;

@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <cstdio>
 
+#include <glm/geometric.hpp>
+
+#include "gnomon/frame_output.h"
+
 namespace gnomon::walkthrough {
 namespace {
 
@@ -60,7 +64,7 @@ void timingSection(const PanelModel& model) {
         phaseRow("present", s.presentMs, s.frameMs);
         ImGui::EndTable();
     }
-    ImGui::Text("build: %.0f %% of the frame (mean of last %zu)", 100.0 * s.buildShare(),
+    ImGui::Text("build: %.1f %% of the frame (mean of last %zu)", 100.0 * s.buildShare(),
                 std::min(kAveragedFrames, times.size()));
     ImGui::Text("eye %.1f Mrays/s   shadow %.1f Mrays/s", s.eyeMraysPerS, s.shadowMraysPerS);
     const gnomon::FrameStats& m = last.trace.module;
@@ -80,6 +84,145 @@ void timingSection(const PanelModel& model) {
     }
 }
 
+const char* lightTypeName(const gnomon::Light& light) {
+    switch (light.type) {
+        case gnomon::LightType::kSpot:
+            return "spot";
+        case gnomon::LightType::kDirectional:
+            return "directional";
+        case gnomon::LightType::kPoint:
+            break;
+    }
+    switch (light.shape) {
+        case gnomon::AreaShape::kRect:
+            return "rect";
+        case gnomon::AreaShape::kDisk:
+            return "disk";
+        case gnomon::AreaShape::kSphere:
+            return "sphere";
+        case gnomon::AreaShape::kNone:
+            break;
+    }
+    return "point";
+}
+
+bool isArea(const gnomon::Light& light) {
+    return light.type == gnomon::LightType::kPoint && light.shape != gnomon::AreaShape::kNone;
+}
+
+// The light's size as the module reads it: cone angle, radius or edge lengths.
+void sizeText(const gnomon::Light& light, char* out, std::size_t n) {
+    if (light.type == gnomon::LightType::kSpot) {
+        std::snprintf(out, n, "cone %.0f deg", light.coneAngleDegrees);
+    } else if (light.type == gnomon::LightType::kDirectional) {
+        std::snprintf(out, n, "parallel");
+    } else if (light.shape == gnomon::AreaShape::kRect) {
+        std::snprintf(out, n, "%.2f x %.2f m", glm::length(light.edgeU), glm::length(light.edgeV));
+    } else if (light.shape != gnomon::AreaShape::kNone) {
+        std::snprintf(out, n, "r %.2f m", light.radius);
+    } else {
+        std::snprintf(out, n, "size 0");
+    }
+}
+
+// Grid resolution of the light under the options in effect.
+void gridText(const gnomon::Light& light, const gnomon::Options& o, char* out, std::size_t n) {
+    if (o.shadows == gnomon::ShadowMode::kOff) {
+        std::snprintf(out, n, "-");
+    } else if (o.shadows == gnomon::ShadowMode::kSoft && isArea(light)) {
+        std::snprintf(out, n, "%u^2 x %u", o.softGridResolution, o.softGridSlices);
+    } else if (light.type == gnomon::LightType::kSpot) {
+        std::snprintf(out, n, "%u^2", o.spotResolution);
+    } else if (light.type == gnomon::LightType::kDirectional) {
+        std::snprintf(out, n, "%u^2", o.directionalResolution);
+    } else {
+        std::snprintf(out, n, "6 x %u^2", o.cubeFaceResolution);
+    }
+}
+
+const char* costName(gnomon::LightStats::Cost cost) {
+    switch (cost) {
+        case gnomon::LightStats::Cost::kTraced:
+            return "traced";
+        case gnomon::LightStats::Cost::kUnshadowed:
+            return "unshadowed";
+        case gnomon::LightStats::Cost::kCulled:
+            return "culled";
+    }
+    return "?";
+}
+
+// 1234 -> "1234", 123456 -> "123k", 12345678 -> "12.3M".
+void countText(double v, char* out, std::size_t n) {
+    if (v >= 1e7) {
+        std::snprintf(out, n, "%.1fM", v / 1e6);
+    } else if (v >= 1e5) {
+        std::snprintf(out, n, "%.0fk", v / 1e3);
+    } else {
+        std::snprintf(out, n, "%.0f", v);
+    }
+}
+
+void legendSwatch(std::uint8_t kind, const char* label) {
+    std::uint8_t rgb[3];
+    queryKindColor(kind, rgb);
+    ImGui::ColorButton(label, ImVec4(rgb[0] / 255.0f, rgb[1] / 255.0f, rgb[2] / 255.0f, 1.0f),
+                       ImGuiColorEditFlags_NoTooltip, ImVec2(10, 10));
+    ImGui::SameLine();
+    ImGui::TextUnformatted(label);
+}
+
+void viewLegend(const PanelModel& model) {
+    using K = gnomon::ShadowQueryKind;
+    const auto k = [](K kind) { return static_cast<std::uint8_t>(kind); };
+    switch (model.settings.view) {
+        case DebugView::kQueryKinds:
+            legendSwatch(k(K::kFacesAway), "faces away");
+            ImGui::SameLine();
+            legendSwatch(k(K::kOutside), "outside range/cone");
+            legendSwatch(k(K::kEarlyLit), "early lit");
+            ImGui::SameLine();
+            legendSwatch(k(K::kTracedLit), "traced lit");
+            ImGui::SameLine();
+            legendSwatch(k(K::kTracedShadowed), "traced shadowed");
+            legendSwatch(k(K::kUnshadowed), "unshadowed");
+            ImGui::SameLine();
+            legendSwatch(k(K::kCulled), "culled");
+            ImGui::SameLine();
+            legendSwatch(k(K::kSoftTraced), "soft traced");
+            break;
+        case DebugView::kEarlyOut:
+            legendSwatch(k(K::kEarlyLit), "lit by the cell's minimum distance, no ray");
+            break;
+        case DebugView::kBackFacing:
+            legendSwatch(k(K::kFacesAway), "faces away from the light: no ray");
+            break;
+        case DebugView::kCellOccupancy:
+        case DebugView::kEyeTiles: {
+            std::uint8_t lo[3], mid[3], hi[3];
+            heatColor(0.0f, lo);
+            heatColor(0.5f, mid);
+            heatColor(1.0f, hi);
+            const auto swatch = [](const std::uint8_t* c, const char* id) {
+                ImGui::ColorButton(id, ImVec4(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1.0f),
+                                   ImGuiColorEditFlags_NoTooltip, ImVec2(10, 10));
+                ImGui::SameLine(0.0f, 0.0f);
+            };
+            swatch(lo, "##lo");
+            swatch(mid, "##mid");
+            swatch(hi, "##hi");
+            ImGui::SameLine();
+            ImGui::Text("%s: 0 .. %u (log scale)",
+                        model.settings.view == DebugView::kEyeTiles ? "triangles per tile"
+                                                                    : "triangles in the cell",
+                        model.heatTop);
+            break;
+        }
+        default:
+            break;
+    }
+}
+
 void settingsSection(PanelModel& model) {
     Settings& s = model.settings;
     ImGui::PushItemWidth(kWidgetWidth);
@@ -87,10 +230,26 @@ void settingsSection(PanelModel& model) {
     ImGui::SameLine();
     ImGui::TextDisabled("(%u)", model.threadsInUse);
     ImGui::TextUnformatted("shadows");
-    ImGui::SameLine();
-    if (ImGui::RadioButton("off", !s.shadows)) s.shadows = false;
-    ImGui::SameLine();
-    if (ImGui::RadioButton("hard", s.shadows)) s.shadows = true;
+    const struct {
+        const char* name;
+        gnomon::ShadowMode mode;
+    } modes[] = {{"off", gnomon::ShadowMode::kOff},
+                 {"hard", gnomon::ShadowMode::kHard},
+                 {"soft", gnomon::ShadowMode::kSoft}};
+    for (const auto& m : modes) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(m.name, s.shadows == m.mode)) s.shadows = m.mode;
+    }
+    if (s.shadows == gnomon::ShadowMode::kSoft) {
+        ImGui::SliderInt("soft samples", &s.softSamples, 1, 64, "%d rays / pixel");
+        ImGui::Checkbox("denoise", &s.softDenoise);
+        ImGui::SameLine();
+        ImGui::Checkbox("temporal", &s.softTemporal);
+        if (!model.history.empty() && s.softTemporal) {
+            ImGui::SameLine();
+            ImGui::TextDisabled("(%u frames)", model.history.last().trace.module.softAccumulated);
+        }
+    }
     ImGui::SliderInt("point grid", &s.cubeResolution, 8, 512, "%d cells / face edge");
     ImGui::SliderInt("spot grid", &s.spotResolution, 8, 512, "%d cells / edge");
     ImGui::SliderInt("eye tile", &s.tileSize, 8, 256, "%d px");
@@ -103,58 +262,101 @@ void settingsSection(PanelModel& model) {
         names[i] = debugViewName(static_cast<DebugView>(i));
     ImGui::Combo("view", &view, names, kDebugViewCount);
     s.view = static_cast<DebugView>(view);
-    if (s.view == DebugView::kMask) {
+    if (perLightView(s.view)) {
         const int enabled =
             static_cast<int>(std::count_if(model.rig.lights().begin(), model.rig.lights().end(),
                                            [](const RigLight& l) { return l.enabled; }));
         if (enabled > 0) {
             s.maskLight = std::clamp(s.maskLight, 0, enabled - 1);
-            ImGui::SliderInt("mask of enabled light", &s.maskLight, 0, enabled - 1);
+            ImGui::SliderInt("of enabled light", &s.maskLight, 0, enabled - 1);
         } else {
             ImGui::TextDisabled("no light enabled");
         }
     }
+    viewLegend(model);
     ImGui::PopItemWidth();
 }
 
+// A light's base values (the rig animates around them). Values the module rejects are kept
+// here, so they can be mended; the frame traces the light's last accepted value meanwhile.
+void lightEditor(RigLight& light) {
+    gnomon::Light& b = light.base;
+    if (light.kind != RigLightKind::kSun) ImGui::DragFloat3("position", &b.position.x, 0.05f);
+    if (b.type == gnomon::LightType::kSpot) {
+        ImGui::DragFloat3("direction", &b.direction.x, 0.01f);
+        ImGui::DragFloat("cone", &b.coneAngleDegrees, 0.5f, 0.0f, 0.0f, "%.1f deg");
+    }
+    if (isArea(b)) ImGui::DragFloat("radius", &b.radius, 0.01f, 0.0f, 0.0f, "%.2f m");
+    ImGui::ColorEdit3("colour", &b.color.x, ImGuiColorEditFlags_Float);
+}
+
 void lightsSection(PanelModel& model) {
-    const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
-    if (!ImGui::BeginTable("lights", 4, flags)) return;
-    ImGui::TableSetupColumn("on");
-    ImGui::TableSetupColumn("light", ImGuiTableColumnFlags_WidthStretch);
-    ImGui::TableSetupColumn("position");
-    ImGui::TableSetupColumn("grid");
-    ImGui::TableHeadersRow();
-    int index = 0;
+    const gnomon::FrameStats* stats =
+        model.history.empty() ? nullptr : &model.history.last().trace.module;
+    std::size_t index = 0;
+    // Two lines per light: what it is, then what its grid cost this frame (FrameStats::lights).
     for (RigLight& light : model.rig.lights()) {
-        ImGui::PushID(index++);
-        ImGui::TableNextRow();
-        ImGui::TableSetColumnIndex(0);
+        const std::size_t r = index++;
+        ImGui::PushID(static_cast<int>(r));
+        // FrameStats::lights is in the order of the frame's lights.
+        const gnomon::LightStats* ls = nullptr;
+        for (std::size_t k = 0; stats && light.enabled && k < model.frameRigIndex.size(); ++k) {
+            if (model.frameRigIndex[k] == r && k < stats->lights.size()) ls = &stats->lights[k];
+        }
+        const gnomon::Light& l = light.current;
+        char size[32], grid[32], cells[16], refs[16];
+        sizeText(l, size, sizeof size);
+        gridText(l, model.options, grid, sizeof grid);
+
         ImGui::Checkbox("##on", &light.enabled);
-        ImGui::TableSetColumnIndex(1);
-        const glm::vec3& c = light.current.color;
+        ImGui::SameLine();
+        const glm::vec3& c = l.color;
         ImGui::ColorButton(
             "##colour", ImVec4(std::min(c.r, 1.0f), std::min(c.g, 1.0f), std::min(c.b, 1.0f), 1.0f),
             ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
-        if (ImGui::IsItemHovered()) {
-            ImGui::SetTooltip("linear RGB %.2f, %.2f, %.2f", c.r, c.g, c.b);
-        }
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("linear RGB %.2f, %.2f, %.2f", c.r, c.g, c.b);
         ImGui::SameLine();
-        ImGui::Text("%s (%s)", kindName(light.kind),
-                    light.current.type == gnomon::LightType::kSpot ? "spot" : "point");
+        ImGui::Text("%s: %s, %s", kindName(light.kind), lightTypeName(l), size);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", light.name.c_str());
-        ImGui::TableSetColumnIndex(2);
-        const glm::vec3& p = light.current.position;
-        ImGui::Text("%5.1f %4.1f %5.1f", p.x, p.y, p.z);
-        ImGui::TableSetColumnIndex(3);
-        if (light.current.type == gnomon::LightType::kSpot) {
-            ImGui::Text("%u^2", model.options.spotResolution);
+        ImGui::SameLine(kPanelWidth - 96.0f);
+        ImGui::TextUnformatted(ls ? costName(ls->cost) : light.enabled ? "-" : "off");
+
+        ImGui::Indent(30.0f);
+        if (l.type == gnomon::LightType::kDirectional) {
+            const glm::vec3 d = glm::normalize(l.direction);
+            ImGui::TextDisabled("along %.2f %.2f %.2f, grid %s", d.x, d.y, d.z, grid);
         } else {
-            ImGui::Text("6 x %u^2", model.options.cubeFaceResolution);
+            ImGui::TextDisabled("at %.1f %.1f %.1f, grid %s", l.position.x, l.position.y,
+                                l.position.z, grid);
         }
+        if (ls && ls->cost == gnomon::LightStats::Cost::kTraced) {
+            countText(ls->cells, cells, sizeof cells);
+            countText(static_cast<double>(ls->triangleRefs), refs, sizeof refs);
+            ImGui::TextDisabled("%s cells, %s refs, %.1f MiB, %.1f ms", cells, refs,
+                                static_cast<double>(ls->gridBytes) / (1 << 20), ls->buildMs);
+        }
+        if (r < model.lightErrors.size() && !model.lightErrors[r].empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1.0f));
+            ImGui::TextWrapped("%s (tracing its last good value)", model.lightErrors[r].c_str());
+            ImGui::PopStyleColor();
+        }
+        ImGui::Unindent(30.0f);
         ImGui::PopID();
     }
-    ImGui::EndTable();
+    if (ImGui::TreeNode("edit lights")) {
+        ImGui::PushItemWidth(kWidgetWidth);
+        int id = 0;
+        for (RigLight& light : model.rig.lights()) {
+            ImGui::PushID(id++);
+            if (ImGui::TreeNode("##light", "%s", light.name.c_str())) {
+                lightEditor(light);
+                ImGui::TreePop();
+            }
+            ImGui::PopID();
+        }
+        ImGui::PopItemWidth();
+        ImGui::TreePop();
+    }
 }
 
 void cameraSection(PanelModel& model) {

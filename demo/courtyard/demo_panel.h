@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include "demo_settings.h"
@@ -29,9 +30,14 @@ struct PanelModel {
     double walkSeconds = 0.0, walkPeriod = 0.0;
     std::string scene, presenter, moduleMessage;
     bool window = false;  ///< show window-only controls and the key help
+    /// Rig index of each light of the last frame (FrameStats::lights is in that order).
+    std::span<const std::size_t> frameRigIndex;
+    std::span<const std::string> lightErrors;  ///< per rig light: the module's message, or ""
+    std::uint32_t heatTop = 0;                 ///< the heat views' largest count (legend)
 };
 
-/// Widgets write straight into model.settings, model.rig (enable flags) and model.mode.
+/// Widgets write straight into model.settings, model.rig (enable flags and the light editor's
+/// base values) and model.mode.
 void drawPanel(PanelModel& model);
 
 /// Panel placement: the left edge, kPanelWidth wide (tests/present rely on nothing outside it

@@ -2,6 +2,7 @@
 // The walkthrough's adjustable state: what the panel edits and the command line sets first.
 
 #include "debug_view.h"
+#include "gnomon/options.h"
 
 namespace gnomon::walkthrough {
 
@@ -9,13 +10,16 @@ enum class CameraMode { kPath, kFly };
 
 /// What the panel edits (and the command line sets first).
 struct Settings {
-    int threads = 1;           ///< 1..8
-    bool shadows = true;       ///< hard shadows, else off
-    int cubeResolution = 200;  ///< cells per cube-face edge of point lights
-    int spotResolution = 200;  ///< cells per edge of spot grids
-    int tileSize = 64;         ///< eye tile edge, pixels
+    int threads = 1;  ///< 1..8
+    gnomon::ShadowMode shadows = gnomon::ShadowMode::kHard;
+    int softSamples = 8;        ///< soft-shadow rays per pixel and area light, 1..64
+    bool softDenoise = false;   ///< Options::softDenoise
+    bool softTemporal = false;  ///< Options::softTemporal
+    int cubeResolution = 200;   ///< cells per cube-face edge of point lights
+    int spotResolution = 200;   ///< cells per edge of spot grids
+    int tileSize = 64;          ///< eye tile edge, pixels
     DebugView view = DebugView::kColor;
-    int maskLight = 0;         ///< enabled light shown by DebugView::kMask
+    int maskLight = 0;         ///< enabled light shown by the per-light views (perLightView)
     float renderScale = 1.0f;  ///< traced size / framebuffer size (window), 0.25..1
     bool paused = false;       ///< lights, props and the walk stop
     bool showUi = true;

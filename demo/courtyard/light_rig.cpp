@@ -26,6 +26,8 @@ RigLight torch(const char* name, const glm::vec3& position, float phase) {
     light.base.type = gnomon::LightType::kPoint;
     light.base.position = position;
     light.base.color = glm::vec3(0.60f, 0.34f, 0.12f);
+    light.base.shape = gnomon::AreaShape::kSphere;
+    light.base.radius = LightRig::kTorchRadius;
     light.phase = phase;
     light.current = light.base;
     return light;
@@ -111,8 +113,11 @@ void LightRig::animate(double seconds) {
 
 const std::vector<gnomon::Light>& LightRig::enabledLights() {
     enabled_.clear();
-    for (const RigLight& light : lights_) {
-        if (light.enabled) enabled_.push_back(light.current);
+    enabledIndex_.clear();
+    for (std::size_t i = 0; i < lights_.size(); ++i) {
+        if (!lights_[i].enabled) continue;
+        enabled_.push_back(lights_[i].current);
+        enabledIndex_.push_back(i);
     }
     return enabled_;
 }

@@ -1,7 +1,8 @@
 #pragma once
-// The walkthrough's lights: two flickering torches, a swaying lamp (spot) and a main light
-// circling high above, standing in for the sun until directional lights exist. Every value is
-// a function of time only, so a headless run is the same frame for frame.
+// The walkthrough's lights: two flickering torches (sphere area lights: soft shadows with
+// --shadows soft, the hard shadow of their centre otherwise), a swaying lamp (spot) and the
+// sun (directional) circling high above. Every value is a function of time only, so a
+// headless run is the same frame for frame.
 
 #include <string>
 #include <vector>
@@ -30,6 +31,8 @@ public:
     void animate(double seconds);
     /// The enabled lights' current values, in list order (what the module traces).
     const std::vector<gnomon::Light>& enabledLights();
+    /// The index in lights() of each of enabledLights(), after that call.
+    const std::vector<std::size_t>& enabledIndices() const { return enabledIndex_; }
 
     std::vector<RigLight>& lights() { return lights_; }
     const std::vector<RigLight>& lights() const { return lights_; }
@@ -37,10 +40,12 @@ public:
     static constexpr double kSunPeriod = 120.0;  ///< seconds per circle of the main light
     static constexpr float kSunRadius = 14.0f;   ///< metres from the courtyard's vertical axis
     static constexpr float kSunHeight = 30.0f;
+    static constexpr float kTorchRadius = 0.15f;  ///< metres: the flame and its bowl
 
 private:
     std::vector<RigLight> lights_;
     std::vector<gnomon::Light> enabled_;
+    std::vector<std::size_t> enabledIndex_;
 };
 
 const char* kindName(RigLightKind kind);

@@ -10,6 +10,7 @@
 
 #include "gnomon/engine/image_io.h"
 #include "gnomon/engine/presenter.h"
+#include "cli_parse.h"
 #include "run_report.h"
 #include "walkthrough.h"
 
@@ -36,6 +37,7 @@ WalkthroughConfig makeConfig(const CourtyardOptions& options, const std::string&
     config.settings.threads =
         static_cast<int>(options.threads != 0 ? options.threads : defaultThreads());
     config.settings.shadows = options.shadows;
+    config.settings.softSamples = static_cast<int>(options.samples);
     config.settings.showUi = options.ui;
     config.settings.view = options.view;
     config.startSeconds = options.start;
@@ -94,7 +96,7 @@ RunFacts facts(const Walkthrough& walk, const CourtyardOptions& options, const s
     f.scene = sceneName;
     f.triangles = walk.triangleCount();
     f.threads = walk.session().threads();
-    f.shadows = options.shadows ? "hard" : "off";
+    f.shadows = demo::shadowModeName(options.shadows);
     f.animatedProps = walk.props().animatedCount();
     f.animations = walk.session().animationCount();
     f.skinnedMeshes = walk.session().skinnedCount();

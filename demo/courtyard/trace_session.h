@@ -30,7 +30,8 @@ public:
     const gnomon::Options& options() const { return loop_->shadowSystem().options(); }
 
     /// Traces one frame of camera.width x camera.height pixels and makes the image for `view`
-    /// (for kMask, the mask of enabled light `maskLight`, clamped to the lights given).
+    /// (for the per-light views, perLightView(), those of enabled light `maskLight`, clamped to
+    /// the lights given).
     gnomon::RenderResult render(double seconds, const gnomon::Camera& camera,
                                 std::span<const gnomon::Light> lights, DebugView view,
                                 std::size_t maskLight, engine::FrameTimings& timings);
@@ -39,6 +40,8 @@ public:
     const std::uint8_t* image() const { return shown_; }
     std::uint32_t width() const { return width_; }
     std::uint32_t height() const { return height_; }
+    /// The heat views' largest count in the last frame (the legend's top; 0 for other views).
+    std::uint32_t heatTop() const { return heatTop_; }
     std::size_t triangleCount() const { return loop_->triangleCount(); }
     std::size_t animationCount() const { return scene_.animations.size(); }
     /// Skinned mesh instances deformed in the last frame.
@@ -51,11 +54,12 @@ private:
     std::function<void(engine::Scene&, double)> onUpdate_;
     std::unique_ptr<engine::JobSystem> jobs_;
     std::unique_ptr<engine::FrameLoop> loop_;
-    std::vector<std::uint8_t> color_, masks_, debug_;
+    std::vector<std::uint8_t> color_, masks_, debug_, kinds_;
+    std::vector<std::uint16_t> cellRefs_;
     std::vector<float> depth_;
     std::vector<std::uint32_t> triangleIds_;
     const std::uint8_t* shown_ = nullptr;
-    std::uint32_t width_ = 0, height_ = 0;
+    std::uint32_t width_ = 0, height_ = 0, heatTop_ = 0;
 };
 
 }  // namespace gnomon::walkthrough

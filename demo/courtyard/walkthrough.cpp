@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string_view>
 
 #include "demo_panel.h"
 
@@ -17,7 +18,10 @@ double msBetween(Clock::time_point a, Clock::time_point b) {
 
 gnomon::Options moduleOptions(const Settings& s) {
     gnomon::Options options;
-    options.shadows = s.shadows ? gnomon::ShadowMode::kHard : gnomon::ShadowMode::kOff;
+    options.shadows = s.shadows;
+    options.softSamples = static_cast<std::uint32_t>(std::clamp(s.softSamples, 1, 64));
+    options.softDenoise = s.softDenoise;
+    options.softTemporal = s.softTemporal;
     options.cubeFaceResolution = static_cast<std::uint32_t>(std::max(s.cubeResolution, 1));
     options.spotResolution = static_cast<std::uint32_t>(std::max(s.spotResolution, 1));
     options.eyeTileSize = static_cast<std::uint32_t>(std::max(s.tileSize, 1));
@@ -26,7 +30,9 @@ gnomon::Options moduleOptions(const Settings& s) {
 
 bool sameOptions(const gnomon::Options& a, const gnomon::Options& b) {
     return a.shadows == b.shadows && a.cubeFaceResolution == b.cubeFaceResolution &&
-           a.spotResolution == b.spotResolution && a.eyeTileSize == b.eyeTileSize;
+           a.spotResolution == b.spotResolution && a.eyeTileSize == b.eyeTileSize &&
+           a.softSamples == b.softSamples && a.softDenoise == b.softDenoise &&
+           a.softTemporal == b.softTemporal;
 }
 
 std::uint32_t scaled(std::uint32_t size, float scale) {
@@ -37,6 +43,18 @@ std::uint32_t scaled(std::uint32_t size, float scale) {
 }
 
 }  // namespace
+
+std::optional<std::size_t> rejectedLight(const std::string& message) {
+    constexpr std::string_view kPrefix = "lights[";
+    if (message.rfind(kPrefix, 0) != 0) return std::nullopt;
+    std::size_t i = 0, pos = kPrefix.size();
+    if (pos >= message.size() || message[pos] < '0' || message[pos] > '9') return std::nullopt;
+    for (; pos < message.size() && message[pos] >= '0' && message[pos] <= '9'; ++pos) {
+        i = 10 * i + static_cast<std::size_t>(message[pos] - '0');
+    }
+    if (pos >= message.size() || message[pos] != ']') return std::nullopt;
+    return i;
+}
 
 Walkthrough::Walkthrough(engine::Scene& scene, const WalkthroughConfig& config)
     : config_(config),
@@ -119,10 +137,35 @@ gnomon::RenderResult Walkthrough::frame(engine::Presenter& presenter,
     const bool trace = width > 0 && height > 0;  // 0 x 0 while a window is minimised
     if (trace) {
         rig_.animate(animSeconds_);
-        const std::vector<gnomon::Light>& lights = rig_.enabledLights();
-        result = session_.render(animSeconds_, camera, lights, settings_.view,
-                                 static_cast<std::size_t>(std::max(settings_.maskLight, 0)),
-                                 record.trace);
+        frameLights_ = rig_.enabledLights();
+        frameRigIndex_ = rig_.enabledIndices();
+        const std::size_t rigCount = rig_.lights().size();
+        lastGood_.resize(rigCount);
+        lightErrors_.assign(rigCount, std::string());
+        // Each rejected light is replaced by its last accepted value and the frame retried:
+        // validation comes first in the module, so a rejected attempt costs next to nothing.
+        for (std::size_t attempt = 0; attempt <= rigCount; ++attempt) {
+            result = session_.render(animSeconds_, camera, frameLights_, settings_.view,
+                                     static_cast<std::size_t>(std::max(settings_.maskLight, 0)),
+                                     record.trace);
+            if (result.status != gnomon::Status::kInvalidArgument) break;
+            const std::optional<std::size_t> bad = rejectedLight(result.message);
+            if (!bad || *bad >= frameLights_.size()) break;
+            const std::size_t r = frameRigIndex_[*bad];
+            if (!lightErrors_[r].empty()) break;  // its last good value was rejected too
+            lightErrors_[r] = result.message;
+            if (lastGood_[r]) {
+                frameLights_[*bad] = *lastGood_[r];
+            } else {
+                frameLights_.erase(frameLights_.begin() + static_cast<std::ptrdiff_t>(*bad));
+                frameRigIndex_.erase(frameRigIndex_.begin() + static_cast<std::ptrdiff_t>(*bad));
+            }
+        }
+        if (result.ok()) {
+            for (std::size_t k = 0; k < frameLights_.size(); ++k)
+                lastGood_[frameRigIndex_[k]] = frameLights_[k];
+        }
+        const std::vector<gnomon::Light>& lights = frameLights_;
         moduleMessage_ = result.message;
         traced = Clock::now();
         if (result.ok()) presenter.uploadImage(session_.image(), width, height);
@@ -168,7 +211,10 @@ void Walkthrough::drawPanel(const engine::Presenter& presenter, const gnomon::Ca
                      .scene = config_.sceneName,
                      .presenter = presenter.description(),
                      .moduleMessage = moduleMessage_,
-                     .window = config_.window};
+                     .window = config_.window,
+                     .frameRigIndex = frameRigIndex_,
+                     .lightErrors = lightErrors_,
+                     .heatTop = session_.heatTop()};
     walkthrough::drawPanel(model);
 }
 

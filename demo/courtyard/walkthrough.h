@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,10 @@ public:
 
     /// Runs one frame on `presenter`. `capture`, if set, runs after the frame is composed and
     /// before it is presented (readPixels there sees this frame); its time is not in the
-    /// frame's record. Returns the module's result (on failure nothing new is shown).
+    /// frame's record. Returns the module's result (on failure nothing new is shown). A light
+    /// the module rejects (its message names lights[i]) does not stop the frame: that light's
+    /// last accepted value is traced instead (or it is left out if it never had one), and the
+    /// module's message is kept in lightErrors() for the panel.
     gnomon::RenderResult frame(engine::Presenter& presenter,
                                const std::function<void(engine::Presenter&)>& capture = {});
 
@@ -52,6 +56,13 @@ public:
     const TraceSession& session() const { return session_; }
     const PropAnimator& props() const { return props_; }
     const LightRig& lights() const { return rig_; }
+    /// The panel's light editor writes here (base values; the next frame animates them).
+    LightRig& lights() { return rig_; }
+    /// Per rig light: the module's message from the last frame that rejected it, or "".
+    const std::vector<std::string>& lightErrors() const { return lightErrors_; }
+    /// The lights traced in the last frame (after any replacement) and each one's rig index.
+    const std::vector<gnomon::Light>& frameLights() const { return frameLights_; }
+    const std::vector<std::size_t>& frameRigIndex() const { return frameRigIndex_; }
     CameraMode mode() const { return mode_; }
 
 private:
@@ -73,6 +84,13 @@ private:
     FrameHistory history_;
     std::vector<FrameRecord> records_;
     std::string moduleMessage_;
+    std::vector<std::optional<gnomon::Light>> lastGood_;  // per rig light, last accepted
+    std::vector<std::string> lightErrors_;                // per rig light
+    std::vector<gnomon::Light> frameLights_;
+    std::vector<std::size_t> frameRigIndex_;
 };
+
+/// The light index i of a module message "lights[i]...", if it begins so.
+std::optional<std::size_t> rejectedLight(const std::string& moduleMessage);
 
 }  // namespace gnomon::walkthrough

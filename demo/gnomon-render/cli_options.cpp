@@ -1,9 +1,8 @@
 #include "cli_options.h"
 
-#include <exception>
-
 #include <CLI/CLI.hpp>
 
+#include "cli_parse.h"
 #include "number_parse.h"
 
 namespace gnomon::demo {
@@ -11,14 +10,10 @@ namespace {
 
 constexpr const char* kProgram = "gnomon-render";
 
-std::string badValue(const std::string& flag, const std::string& value, const std::string& why) {
-    return std::string(kProgram) + ": " + flag + " " + value + ": " + why;
-}
-
 // The raw strings CLI11 collects; converted and checked afterwards so every message has the
 // same "flag value: reason" shape.
 struct RawOptions {
-    std::string scene, width, height, eye, target, up, fov, shadows, samples, threads, frames;
+    std::string scene, width, height, eye, target, up, fov, shadows, samples, threads, frames, time;
     std::string tileSize, cubeResolution, spotResolution, closure;
     std::string softResolution, softSlices, softSeed;
     bool denoise = false, temporal = false, softRegularGrid = false;
@@ -27,24 +22,15 @@ struct RawOptions {
     bool json = false;
 };
 
-std::string oneLine(std::string text) {
-    for (char& c : text) {
-        if (c == '\n' || c == '\r') c = ' ';
-    }
-    while (!text.empty() && text.back() == ' ')
-        text.pop_back();
-    return text;
-}
-
 // Converts each given raw value; returns the first error line or "".
-std::string convert(const RawOptions& raw, const CLI::App& app, RenderOptions& out) {
-    auto given = [&app](const char* flag) { return app.count(flag) > 0; };
-    auto unsignedFlag = [&](const char* flag, const std::string& text, std::uint32_t lo,
-                            std::uint32_t hi, std::uint32_t& value) -> std::string {
-        if (!given(flag)) return {};
-        std::string error = parseUnsigned(text, lo, hi, value);
-        return error.empty() ? error : badValue(flag, text, error);
+std::string convert(const RawOptions& raw, const FlagReader& flags, RenderOptions& out) {
+    const auto given = [&flags](const char* flag) { return flags.given(flag); };
+    const auto unsignedFlag = [&flags](const char* flag, const std::string& text, std::uint32_t lo,
+                                       std::uint32_t hi, std::uint32_t& value) {
+        return flags.unsignedValue(flag, text, lo, hi, value);
     };
+    const auto badValue = [&flags](const std::string& flag, const std::string& value,
+                                   const std::string& why) { return flags.bad(flag, value, why); };
     auto vecFlag = [&](const char* flag, const std::string& text,
                        std::optional<glm::vec3>& value) -> std::string {
         if (!given(flag)) return {};
@@ -85,9 +71,7 @@ std::string convert(const RawOptions& raw, const CLI::App& app, RenderOptions& o
     }
     if (given("--fov")) {
         float fov = 0.0f;
-        if (std::string why = parseFloat(raw.fov, fov); !why.empty()) {
-            return badValue("--fov", raw.fov, why);
-        }
+        if (!(error = flags.floatValue("--fov", raw.fov, false, fov)).empty()) return error;
         if (!(fov > 0.0f && fov < 180.0f)) {
             return badValue("--fov", raw.fov, "expected degrees in (0, 180)");
         }
@@ -101,16 +85,13 @@ std::string convert(const RawOptions& raw, const CLI::App& app, RenderOptions& o
         out.lightTexts.push_back(text);
         out.lights.push_back(spec);
     }
-    if (given("--shadows")) {
-        if (raw.shadows == "off") {
-            out.shadows = ShadowRequest::kOff;
-        } else if (raw.shadows == "hard") {
-            out.shadows = ShadowRequest::kHard;
-        } else if (raw.shadows == "soft") {
-            out.shadows = ShadowRequest::kSoft;
-        } else {
-            return badValue("--shadows", raw.shadows, "expected off, hard or soft");
-        }
+    if (!(error = flags.choice<ShadowRequest>("--shadows", raw.shadows,
+                                              {{"off", ShadowRequest::kOff},
+                                               {"hard", ShadowRequest::kHard},
+                                               {"soft", ShadowRequest::kSoft}},
+                                              out.shadows))
+             .empty()) {
+        return error;
     }
     if (!(error = unsignedFlag("--samples", raw.samples, 1, 65536, out.samples)).empty()) {
         return error;
@@ -120,6 +101,12 @@ std::string convert(const RawOptions& raw, const CLI::App& app, RenderOptions& o
     }
     if (!(error = unsignedFlag("--frames", raw.frames, 1, 1000000, out.frames)).empty()) {
         return error;
+    }
+    if (given("--time")) {
+        float seconds = 0.0f;
+        if (!(error = flags.floatValue("--time", raw.time, false, seconds)).empty()) return error;
+        if (seconds < 0.0f) return badValue("--time", raw.time, "expected seconds >= 0");
+        out.timeSeconds = seconds;
     }
     // Grid settings: an extension of the CONTRACT, for measuring cell sizes.
     const struct {
@@ -142,16 +129,14 @@ std::string convert(const RawOptions& raw, const CLI::App& app, RenderOptions& o
     if (!(error = pathFlag("--out-color", raw.outColor, out.outColor)).empty()) return error;
     if (!(error = pathFlag("--out-depth", raw.outDepth, out.outDepth)).empty()) return error;
     if (!(error = pathFlag("--out-mask", raw.outMask, out.outMask)).empty()) return error;
-    if (given("--closed")) {
-        if (raw.closure == "auto") {
-            out.closure = engine::ClosureOverride::kAuto;
-        } else if (raw.closure == "all") {
-            out.closure = engine::ClosureOverride::kForceClosed;
-        } else if (raw.closure == "none") {
-            out.closure = engine::ClosureOverride::kForceOpen;
-        } else {
-            return badValue("--closed", raw.closure, "expected auto, all or none");
-        }
+    if (!(error =
+              flags.choice<engine::ClosureOverride>("--closed", raw.closure,
+                                                    {{"auto", engine::ClosureOverride::kAuto},
+                                                     {"all", engine::ClosureOverride::kForceClosed},
+                                                     {"none", engine::ClosureOverride::kForceOpen}},
+                                                    out.closure))
+             .empty()) {
+        return error;
     }
     out.json = raw.json;
     out.denoise = raw.denoise;
@@ -186,6 +171,9 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
     app.add_option("--samples", raw.samples, "soft-shadow rays per pixel (default 8)");
     app.add_option("--threads", raw.threads, "worker threads (default: hardware threads)");
     app.add_option("--frames", raw.frames, "frames to render; outputs hold the last (default 1)");
+    app.add_option("--time", raw.time,
+                   "seconds >= 0: pose the scene's glTF animations at this time, each looped on "
+                   "its own duration (default: the nodes as stored, no animation played)");
     app.add_option("--tile-size", raw.tileSize, "eye grid tile edge in pixels, 4..512");
     app.add_option("--light-res", raw.cubeResolution,
                    "cells per cube-face edge of point-light grids, 1..4096 (default 200)");
@@ -211,20 +199,15 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
                    "binary PGM of light 0's shadow mask (light i: F_i.pgm beside it)");
     app.add_flag("--json", raw.json, "print one JSON object on the last stdout line");
 
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
+    if (const CliExit exit = parseCli(app, argc, argv, kProgram, kExitBadInput); exit.exit) {
         outcome.action = ParseOutcome::Action::kExit;
-        outcome.exitCode = 0;
-        outcome.helpText = app.help();
-        return outcome;
-    } catch (const std::exception& e) {  // CLI11's parse errors and anything else
-        outcome.action = ParseOutcome::Action::kExit;
-        outcome.exitCode = kExitBadInput;
-        outcome.message = oneLine(std::string(kProgram) + ": " + e.what());
+        outcome.exitCode = exit.exitCode;
+        outcome.message = exit.message;
+        outcome.helpText = exit.helpText;
         return outcome;
     }
-    if (std::string error = convert(raw, app, outcome.options); !error.empty()) {
+    if (std::string error = convert(raw, FlagReader(app, kProgram), outcome.options);
+        !error.empty()) {
         outcome.action = ParseOutcome::Action::kExit;
         outcome.exitCode = kExitBadInput;
         outcome.message = oneLine(error);

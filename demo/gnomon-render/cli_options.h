@@ -30,6 +30,9 @@ struct RenderOptions {
     std::uint32_t samples = 8;  ///< soft-shadow rays per pixel
     std::uint32_t threads = 0;  ///< 0: hardware threads
     std::uint32_t frames = 1;
+    /// Extension: the time, in seconds, at which the scene's glTF animations are posed (each
+    /// looped on its own duration); unset: the scene as loaded, no animation sampled.
+    std::optional<double> timeSeconds;
     std::optional<std::uint32_t> tileSize;        ///< eye tile edge, pixels
     std::optional<std::uint32_t> cubeResolution;  ///< cells per cube-face edge (point lights)
     std::optional<std::uint32_t> spotResolution;  ///< cells per edge of a spot light's grid

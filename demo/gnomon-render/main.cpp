@@ -158,6 +158,10 @@ int run(int argc, char** argv) {
     if (options.cubeResolution) moduleOptions.cubeFaceResolution = *options.cubeResolution;
     if (options.spotResolution) moduleOptions.spotResolution = *options.spotResolution;
     engine::FrameLoop loop(scene, jobs, moduleOptions);
+    // --time: every frame shows the same pose, so the outputs do not depend on --frames.
+    loop.playAnimations = options.timeSeconds.has_value();
+    loop.animationWrap = engine::AnimationWrap::kLoop;
+    const double poseSeconds = options.timeSeconds.value_or(0.0);
 
     const std::size_t pixels = std::size_t{options.width} * options.height;
     std::vector<std::uint8_t> color(pixels * 4);
@@ -172,7 +176,7 @@ int run(int argc, char** argv) {
     report.frames.resize(options.frames);
     for (std::uint32_t i = 0; i < options.frames; ++i) {
         const gnomon::RenderResult result =
-            loop.runFrame(i / 60.0, camera, lights, frame, report.frames[i]);
+            loop.runFrame(poseSeconds, camera, lights, frame, report.frames[i]);
         if (!result.ok()) return fail(kExitBadInput, result.message);
         if (i == 0 && !result.message.empty())
             std::cerr << kPrefix << "note: " << result.message << '\n';

@@ -42,6 +42,7 @@ add_executable(courtyard_unit_test
   light_rig_test.cpp
   prop_animation_test.cpp
   trace_session_test.cpp
+  walkthrough_lights_test.cpp
 )
 target_compile_definitions(courtyard_unit_test PRIVATE
   GNOMON_COURTYARD_ASSET="${PROJECT_SOURCE_DIR}/assets/courtyard.glb")

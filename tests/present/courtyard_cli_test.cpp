@@ -19,7 +19,8 @@ TEST(CourtyardCli, Defaults) {
     ASSERT_EQ(p.action, CourtyardParse::Action::kRun);
     EXPECT_FALSE(p.options.headless);
     EXPECT_TRUE(p.options.ui);
-    EXPECT_TRUE(p.options.shadows);
+    EXPECT_EQ(p.options.shadows, gnomon::ShadowMode::kHard);
+    EXPECT_EQ(p.options.samples, 8u);
     EXPECT_EQ(p.options.frames, 0u);
     EXPECT_EQ(p.options.threads, 0u);
     EXPECT_TRUE(p.options.out.empty());
@@ -44,9 +45,29 @@ TEST(CourtyardCli, EveryFlag) {
     EXPECT_FALSE(p.options.ui);
     EXPECT_DOUBLE_EQ(p.options.timeStep, 0.5);
     EXPECT_DOUBLE_EQ(p.options.start, 12.0);
-    EXPECT_FALSE(p.options.shadows);
+    EXPECT_EQ(p.options.shadows, gnomon::ShadowMode::kOff);
     EXPECT_EQ(p.options.view, DebugView::kDepth);
     EXPECT_TRUE(p.options.json);
+}
+
+TEST(CourtyardCli, SoftShadowsAndDebugViews) {
+    const CourtyardParse p = parse({"--shadows", "soft", "--samples", "32", "--view", "cells"});
+    ASSERT_EQ(p.action, CourtyardParse::Action::kRun) << p.message;
+    EXPECT_EQ(p.options.shadows, gnomon::ShadowMode::kSoft);
+    EXPECT_EQ(p.options.samples, 32u);
+    EXPECT_EQ(p.options.view, DebugView::kCellOccupancy);
+    const struct {
+        const char* name;
+        DebugView view;
+    } views[] = {{"queries", DebugView::kQueryKinds},
+                 {"early-out", DebugView::kEarlyOut},
+                 {"back-facing", DebugView::kBackFacing},
+                 {"tiles", DebugView::kEyeTiles}};
+    for (const auto& v : views) {
+        const CourtyardParse q = parse({"--view", v.name});
+        ASSERT_EQ(q.action, CourtyardParse::Action::kRun) << q.message;
+        EXPECT_EQ(q.options.view, v.view) << v.name;
+    }
 }
 
 TEST(CourtyardCli, RejectsWithOneLineNamingFlagAndValue) {
@@ -59,7 +80,9 @@ TEST(CourtyardCli, RejectsWithOneLineNamingFlagAndValue) {
         {{"--width", "0"}, "--width 0"},
         {{"--frames", "x"}, "--frames x"},
         {{"--ui", "yes"}, "--ui yes"},
-        {{"--shadows", "soft"}, "--shadows soft"},
+        {{"--shadows", "blurry"}, "--shadows blurry: expected off, hard or soft"},
+        {{"--samples", "0"}, "--samples 0"},
+        {{"--samples", "65"}, "--samples 65"},
         {{"--time-step", "-1"}, "--time-step -1"},
         {{"--start", "nan"}, "--start nan"},
         {{"--view", "normals"}, "--view normals"},
