@@ -45,6 +45,18 @@ TEST(CliOptions, DefaultsMatchTheContract) {
     EXPECT_EQ(o.frames, 1u);
     EXPECT_TRUE(o.outColor.empty() && o.outDepth.empty() && o.outMask.empty());
     EXPECT_FALSE(o.json);
+    EXPECT_FALSE(o.timeSeconds);  // the nodes as stored: no animation played
+}
+
+TEST(CliOptions, TimePosesTheAnimations) {
+    const ParseOutcome out = parse({"--time", "2.5"});
+    ASSERT_EQ(out.action, ParseOutcome::Action::kRun) << out.message;
+    ASSERT_TRUE(out.options.timeSeconds);
+    EXPECT_DOUBLE_EQ(*out.options.timeSeconds, 2.5);
+    ASSERT_TRUE(parse({"--time", "0"}).options.timeSeconds);
+    expectBad({"--time", "-1"}, "--time -1: expected seconds >= 0");
+    expectBad({"--time", "soon"}, "--time soon");
+    expectBad({"--time", "inf"}, "--time inf");
 }
 
 TEST(CliOptions, EveryFlagIsRead) {

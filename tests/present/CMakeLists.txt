@@ -68,8 +68,9 @@ add_executable(courtyard_animation_test animated_scene_test.cpp
 target_include_directories(courtyard_animation_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../demo
                                                             ${CMAKE_CURRENT_SOURCE_DIR}/../engine)
 target_compile_definitions(courtyard_animation_test PRIVATE
-  GNOMON_COURTYARD_EXE="$<TARGET_FILE:courtyard>")
+  GNOMON_COURTYARD_EXE="$<TARGET_FILE:courtyard>"
+  GNOMON_RENDER_EXE="$<TARGET_FILE:gnomon-render>")
 target_link_libraries(courtyard_animation_test PRIVATE courtyard_lib nlohmann_json::nlohmann_json
                                                        GTest::gtest_main gnomon_warnings)
-add_dependencies(courtyard_animation_test courtyard)
+add_dependencies(courtyard_animation_test courtyard gnomon-render)
 gtest_discover_tests(courtyard_animation_test PROPERTIES LABELS present)

@@ -1,12 +1,15 @@
 // The walkthrough plays a scene's glTF animations and deforms its skinned meshes: a small glTF
 // written at test time (a box the animation slides, a bar bent by an animated joint) through
 // the trace session and through the built courtyard binary; the same scene without its
-// animations stands still.
+// animations stands still; gnomon-render --time poses the same scene at a given time.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -203,6 +206,53 @@ TEST_F(AnimatedScene, TheCourtyardBinaryReportsTheAnimatePhase) {
     }
     EXPECT_NE(r.out.find("animate "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find(", skin "), std::string::npos) << r.out;
+}
+
+// The centre pixel's depth in a PFM written by gnomon-render (an odd size: the centre pixel's ray
+// is the camera's axis). NaN if unreadable.
+double centreDepth(const fs::path& pfm) {
+    std::ifstream in(pfm, std::ios::binary);
+    std::string magic;
+    int width = 0, height = 0;
+    double scale = 0.0;
+    in >> magic >> width >> height >> scale;
+    in.get();  // the one whitespace byte before the data
+    if (!in || magic != "Pf" || width <= 0 || height <= 0)
+        return std::numeric_limits<double>::quiet_NaN();
+    std::vector<float> data(std::size_t(width) * height);
+    in.read(reinterpret_cast<char*>(data.data()), std::streamsize(data.size() * sizeof(float)));
+    if (!in) return std::numeric_limits<double>::quiet_NaN();
+    return data[std::size_t(height / 2) * width + width / 2];  // the centre row either way
+}
+
+TEST_F(AnimatedScene, GnomonRenderPosesTheAnimationsAtTime) {
+    // Eye (0, 1, 10) looking at (0, 0.5, 2): the axis d = (0, -0.5, -8) meets the box's front
+    // face z = 2.5 (box at x = 0 at t = 1: x in [-0.5, 0.5]) at s = 7.5 / 8, y = 0.53; with the
+    // box at x = -3 (rest, t = 0) it goes on to the floor y = 0 at s = 2.
+    const double axis = std::sqrt(0.25 + 64.0);
+    const struct {
+        std::vector<std::string> time;
+        double depth;
+    } cases[] = {{{}, 2.0 * axis},
+                 {{"--time", "0"}, 2.0 * axis},
+                 {{"--time", "1"}, 7.5 / 8.0 * axis},
+                 {{"--time", "3"}, 7.5 / 8.0 * axis}};  // looped on its 2 s duration
+    int n = 0;
+    for (const auto& c : cases) {
+        const fs::path depth = dir_ / ("depth_" + std::to_string(n++) + ".pfm");
+        std::vector<std::string> args = {"--scene",  path_.string(), "--width",     "65",
+                                         "--height", "49",           "--eye",       "0,1,10",
+                                         "--target", "0,0.5,2",      "--out-depth", depth.string()};
+        args.insert(args.end(), c.time.begin(), c.time.end());
+        const demo::test::ProcessResult r = demo::test::runProcess(GNOMON_RENDER_EXE, args, dir_);
+        ASSERT_EQ(r.exitStatus, 0) << r.err;
+        EXPECT_NEAR(centreDepth(depth), c.depth, 1e-4 * c.depth)
+            << (c.time.empty() ? "no --time" : c.time[1]);
+    }
+    const demo::test::ProcessResult bad = demo::test::runProcess(
+        GNOMON_RENDER_EXE, {"--scene", path_.string(), "--time", "-1"}, dir_);
+    EXPECT_NE(bad.exitStatus, 0);
+    EXPECT_NE(bad.err.find("--time -1"), std::string::npos) << bad.err;
 }
 
 }  // namespace
