@@ -25,6 +25,7 @@ add_executable(screenshot_test
   light_type_test.cpp
   overlay_test.cpp
   shadow_mode_test.cpp
+  soft_shadow_test.cpp
   walkthrough_test.cpp
 )
 target_compile_definitions(screenshot_test PRIVATE

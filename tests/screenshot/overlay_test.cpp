@@ -76,7 +76,10 @@ TEST(Screenshot, ImGuiOverlay) {
                                       .scene = "box yard",
                                       .presenter = "headless (OSMesa)",
                                       .moduleMessage = "",
-                                      .window = false};
+                                      .window = false,
+                                      .frameRigIndex = {},
+                                      .lightErrors = {},
+                                      .heatTop = 0};
         walkthrough::drawPanel(model);
     };
 

@@ -1,5 +1,5 @@
-// Shadows off and hard under one point light straight above the box. (Soft shadows are not
-// in the module yet: no ShadowMode for them, so no case.)
+// Shadows off and hard under one point light straight above the box (soft shadows from an
+// area light there: soft_shadow_test.cpp).
 //
 // The light at (0, 5, 0) throws the box's shadow onto the ground as the square
 // |x|, |z| < 0.5 * 5/3 = 0.83 (its top face decides: the bottom face's square, 0.625, is
