@@ -8,9 +8,9 @@
 #include <thread>
 #include <vector>
 
+#include "cli_parse.h"
 #include "gnomon/engine/image_io.h"
 #include "gnomon/engine/presenter.h"
-#include "cli_parse.h"
 #include "run_report.h"
 #include "walkthrough.h"
 
