@@ -296,6 +296,12 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     st.gridBytes = eyeGrid_.memoryBytes() + gather_.memoryBytes();
     addLightGridStats(st);
     soft_.addStats(std::span(scratch_.data(), workers), st);
+    eyeTileTriangles_.resize(eyeGrid_.tileCount());  // grows only with the image
+    for (std::uint32_t tile = 0; tile < eyeGrid_.tileCount(); ++tile)
+        eyeTileTriangles_[tile] = std::uint32_t(eyeGrid_.tileTriangles(tile).size());
+    st.eyeTileTriangles = eyeTileTriangles_;
+    st.eyeTilesX = eyeGrid_.tilesX();
+    st.eyeTileSize = eyeGrid_.tileSize();
     st.totalMs = msSince(frameStart);
     if (stats) *stats = st;
     return result;

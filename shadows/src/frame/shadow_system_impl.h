@@ -68,6 +68,7 @@ private:
     ReceiverBounds receivers_;
     std::vector<LightPlan> plans_;
     std::vector<LightStats> lightStats_;
+    std::vector<std::uint32_t> eyeTileTriangles_;  // FrameStats::eyeTileTriangles
     std::vector<std::uint32_t> tracedLights_;
     std::vector<char> gridBuilt_;  // per light: its grid fit the budget (written by its build)
     std::vector<std::uint32_t> planOrder_;

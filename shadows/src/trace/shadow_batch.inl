@@ -78,10 +78,36 @@ typename Simd<N>::U batchLanes(const std::uint32_t (&v)[N]) {
     return r;
 }
 
-/// Writes a tested batch's answers (0 blocked, 255 lit) and empties it.
+/// Writes a tested batch's answers (0 blocked, 255 lit), and their query kinds when the debug
+/// outputs are on (`cellTriangles`: the length of the cell's list), and empties it.
 template <int N, class Slot>
-void finishBatch(Slot& b, typename Simd<N>::I blocked, std::uint8_t* lit) {
-    for (std::uint32_t i = 0; i < b.count; ++i)
-        lit[b.pixel[i]] = Simd<N>::lane(typename Simd<N>::U(blocked), int(i)) ? 0 : 255;
+void finishBatch(Slot& b, typename Simd<N>::I blocked, std::uint8_t* lit, const QueryRecorder& rec,
+                 std::size_t cellTriangles) {
+    for (std::uint32_t i = 0; i < b.count; ++i) {
+        const bool occluded = Simd<N>::lane(typename Simd<N>::U(blocked), int(i)) != 0;
+        lit[b.pixel[i]] = occluded ? 0 : 255;
+        if (rec.active()) rec.traced(b.pixel[i], occluded, cellTriangles);
+    }
     b.count = 0;
+}
+
+/// The query kinds of N pixels decided without a ray (the traced lanes are recorded by their
+/// batch): background, faces away (facing test failed), outside (range, cone or no direction),
+/// or early lit in a cell with `cellTriangles(i)` triangles.
+template <int N, class CellTriangles>
+void recordDecided(const QueryRecorder& rec, std::uint32_t p, int count,
+                   typename Simd<N>::I surface, typename Simd<N>::I facesAway,
+                   typename Simd<N>::I early, typename Simd<N>::I traced,
+                   CellTriangles&& cellTriangles) {
+    using S = Simd<N>;
+    using U = typename S::U;
+    for (int i = 0; i < count; ++i) {
+        const std::uint32_t q = p + std::uint32_t(i);
+        if (!S::lane(U(surface), i))
+            rec.kind(q, ShadowQueryKind::kBackground);
+        else if (S::lane(U(early), i))
+            rec.cell(q, ShadowQueryKind::kEarlyLit, cellTriangles(i));
+        else if (!S::lane(U(traced), i))
+            rec.decided(q, S::lane(U(facesAway), i) != 0);
+    }
 }

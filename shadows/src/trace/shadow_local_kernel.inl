@@ -14,7 +14,8 @@
 // Any order of the rays and triangles gives the same answers: each is a boolean OR.
 
 template <int N, class Slot>
-void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std::uint8_t* lit) {
+void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std::uint8_t* lit,
+                    const QueryRecorder& rec) {
     using S = Simd<N>;
     using F = typename S::F;
     using I = typename S::I;
@@ -53,7 +54,7 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
         blocked |= hit;
         if (S::all(blocked == active)) break;  // every ray of the batch is blocked
     }
-    finishBatch<N>(b, blocked, lit);
+    finishBatch<N>(b, blocked, lit, rec, ids.size());
 }
 
 template <int N>
@@ -83,7 +84,8 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
     std::uint8_t* lit = s.lit.data() + l * tilePixels;
     const I lane = S::laneIndex();
     ShadowBatches<N, 3> batches;
-    auto test = [&](auto& b) { testLocalBatch<N>(grid, in, b, lit); };
+    const QueryRecorder rec(frame, rect, stride, l);  // debug outputs (trace/shadow_query_kind.h)
+    auto test = [&](auto& b) { testLocalBatch<N>(grid, in, b, lit, rec); };
 
     // A cell coordinate as LightGrid's cellCoord: (x / extent + 1) / 2 * res, clamped.
     auto cellCoord = [&](F x) {
@@ -99,8 +101,12 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
             const U ids = S::load(s.tri.data() + p);
             const I surface = ((lane + lx) < w) & (ids != kNoTriangle);
             U value = S::splat(kBackground);
+            const int count = w - lx < N ? w - lx : N;
             if (!S::any(surface)) {
                 S::store(lit + p, value);
+                if (rec.active())
+                    recordDecided<N>(rec, p, count, surface, surface, surface, surface,
+                                     [](int) { return std::size_t(0); });
                 continue;
             }
             const F px = S::load(s.pointX.data() + p), py = S::load(s.pointY.data() + p),
@@ -118,7 +124,7 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
             queries += S::count(surface);
             backFacing += S::count(surface & (facing >= 0.0f));
             value = surface ? S::splat(kShadowed) : value;
-            I trace = lane & 0, cell = lane & 0;
+            I trace = lane & 0, cell = lane & 0, early = lane & 0;
             F qx = S::splat(0.0f), qy = qx, qz = qx;
             if (S::any(open)) {
                 // hitOffset(pointError, maxAbs(point), maxAbs(q0)), then shadowRayStart.
@@ -160,7 +166,7 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
                        cellCoord(v / depth) * std::int32_t(res) + cellCoord(u / depth);
                 cell = open ? cell : lane & 0;
                 const F m = S::gather(cellMin, cell);
-                const I early = open & (((qx * qx + qy * qy) + qz * qz) < m * m);
+                early = open & (((qx * qx + qy * qy) + qz * qz) < m * m);
                 trace = S::andNot(early, open);
                 earlyLit += S::count(early);
                 traced += S::count(trace);
@@ -169,6 +175,10 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
             // Stored before the traced lanes join their batches: a batch may be tested (and
             // write its lanes) right away.
             S::store(lit + p, value);
+            if (rec.active())
+                recordDecided<N>(rec, p, count, surface, facing >= 0.0f, early, trace, [&](int i) {
+                    return grid.cellTrianglesAt(S::lane(U(cell), i)).size();
+                });
             if (S::any(trace)) {
                 for (int i = 0; i < N; ++i) {
                     if (!S::lane(U(trace), i)) continue;

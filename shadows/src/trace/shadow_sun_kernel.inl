@@ -7,8 +7,8 @@
 // expressions are DirectionalGrid's (projectU/V, locate, occluded), operation for operation.
 
 template <int N, class Slot>
-void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
-                  std::uint8_t* lit) {
+void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b, std::uint8_t* lit,
+                  const QueryRecorder& rec) {
     using S = Simd<N>;
     using F = typename S::F;
     using I = typename S::I;
@@ -44,7 +44,7 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
         blocked |= hit;
         if (S::all(blocked == active)) break;  // every ray of the batch is blocked
     }
-    finishBatch<N>(b, blocked, lit);
+    finishBatch<N>(b, blocked, lit, rec, ids.size());
 }
 
 template <int N>
@@ -71,7 +71,8 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
     std::uint8_t* lit = s.lit.data() + l * tilePixels;
     const I lane = S::laneIndex();
     ShadowBatches<N, 5> batches;
-    auto test = [&](auto& b) { testSunBatch<N>(grid, in, b, lit); };
+    const QueryRecorder rec(frame, rect, stride, l);  // debug outputs (trace/shadow_query_kind.h)
+    auto test = [&](auto& b) { testSunBatch<N>(grid, in, b, lit, rec); };
     // DirectionalGrid's cellCoord: (x - lo) * scale, clamped to [0, res - 1].
     auto cellCoord = [&](F x, float lo, float scale) {
         F c = (x - lo) * scale;
@@ -87,8 +88,12 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
             const U ids = S::load(s.tri.data() + p);
             const I surface = ((lane + lx) < width) & (ids != kNoTriangle);
             U value = S::splat(kBackground);
+            const int count = width - lx < N ? width - lx : N;
             if (!S::any(surface)) {
                 S::store(lit + p, value);
+                if (rec.active())
+                    recordDecided<N>(rec, p, count, surface, surface, surface, surface,
+                                     [](int) { return std::size_t(0); });
                 continue;
             }
             const F px = S::load(s.pointX.data() + p), py = S::load(s.pointY.data() + p),
@@ -99,7 +104,7 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
             queries += S::count(surface);
             backFacing += S::count(S::andNot(open, surface));
             value = surface ? S::splat(kShadowed) : value;
-            I trace = lane & 0, cell = lane & 0;
+            I trace = lane & 0, cell = lane & 0, early = lane & 0;
             F x = S::splat(0.0f), yy = x, z = x, pu = x, pv = x;
             if (S::any(open)) {
                 // hitOffset(pointError, maxAbs(point), testScale), then shadowRayStart to -w.
@@ -119,8 +124,7 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
                 cell =
                     cellCoord(pv, minV, scaleV) * std::int32_t(res) + cellCoord(pu, minU, scaleU);
                 cell = open ? cell : lane & 0;
-                const I early =
-                    open & (((w.x * x + w.y * yy) + w.z * z) <= S::gather(cellMin, cell));
+                early = open & (((w.x * x + w.y * yy) + w.z * z) <= S::gather(cellMin, cell));
                 trace = S::andNot(early, open);
                 earlyLit += S::count(early);
                 traced += S::count(trace);
@@ -128,6 +132,10 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
             }
             // Stored before the traced lanes join their batches (which may run at once).
             S::store(lit + p, value);
+            if (rec.active())
+                recordDecided<N>(
+                    rec, p, count, surface, S::andNot(open, surface), early, trace,
+                    [&](int i) { return grid.cellTriangles(S::lane(U(cell), i)).size(); });
             if (S::any(trace)) {
                 for (int i = 0; i < N; ++i) {
                     if (!S::lane(U(trace), i)) continue;

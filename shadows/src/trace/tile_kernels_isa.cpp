@@ -10,6 +10,7 @@
 #include "grid/spot_cone.h"
 #include "shade/tone_map.h"
 #include "simd/simd_width.h"
+#include "trace/shadow_query_kind.h"
 #include "trace/tile_kernels.h"
 
 #ifndef GNOMON_ISA
