@@ -32,8 +32,6 @@ gnomon_add_fuzzer(fuzz_gltf_load fuzz_scene_load.cpp)
 target_compile_definitions(fuzz_gltf_load PRIVATE GNOMON_FUZZ_EXTENSION=".glb")
 gnomon_add_fuzzer(fuzz_obj_load fuzz_scene_load.cpp)
 target_compile_definitions(fuzz_obj_load PRIVATE GNOMON_FUZZ_EXTENSION=".obj")
-# The robustness tests' comparison helpers: the same tie classes are excused in both.
-gnomon_add_fuzzer(fuzz_grid_trace fuzz_grid_trace.cpp
-                  ${PROJECT_SOURCE_DIR}/tests/robust/reference_compare.cpp)
-target_include_directories(fuzz_grid_trace PRIVATE ${PROJECT_SOURCE_DIR}/tests/robust)
+# The module against the reference under tests/shadows' tie policy.
+gnomon_add_fuzzer(fuzz_grid_trace fuzz_grid_trace.cpp)
 target_link_libraries(fuzz_grid_trace PRIVATE gnomon_shadows_test_support)

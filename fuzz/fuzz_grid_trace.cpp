@@ -24,7 +24,6 @@
 #include "brute_force_tracer.h"
 #include "frame_compare.h"
 #include "gnomon/shadow_system.h"
-#include "reference_compare.h"
 #include "test_scenes.h"
 #include "tie_policy.h"
 
@@ -90,53 +89,39 @@ void checkInvariants(const ModuleFrame& m, std::size_t lights, std::size_t trian
     }
 }
 
-// Ties the reference does not name (both found by this fuzzer; reported to the reference's
-// owner): the module's triangle is one the eye ray misses by a rounding, nearer than or as
-// near as the reference's hit. (1) At the same depth, where the planes of two triangles meet
-// along the edge the ray grazes: EyeHit::edgeMargin counts near misses only of strictly
-// nearer triangles. (2) Nearer, for a triangle with vertices behind the eye: there
-// OriginView::missDistance reports 0.05-0.9 for a miss by 1e-18, even when the
-// reference then sees the background. (3) The eye lies on a triangle (see below). Such pixels take
-// the reference's answer here (in every output) so that the comparison judges the rest.
-ModuleFrame excuseUnnamedTies(const TestScene& scene, const reference::Frame& ref,
-                              const ModuleFrame& m, std::size_t lightCount) {
+// A tie the reference does not name (found by this fuzzer): the eye lies on the hit
+// triangle. The reference's t > 0 holds by a rounding (a hit at ~1e-16), where the module
+// clips the triangle at its near plane. Such pixels take the reference's answer here (in every
+// output) so that the comparison judges the rest. (Two more classes it found are now named by
+// the reference itself: a near miss just behind the hit, and OriginView::missDistance for a
+// triangle with a vertex behind the ray's origin; see tests/reference.)
+ModuleFrame excuseUnnamedTies(const reference::Frame& ref, const ModuleFrame& m,
+                              std::size_t lightCount) {
     ModuleFrame out = m;
-    const reference::Triangles tris = reference::toDouble(scene.input());
-    const reference::OriginView fromEye(tris, ref.camera.eye);
     const std::size_t n = m.ids.size();
     for (std::size_t i = 0; i < n; ++i) {
         const reference::EyeHit& h = ref.eye[i];
         if (m.ids[i] == h.triangle || isEyeTie(h)) continue;
-        // (3) The eye on the hit triangle: the reference's t > 0 holds by a rounding (a hit
-        // at ~1e-16), where the module clips the triangle at its near plane.
         const bool eyeOnIt = h.hit() && h.distance < 1e-9 * (1.0 + glm::length(ref.camera.eye));
-        if (!eyeOnIt) {
-            if (m.ids[i] == kNoTriangle) continue;
-            const glm::dvec3 d = ref.camera.direction(std::uint32_t(i % ref.camera.width),
-                                                      std::uint32_t(i / ref.camera.width));
-            const reference::LineTest t = fromEye.test(m.ids[i], d);
-            const bool asNear = t.t > 0.0 && (!h.hit() || t.t <= h.distance * (1.0 + kEyeTie));
-            if (!(std::abs(t.edge) < kEyeTie) || !asNear) continue;
-        }
+        if (!eyeOnIt) continue;
         out.ids[i] = h.triangle;
-        out.depth[i] = h.hit() ? float(h.distance) : INFINITY;
+        out.depth[i] = float(h.distance);
         for (std::size_t l = 0; l < lightCount; ++l)
             out.masks[l * n + i] = reference::maskValue(h, ref.shadows[l][i]);
     }
     return out;
 }
 
-// The same blind spot for shadow rays: a lit answer's edge margin comes from missDistance
-// too. A mask mismatch where the shadow segment grazes (within the tie distance) a triangle
-// crossed between the light and the point is a tie; so is an occluder crossing nearer the
-// point than its rounding (reference_compare.h, illConditionedOccluder). The pixel takes the
-// reference's answer.
+// The shadow ray's counterpart of a near miss just behind the hit: the reference counts near
+// misses of triangles crossed between the light and P only, so one just behind P (within
+// kEndTie of the segment) that the segment grazes (within the edge tie) is a tie it does not
+// name. The pixel takes the reference's answer.
 template <class View, class Ray>
-bool grazesAnOccluder(const View& view, std::uint32_t hitTriangle, const Ray& ray, double tie) {
+bool grazesJustBehind(const View& view, std::uint32_t hitTriangle, const Ray& ray, double tie) {
     for (std::size_t k = 0; k < view.size(); ++k) {
         if (k == hitTriangle) continue;
         const reference::LineTest t = view.test(k, ray);
-        if (std::abs(t.edge) < tie && t.t > 0.0 && t.t < 1.0 + kEndTie) return true;
+        if (std::abs(t.edge) < tie && t.t >= 1.0 && t.t < 1.0 + kEndTie) return true;
     }
     return false;
 }
@@ -159,10 +144,10 @@ void excuseUnnamedShadowTies(const TestScene& scene, const reference::Frame& ref
             if (m.masks[l * n + i] == want || isShadowTie(h, sh, ref.camera.eye, light)) continue;
             const double tie =
                 kShadowTie * shadowUncertainty(h, sh, ref.camera.eye, glm::dvec3(light.position));
-            const bool grazes = sun ? grazesAnOccluder(fromSun, h.triangle, h.point, tie)
-                                    : grazesAnOccluder(fromPoint, h.triangle,
+            const bool grazes = sun ? grazesJustBehind(fromSun, h.triangle, h.point, tie)
+                                    : grazesJustBehind(fromPoint, h.triangle,
                                                        h.point - glm::dvec3(light.position), tie);
-            if (grazes || illConditionedOccluder(tris, light, sh)) m.masks[l * n + i] = want;
+            if (grazes) m.masks[l * n + i] = want;
         }
     }
 }
@@ -223,7 +208,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const reference::Frame ref =
         reference::renderFrame(reference::toDouble(scene.input()), cam, lights, 1);
     if (ref.eye.size() != m.ids.size()) return 0;  // the reference rejects the camera
-    ModuleFrame judged = excuseUnnamedTies(scene, ref, m, lights.size());
+    ModuleFrame judged = excuseUnnamedTies(ref, m, lights.size());
     excuseUnnamedShadowTies(scene, ref, lights, judged);
     std::vector<Tally> tallies = {compareEye(ref, judged)};
     tallies.back().label = "eye";

@@ -165,8 +165,12 @@ double OriginView::missDistance(std::size_t tri, const glm::dvec3& d, int ignore
         if (glm::dot(u, v) > 0.0)
             best = std::min(best, glm::length(glm::cross(u, glm::normalize(v))));
         if (s[k] >= 0.0) continue;
+        // The face of edge k is {b v_(k+1) + c v_(k+2) : b, c >= 0}; its other two planes
+        // each contain one of those vertices, so their signs at the projection p are those
+        // of c and b. That is the whole test: a vertex behind the origin (v . u < 0) still
+        // spans the face, which is why no "p in front of a vertex" condition belongs here.
         const glm::dvec3 p = u - s[k] * e.edgePlane[k];
-        bool feasible = glm::dot(p, triangles_->vertex(tri, (k + 1) % 3) - origin_) > 0.0;
+        bool feasible = true;
         for (int j = 0; j < 3; ++j)
             feasible =
                 feasible && (j == k || j == ignoreEdge || glm::dot(p, e.edgePlane[j]) >= 0.0);
@@ -182,6 +186,14 @@ glm::dvec3 OriginView::barycentric(std::size_t tri, const glm::dvec3& d) const {
     const glm::dvec3 w(glm::dot(d, glm::cross(b, c)), glm::dot(d, glm::cross(c, a)),
                        glm::dot(d, glm::cross(a, b)));
     return w / (w.x + w.y + w.z);
+}
+
+double OriginView::crossingCondition(std::size_t tri) const {
+    const double plane = std::abs(entries_[tri].planeDistance);
+    double extent = 0.0;
+    for (int k = 0; k < 3; ++k)
+        extent = std::max(extent, glm::length(triangles_->vertex(tri, k) - origin_));
+    return plane > 0.0 ? std::max(1.0, extent / plane) : kInf;
 }
 
 ParallelView::ParallelView(const Triangles& triangles, const glm::dvec3& travel, double scale)
@@ -340,6 +352,15 @@ EyeHit finishEye(EyeSearch& r, const OriginView& fromEye, const Triangles& trian
             } else if (closed && !(c.lt.cosine < 0.0)) {
                 hit.cullMargin = std::min(hit.cullMargin, capped(c.lt.cosine));
             }
+        } else if (!c.lt.hits() && hit.hit()) {
+            // A near miss just behind the hit, e.g. across the edge two triangles share at a
+            // crease: it takes the pixel only if both the miss and the depth order flip, so
+            // it is as far from a tie as the larger of the two (depth gap scaled by the
+            // grazing factor, as EyeHit::depthGap is judged).
+            const double grazing = std::min(std::abs(r.best.cosine), std::abs(c.lt.cosine));
+            const double gap = (c.lt.t - hit.distance) / hit.distance * grazing;
+            hit.edgeMargin =
+                std::min(hit.edgeMargin, capped(std::max(fromEye.missDistance(c.id, r.dir), gap)));
         }
     }
     for (const auto& [t, margin] : r.alphaTests)
@@ -424,13 +445,13 @@ void visitShadow(ShadowSearch& r, const View& view, const Triangles& triangles, 
             // occlusion is that of its back-face crossings; front faces of closed meshes only
             // decide when nothing else does (P inside a solid).
             const bool decisive = !triangles.closed[i] || lt.cosine > 0.0;
-            const double end = std::min(lt.t, 1.0 - lt.t);
+            const double end = std::min(lt.t, 1.0 - lt.t) / view.crossingCondition(i);
             ShadowSearch::Occluders& o = decisive ? r.decisive : r.frontOfSolid;
             if (end >= kMarginCap) o.robustEdge = std::max(o.robustEdge, lt.edge);
             o.anyEdge = std::max(o.anyEdge, lt.edge);
             o.end = std::max(o.end, end);
         } else {
-            r.behindP = std::min(r.behindP, lt.t - 1.0);
+            r.behindP = std::min(r.behindP, (lt.t - 1.0) / view.crossingCondition(i));
         }
     } else if (lt.t < 1.0 && std::abs(lt.edge) < kMarginCap) {
         r.missEdge =
@@ -510,6 +531,60 @@ ShadowSearch startShadow(const glm::dvec3& l, const Triangles& triangles, const 
 // once per batch instead of once per ray (the table of a 70k-triangle scene is ~7 MB).
 constexpr std::size_t kBatch = 64;
 
+// What differs between a point (or spot) light and a directional one: where the segment
+// starts and how a triangle is tested against it.
+ShadowSearch startShadowFrom(const OriginView& fromLight, const Triangles& triangles,
+                             const Light& light, const glm::dvec3& eye, const EyeHit& hit) {
+    return startShadow(fromLight.origin(), triangles, light, eye, hit);
+}
+ShadowSearch startShadowFrom(const ParallelView& fromLight, const Triangles& triangles,
+                             const Light& light, const glm::dvec3& eye, const EyeHit& hit) {
+    return startShadow(fromLight.towardLight(), triangles, light, eye, hit, fromLight.scale());
+}
+LineTest testSegment(const OriginView& fromLight, std::size_t tri, const ShadowSearch& r) {
+    return fromLight.test(tri, r.q, r.inv);
+}
+LineTest testSegment(const ParallelView& fromLight, std::size_t tri, const ShadowSearch& r) {
+    return fromLight.test(tri, r.q);
+}
+
+template <class View>
+ShadowHit traceShadowOf(const View& fromLight, const Triangles& triangles, const Light& light,
+                        const glm::dvec3& eye, const EyeHit& hit) {
+    if (!hit.hit()) return {};
+    ShadowSearch r = startShadowFrom(fromLight, triangles, light, eye, hit);
+    for (std::size_t i = 0; i < fromLight.size(); ++i)
+        visitShadow(r, fromLight, triangles, std::uint32_t(i), testSegment(fromLight, i, r));
+    return finishShadow(r);
+}
+
+template <class View>
+void traceShadowBatchOf(const View& fromLight, const Triangles& triangles, const Light& light,
+                        const glm::dvec3& eye, std::span<const EyeHit> hits,
+                        std::span<ShadowHit> out) {
+    std::vector<ShadowSearch> rays;
+    std::vector<std::size_t> slot;
+    for (std::size_t b = 0; b < hits.size(); b += kBatch) {
+        const std::size_t n = std::min(kBatch, hits.size() - b);
+        rays.clear();
+        slot.clear();
+        for (std::size_t k = 0; k < n; ++k) {
+            if (!hits[b + k].hit()) {
+                out[b + k] = ShadowHit{};
+                continue;
+            }
+            rays.push_back(startShadowFrom(fromLight, triangles, light, eye, hits[b + k]));
+            slot.push_back(b + k);
+        }
+        for (std::size_t i = 0; i < fromLight.size(); ++i)
+            for (ShadowSearch& r : rays)
+                visitShadow(r, fromLight, triangles, std::uint32_t(i),
+                            testSegment(fromLight, i, r));
+        for (std::size_t k = 0; k < rays.size(); ++k)
+            out[slot[k]] = finishShadow(rays[k]);
+    }
+}
+
 }  // namespace
 
 EyeHit traceEye(const OriginView& fromEye, const Triangles& triangles, const glm::dvec3& dir) {
@@ -545,73 +620,24 @@ void traceEyeBatch(const OriginView& fromEye, const Triangles& triangles,
 
 ShadowHit traceShadow(const OriginView& fromLight, const Triangles& triangles, const Light& light,
                       const glm::dvec3& eye, const EyeHit& hit) {
-    if (!hit.hit()) return {};
-    ShadowSearch r = startShadow(fromLight.origin(), triangles, light, eye, hit);
-    for (std::size_t i = 0; i < fromLight.size(); ++i)
-        visitShadow(r, fromLight, triangles, std::uint32_t(i), fromLight.test(i, r.q, r.inv));
-    return finishShadow(r);
+    return traceShadowOf(fromLight, triangles, light, eye, hit);
 }
 
 void traceShadowBatch(const OriginView& fromLight, const Triangles& triangles, const Light& light,
                       const glm::dvec3& eye, std::span<const EyeHit> hits,
                       std::span<ShadowHit> out) {
-    std::vector<ShadowSearch> rays;
-    std::vector<std::size_t> slot;
-    for (std::size_t b = 0; b < hits.size(); b += kBatch) {
-        const std::size_t n = std::min(kBatch, hits.size() - b);
-        rays.clear();
-        slot.clear();
-        for (std::size_t k = 0; k < n; ++k) {
-            if (!hits[b + k].hit()) {
-                out[b + k] = ShadowHit{};
-                continue;
-            }
-            rays.push_back(startShadow(fromLight.origin(), triangles, light, eye, hits[b + k]));
-            slot.push_back(b + k);
-        }
-        for (std::size_t i = 0; i < fromLight.size(); ++i)
-            for (ShadowSearch& r : rays)
-                visitShadow(r, fromLight, triangles, std::uint32_t(i),
-                            fromLight.test(i, r.q, r.inv));
-        for (std::size_t k = 0; k < rays.size(); ++k)
-            out[slot[k]] = finishShadow(rays[k]);
-    }
+    traceShadowBatchOf(fromLight, triangles, light, eye, hits, out);
 }
 
 ShadowHit traceShadow(const ParallelView& fromLight, const Triangles& triangles, const Light& light,
                       const glm::dvec3& eye, const EyeHit& hit) {
-    if (!hit.hit()) return {};
-    ShadowSearch r =
-        startShadow(fromLight.towardLight(), triangles, light, eye, hit, fromLight.scale());
-    for (std::size_t i = 0; i < fromLight.size(); ++i)
-        visitShadow(r, fromLight, triangles, std::uint32_t(i), fromLight.test(i, r.q));
-    return finishShadow(r);
+    return traceShadowOf(fromLight, triangles, light, eye, hit);
 }
 
 void traceShadowBatch(const ParallelView& fromLight, const Triangles& triangles, const Light& light,
                       const glm::dvec3& eye, std::span<const EyeHit> hits,
                       std::span<ShadowHit> out) {
-    std::vector<ShadowSearch> rays;
-    std::vector<std::size_t> slot;
-    for (std::size_t b = 0; b < hits.size(); b += kBatch) {
-        const std::size_t n = std::min(kBatch, hits.size() - b);
-        rays.clear();
-        slot.clear();
-        for (std::size_t k = 0; k < n; ++k) {
-            if (!hits[b + k].hit()) {
-                out[b + k] = ShadowHit{};
-                continue;
-            }
-            rays.push_back(startShadow(fromLight.towardLight(), triangles, light, eye, hits[b + k],
-                                       fromLight.scale()));
-            slot.push_back(b + k);
-        }
-        for (std::size_t i = 0; i < fromLight.size(); ++i)
-            for (ShadowSearch& r : rays)
-                visitShadow(r, fromLight, triangles, std::uint32_t(i), fromLight.test(i, r.q));
-        for (std::size_t k = 0; k < rays.size(); ++k)
-            out[slot[k]] = finishShadow(rays[k]);
-    }
+    traceShadowBatchOf(fromLight, triangles, light, eye, hits, out);
 }
 
 std::uint8_t maskValue(const EyeHit& hit, const ShadowHit& shadow) {

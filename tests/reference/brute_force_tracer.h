@@ -99,6 +99,11 @@ public:
     double missDistance(std::size_t tri, const glm::dvec3& d, int ignoreEdge = -1) const;
     /// Barycentric weights (v0, v1, v2) of the line's crossing of the triangle's plane.
     glm::dvec3 barycentric(std::size_t tri, const glm::dvec3& d) const;
+    /// How much rounding moves the crossing of the triangle's plane along a ray from the
+    /// origin, relative to the crossing's distance: the farthest vertex's distance from the
+    /// origin over the plane's (>= 1; t = plane distance / (d . normal), and the plane distance
+    /// is known to ~eps x the vertices' distance). Large when the plane passes near the origin.
+    double crossingCondition(std::size_t tri) const;
     const glm::dvec3& origin() const { return origin_; }
     std::size_t size() const { return entries_.size(); }
 
@@ -131,6 +136,9 @@ public:
     double missDistance(std::size_t tri, const glm::dvec3& p, int ignoreEdge = -1) const;
     /// Barycentric weights of the ray's crossing of the triangle's plane.
     glm::dvec3 barycentric(std::size_t tri, const glm::dvec3& p) const;
+    /// OriginView::crossingCondition in parallel projection: 1, as the crossing's distance
+    /// along u is measured from p, not from a far origin.
+    double crossingCondition(std::size_t) const { return 1.0; }
     const glm::dvec3& towardLight() const { return u_; }
     double scale() const { return scale_; }
     std::size_t size() const { return entries_.size(); }
@@ -214,8 +222,11 @@ struct ShadowHit {
     /// just misses (OriginView::missDistance); the edge a missed triangle shares with the hit
     /// triangle does not count, as P lies on the hit triangle's side of it by construction.
     double edgeMargin = kMarginCap;
-    /// The same along the segment, in units of its length: occluded, how far the most robust
-    /// occluder is from the light or from P; lit, how far behind P the nearest crossing is.
+    /// The same along the segment, in units of its length over the crossing's rounding
+    /// (OriginView::crossingCondition, >= 1: an occluder whose plane passes near the light is
+    /// placed along the segment only to eps x that condition): occluded, how far the most
+    /// robust occluder is from the light or from P; lit, how far behind P the nearest crossing
+    /// is. So one threshold fits every occluder, edge-on ones included.
     double endMargin = kMarginCap;
     double lightDistance = 0.0;  ///< |L - P|; for a directional light, the view's scale
     bool shadowed() const { return facingAway || outsideCone || outsideRange || occluded; }

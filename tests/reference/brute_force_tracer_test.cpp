@@ -3,6 +3,7 @@
 
 #include "brute_force_tracer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -107,6 +108,61 @@ TEST(TraceEye, DistanceBarycentricsAndEdgeMargin) {
     EXPECT_EQ(view.missDistance(0, {0, 0, -1}), 0.0);
 }
 
+TEST(MissDistance, AVertexBehindTheOriginStillSpansTheFace) {
+    // Edge A B lies in the plane y = 0 through the origin, B behind it along the ray; the
+    // third vertex C is at y = 1. The ray crosses the line x = 1 at z = -0.5, 1e-12 below
+    // y = 0: a miss across edge A B, between A and B ((1, 0, -0.5) = 11/12 A + 1/12 B), so its
+    // angular distance is |u_y| = 1e-12 / |d|. Vertex order puts B first
+    // on that edge (the edge opposite vertex 0), which used to rule the face out ("p behind
+    // B") and fall back to the vertex rays, ~0.3 away.
+    const glm::dvec3 c(2, 1, -1), b(1, 0, 5), a(1, 0, -1);
+    const Triangles tris = makeTriangles({c, b, a}, {0});
+    const OriginView view(tris, {0, 0, 0});
+    const glm::dvec3 d(1, -1e-12, -0.5);
+    ASSERT_LT(glm::dot(glm::normalize(d), b), 0.0);  // B is behind the origin
+    EXPECT_FALSE(view.test(0, d).hits());
+    const double expected = 1e-12 / std::sqrt(1.25);
+    EXPECT_NEAR(view.missDistance(0, d), expected, 1e-18);
+    // The other winding, for which the old test happened to pass.
+    const Triangles flipped = makeTriangles({c, a, b}, {0});
+    EXPECT_NEAR(OriginView(flipped, {0, 0, 0}).missDistance(0, d), expected, 1e-18);
+    // And the eye ray that misses it names the near miss.
+    const EyeHit miss = traceEye(view, tris, glm::normalize(d));
+    EXPECT_FALSE(miss.hit());
+    EXPECT_NEAR(miss.edgeMargin, expected, 1e-18);
+}
+
+TEST(TraceEye, NearMissJustBehindTheHitIsATie) {
+    // A floor at z = -5 and a fin standing on it towards the eye: bottom edge on the line
+    // x = 0, z = -5, top at (-1, 0, -4), i.e. the plane x + z = -5 for x in [-1, 0]. The ray
+    // (delta, 0, -1) hits the floor at x = 5 delta, right of the fin's foot, and crosses the
+    // fin's plane beyond the floor, at 5 / (1 - delta), just outside the fin. The fin takes
+    // the pixel only if both the miss and the depth order flip: the margin is the larger of
+    // the miss angle delta / sqrt(1 + delta^2) (the fin's foot edge plane through the eye is
+    // x = 0) and the depth gap delta / (1 - delta) times the grazing factor (the fin's
+    // |cos| = (1 - delta) / sqrt(2 (1 + delta^2))), i.e. delta / sqrt(2 (1 + delta^2)).
+    const double delta = 1e-7;
+    const std::vector<glm::dvec3> floor = {{-10, -10, -5}, {10, -10, -5}, {0, 10, -5}};
+    std::vector<glm::dvec3> v = floor;
+    v.insert(v.end(), {{0, -1, -5}, {0, 1, -5}, {-1, 0, -4}});
+    const Triangles tris = makeTriangles(v, {0, 0});
+    const OriginView view(tris, {0, 0, 0});
+    const glm::dvec3 d = glm::normalize(glm::dvec3(delta, 0, -1));
+    const EyeHit hit = traceEye(view, tris, d);
+    ASSERT_EQ(hit.triangle, 0u);
+    EXPECT_EQ(hit.secondTriangle, kNoHit);
+    EXPECT_NEAR(hit.edgeMargin, delta / std::sqrt(1 + delta * delta), 1e-20);
+
+    // A triangle missed by the same angle across the same plane x = 0, but at z = -10: a
+    // depth gap of 1, so no tie.
+    v = floor;
+    v.insert(v.end(), {{0, -1, -10}, {0, 1, -10}, {-1, 0, -10}});
+    const Triangles far = makeTriangles(v, {0, 0});
+    const EyeHit farHit = traceEye(OriginView(far, {0, 0, 0}), far, d);
+    ASSERT_EQ(farHit.triangle, 0u);
+    EXPECT_EQ(farHit.edgeMargin, kMarginCap);
+}
+
 TEST(TraceEye, ClosedTrianglesAreBackFaceCulled) {
     const Triangles open = makeTriangles(kFacingTriangle, {0});
     const Triangles closed = makeTriangles(kFacingTriangle, {1});
@@ -189,6 +245,15 @@ ShadowSetup shadowSetup(const std::vector<glm::dvec3>& extra, const glm::dvec3& 
 // P = (1, 0, 0.5) on the ground, away from the diagonal the two ground triangles share.
 const glm::dvec3 kP(1, 0, 0.5);
 
+// A shading point given directly (the eye plays no part in occlusion).
+EyeHit groundHit(const glm::dvec3& p) {
+    EyeHit h;
+    h.triangle = 0;
+    h.distance = 1.0;
+    h.point = p;
+    return h;
+}
+
 TEST(TraceShadow, OccluderBetweenPointAndLight) {
     // A triangle at y = 5 over P; the light straight above P.
     const std::vector<glm::dvec3> occluder = {{0, 5, -0.5}, {2, 5, -0.5}, {1, 5, 1.5}};
@@ -243,7 +308,39 @@ TEST(TraceShadow, OccluderCloseToThePointIsAnEndTie) {
     const ShadowHit sh = traceShadow(fromLight, s.tris, light, s.eye, s.hit);
     EXPECT_TRUE(sh.occluded);
     EXPECT_EQ(sh.occluder, 2u);
-    EXPECT_NEAR(sh.endMargin, 1e-4, 1e-9);
+    // 1e-4 of the segment, over the occluder's crossing condition: its farthest vertex from
+    // the light over the light's height above its plane y = 1e-3, ~14.14 / 10 = 1.414.
+    double extent = 0.0;
+    for (const glm::dvec3& o : occluder)
+        extent = std::max(extent, glm::length(o - l));
+    EXPECT_NEAR(extent / (10.0 - 1e-3), std::sqrt(2.0), 1e-4);
+    EXPECT_NEAR(sh.endMargin, 1e-4 / (extent / (10.0 - 1e-3)), 1e-9);
+}
+
+TEST(TraceShadow, OccluderMuchWiderThanItsDistanceFromTheLightIsAnEndTie) {
+    // The segment from the light (1, 10, 0.5) straight down to P = (1, 0, 0.5) crosses a
+    // horizontal triangle 2000 wide at y = 1e-3, i.e. at t = 0.9999, 1e-4 of the segment from P.
+    // The crossing t = plane distance / (d . n) is only as good as the plane distance, known to
+    // ~eps x the vertices' distance ~1415 from the light, against 9.999: float places it to
+    // ~eps x 141.5 of the segment, so the end margin is 1e-4 / 141.5 ~ 7e-7 (a fixed threshold
+    // on the raw 1e-4 would call it decided), while the segment is far from every edge.
+    const std::vector<glm::dvec3> occluder = {
+        {-1000, 1e-3, -1000}, {1000, 1e-3, -1000}, {0, 1e-3, 1000}};
+    std::vector<glm::dvec3> v = groundQuad();
+    v.insert(v.end(), occluder.begin(), occluder.end());
+    const Triangles tris = makeTriangles(v, std::vector<std::uint8_t>(v.size() / 3, 0));
+    Light light;
+    light.position = {1, 10, 0.5};
+    const glm::dvec3 l(light.position);
+    const OriginView fromLight(tris, l);
+    const ShadowHit sh = traceShadow(fromLight, tris, light, {0, 5, 5}, groundHit(kP));
+    EXPECT_TRUE(sh.occluded);
+    EXPECT_EQ(sh.occluder, 2u);
+    const double extent = glm::length(glm::dvec3(-1000, 1e-3, -1000) - l);  // the farthest
+    EXPECT_NEAR(fromLight.crossingCondition(2), extent / (10.0 - 1e-3), 1e-9);
+    EXPECT_NEAR(sh.endMargin, 1e-4 / (extent / (10.0 - 1e-3)), 1e-12);
+    EXPECT_LT(sh.endMargin, 7.1e-7);
+    EXPECT_EQ(sh.edgeMargin, kMarginCap);
 }
 
 TEST(TraceShadow, EdgeMarginSeenFromTheLight) {
@@ -272,15 +369,6 @@ std::vector<glm::dvec3> boxTriangles(const glm::dvec3& lo, const glm::dvec3& hi)
         for (int k : {q[0], q[1], q[2], q[0], q[2], q[3]})
             v.push_back(c(k));
     return v;
-}
-
-// A shading point given directly (the eye plays no part in occlusion).
-EyeHit groundHit(const glm::dvec3& p) {
-    EyeHit h;
-    h.triangle = 0;
-    h.distance = 1.0;
-    h.point = p;
-    return h;
 }
 
 TEST(TraceShadow, OneRobustOccluderIsEnough) {
@@ -312,7 +400,10 @@ TEST(TraceShadow, ClosedSolidCountsByTheFaceItShowsItsBack) {
     const OriginView fromLight(tris, glm::dvec3(light.position));
     const ShadowHit sh = traceShadow(fromLight, tris, light, {0, 5, 5}, groundHit(kP));
     EXPECT_TRUE(sh.occluded);
-    EXPECT_NEAR(sh.endMargin, 5e-5, 1e-12);
+    // 5e-5 of the segment over the exit triangle's condition: its farthest vertex
+    // (1.5, 5e-4, 1.3) from the light over the light's height 10 - 5e-4 above it.
+    const double condition = glm::length(glm::dvec3(0.5, 5e-4 - 10, 0.8)) / (10 - 5e-4);
+    EXPECT_NEAR(sh.endMargin, 5e-5 / condition, 1e-12);
     EXPECT_EQ(sh.edgeMargin, kMarginCap);
     // Open, the same box is occluding robustly through its top.
     const Triangles open = makeTriangles(v, std::vector<std::uint8_t>(v.size() / 3, 0));
@@ -370,6 +461,40 @@ TEST(TraceShadow, SpotCone) {
         EXPECT_NEAR(sh.coneMargin, 0.01 * kPi / 180.0, 1e-9);
         EXPECT_EQ(maskValue(s.hit, sh), 0);
     }
+}
+
+TEST(TraceShadow, DirectionalLight) {
+    // Sunlight straight down onto P with an occluder at y = 5 over it: shadowed; P moved
+    // 3 along x is lit. In ParallelView units the occluder is s = 5 upstream of P, at
+    // t = 1 / (1 + 5 / scale) with scale the bounding box diagonal sqrt(20^2 + 5^2 + 20^2).
+    const std::vector<glm::dvec3> occluder = {{0, 5, -0.5}, {2, 5, -0.5}, {1, 5, 1.5}};
+    std::vector<glm::dvec3> v = groundQuad();
+    v.insert(v.end(), occluder.begin(), occluder.end());
+    const Triangles tris = makeTriangles(v, std::vector<std::uint8_t>(v.size() / 3, 0));
+    EXPECT_NEAR(sceneScale(tris), std::sqrt(825.0), 1e-12);
+    Light sun;
+    sun.type = LightType::kDirectional;
+    sun.direction = {0, -2, 0};
+    const ParallelView fromSun(tris, glm::dvec3(sun.direction), sceneScale(tris));
+    EXPECT_NEAR(fromSun.test(2, kP).t, 1.0 / (1.0 + 5.0 / std::sqrt(825.0)), 1e-14);
+    const glm::dvec3 eye(0, 5, 5);
+    const std::vector<EyeHit> hits = {groundHit(kP), groundHit(kP + glm::dvec3(3, 0, 0)), {}};
+    const ShadowHit under = traceShadow(fromSun, tris, sun, eye, hits[0]);
+    EXPECT_TRUE(under.occluded);
+    EXPECT_EQ(under.occluder, 2u);
+    EXPECT_EQ(under.endMargin, kMarginCap);
+    EXPECT_NEAR(under.lightDistance, std::sqrt(825.0), 1e-12);
+    const ShadowHit beside = traceShadow(fromSun, tris, sun, eye, hits[1]);
+    EXPECT_FALSE(beside.shadowed());
+    // The batch gives the single answers, and nothing for a background hit.
+    std::vector<ShadowHit> batch(hits.size());
+    traceShadowBatch(fromSun, tris, sun, eye, hits, batch);
+    EXPECT_TRUE(batch[0].occluded);
+    EXPECT_EQ(batch[0].occluder, 2u);
+    EXPECT_FALSE(batch[1].shadowed());
+    EXPECT_EQ(batch[1].edgeMargin, beside.edgeMargin);
+    EXPECT_FALSE(batch[2].shadowed());
+    EXPECT_EQ(maskValue(hits[2], batch[2]), 128);
 }
 
 TEST(Crossings, CullingModes) {

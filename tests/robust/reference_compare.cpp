@@ -23,43 +23,14 @@ void expectTally(const Tally& t, const CompareLimits& limits) {
     EXPECT_LE(t.tieFraction(), limits.maxTieFraction) << t.summary();
 }
 
-// Mask mismatches at ill-conditioned occluders (illConditionedOccluder) take the reference's
-// value, counted and printed: a tie class the reference's policy does not name yet.
-ModuleFrame excuseIllConditioned(const std::string& label, const reference::Triangles& tris,
-                                 const reference::Frame& ref, const ModuleFrame& module,
-                                 std::span<const Light> lights) {
-    ModuleFrame out = module;
-    const std::size_t n = module.ids.size();
-    for (std::size_t l = 0; l < lights.size(); ++l) {
-        std::size_t excused = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            const reference::EyeHit& h = ref.eye[i];
-            if (!h.hit() || module.ids[i] != h.triangle) continue;
-            const std::uint8_t want = reference::maskValue(h, ref.shadows[l][i]);
-            if (out.masks[l * n + i] == want ||
-                !illConditionedOccluder(tris, lights[l], ref.shadows[l][i]))
-                continue;
-            out.masks[l * n + i] = want;
-            ++excused;
-        }
-        if (excused > 0)
-            std::printf(
-                "[mask] %s light %zu: %zu mismatches at ill-conditioned occluders "
-                "(crossing nearer the point than its rounding), not counted\n",
-                label.c_str(), l, excused);
-    }
-    return out;
-}
-
-void expectFramesAgree(const std::string& label, const reference::Triangles& tris,
-                       const reference::Frame& ref, const ModuleFrame& module,
-                       std::span<const Light> lights, const CompareLimits& limits) {
+void expectFramesAgree(const std::string& label, const reference::Frame& ref,
+                       const ModuleFrame& module, std::span<const Light> lights,
+                       const CompareLimits& limits) {
     Tally eye = compareEye(ref, module);
     eye.label = "[eye] " + label;
     expectTally(eye, limits);
-    const ModuleFrame judged = excuseIllConditioned(label, tris, ref, module, lights);
     for (std::size_t l = 0; l < lights.size(); ++l) {
-        Tally mask = compareMask(ref, judged, l, lights[l]);
+        Tally mask = compareMask(ref, module, l, lights[l]);
         mask.label = "[mask] " + label + " light " + std::to_string(l);
         expectTally(mask, limits);
     }
@@ -79,7 +50,7 @@ ModuleFrame expectFrameMatchesReference(const std::string& label, const Triangle
     EXPECT_EQ(ref.eye.size(), std::size_t(camera.width) * camera.height)
         << label << ": the reference rejects the camera";
     if (ref.eye.size() != std::size_t(camera.width) * camera.height) return module;
-    expectFramesAgree(label, tris, ref, module, lights, limits);
+    expectFramesAgree(label, ref, module, lights, limits);
     return module;
 }
 
@@ -125,21 +96,8 @@ void expectPixelsMatchReference(const std::string& label, const TriangleInput& t
         for (std::size_t l = 0; l < lights.size(); ++l)
             sub.masks[l * n + k] = module.masks[l * imagePixels + pixels[k]];
     }
-    expectFramesAgree(label + " (" + std::to_string(n) + " sampled pixels)", tris, ref, sub, lights,
+    expectFramesAgree(label + " (" + std::to_string(n) + " sampled pixels)", ref, sub, lights,
                       limits);
-}
-
-bool illConditionedOccluder(const reference::Triangles& tris, const Light& light,
-                            const reference::ShadowHit& sh) {
-    if (!sh.occluded || sh.occluder == reference::kNoHit || light.type == LightType::kDirectional)
-        return false;
-    const glm::dvec3 l(light.position);
-    const glm::dvec3 a = tris.vertex(sh.occluder, 0) - l, b = tris.vertex(sh.occluder, 1) - l,
-                     c = tris.vertex(sh.occluder, 2) - l;
-    const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
-    const double planeDistance = std::abs(glm::dot(a, n));
-    const double extent = std::max({glm::length(a), glm::length(b), glm::length(c)});
-    return sh.endMargin < 64.0 * 0x1p-24 * extent / std::max(planeDistance, 1e-300);
 }
 
 std::vector<std::uint32_t> samplePixels(std::uint32_t width, std::uint32_t height,

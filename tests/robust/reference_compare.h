@@ -40,14 +40,6 @@ void expectPixelsMatchReference(const std::string& label, const TriangleInput& t
                                 const ModuleFrame& module, std::span<const std::uint32_t> pixels,
                                 const CompareLimits& limits = {});
 
-/// True when the reference calls the point shadowed by an occluder whose crossing lies closer
-/// to the point than float can place it: t = det / (q . normal) with det, the light's distance
-/// to the occluder's plane, rounded in proportion to the occluder's extent. A crossing within
-/// 64 eps x extent / plane distance of the point (as a fraction of the segment) is a tie the
-/// reference's end margin (tie_policy.h kEndTie, a constant) does not name.
-bool illConditionedOccluder(const reference::Triangles& triangles, const Light& light,
-                            const reference::ShadowHit& shadow);
-
 /// Pixels worth checking in a large image: every pixel of the rows and columns on either side
 /// of each tile boundary (tile edge `tileSize`) near the image centre and corners, plus
 /// `randomCount` pixels spread by a fixed-seed generator. Sorted, unique.

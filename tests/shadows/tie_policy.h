@@ -29,7 +29,10 @@ inline constexpr double kShadowTie = 2e-6;
 /// Occluders within this fraction of the segment from P (or from the light): the module
 /// starts the ray at P moved off its surface by P's error bound and ignores crossings within
 /// the tests' rounding (shadows/src/geometry/hit_offset.h: ~32 ulps of the coordinates, i.e.
-/// ~2e-6 relative), so an occluder that near P is a tie; 1e-5 leaves a factor five.
+/// ~2e-6 relative), so an occluder that near P is a tie; 1e-5 leaves a factor five. The
+/// reference divides ShadowHit::endMargin by the crossing's condition (an occluder much wider
+/// than its plane's distance from the light is placed only to ~eps x that ratio; measured by
+/// fuzz_grid_trace: within 64 eps x ratio), so this one constant serves every occluder.
 inline constexpr double kEndTie = 1e-5;
 /// Alpha tests within this many texels of a texel boundary: the module interpolates texture
 /// coordinates in float (~1e-7 relative, i.e. 1e-4 texel on a 1024 texture), the reference in
