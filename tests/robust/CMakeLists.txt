@@ -8,9 +8,9 @@ if(NOT TARGET gnomon_shadows_test_support)
 endif()
 
 # Module against the reference: degenerate and non-finite triangles, extreme views, lights and
-# geometry, the grid memory bound.
+# geometry, the grid memory bound, receivers inside closed meshes.
 set(_gnomon_robust_module_tests degenerate_triangles extreme_views extreme_lights extreme_geometry
-                                grid_memory)
+                                grid_memory closed_mesh_receivers)
 foreach(t IN LISTS _gnomon_robust_module_tests)
   add_executable(robust_${t}_test ${t}_test.cpp reference_compare.cpp)
   target_include_directories(robust_${t}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
