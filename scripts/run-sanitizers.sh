@@ -8,6 +8,7 @@
 #   3. build-tsan/: the job system tests and full frames at 1, 2 and 8 threads (the
 #      determinism test) built with ThreadSanitizer and run.
 # Exits non-zero if any step fails; prints each step's time. Usage: scripts/run-sanitizers.sh
+# (SANITIZER_STEPS="asan fuzz" runs only those steps; fuzz needs asan's build.)
 # (Each step returns its own status: `set -e` does not apply inside a function run as a
 # condition, so every command that can fail says `|| return 1`.)
 #
@@ -49,7 +50,12 @@ configure() {
   local dir="$1" flags="$2" link="$3"
   shift 3
   mkdir -p "$dir"
-  cmake -S . -B "$dir" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  # ccache (when installed) makes a rerun on the same machine rebuild only what changed.
+  local launcher=()
+  if command -v ccache >/dev/null 2>&1; then
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  fi
+  cmake -S . -B "$dir" "${launcher[@]}" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS="$flags -fno-omit-frame-pointer" \
     -DCMAKE_EXE_LINKER_FLAGS="$link" -DCMAKE_SHARED_LINKER_FLAGS="$link" \
     -DGNOMON_WERROR=OFF -DGNOMON_BUILD_BENCH=OFF -DGNOMON_BUILD_TOOLS=OFF -DGNOMON_INSTALL=OFF \
@@ -79,8 +85,10 @@ build() {
 # --- 1. AddressSanitizer + UndefinedBehaviorSanitizer (and the fuzzers' coverage) --------
 asan() {
   local san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined"
+  # The brute-force reference is the yardstick, not the code under test: built optimised and
+  # uninstrumented, it keeps the asset-scene comparisons to seconds instead of minutes each.
   configure build-asan "$san" "-fsanitize=address,undefined" -DGNOMON_BUILD_DEMO=ON \
-    -DGNOMON_BUILD_FUZZ=ON || return 1
+    -DGNOMON_BUILD_FUZZ=ON "-DGNOMON_REFERENCE_COMPILE_OPTIONS=-fno-sanitize=all;-O2" || return 1
   local targets
   targets="$(test_targets build-asan | tr '\n' ' ')"
   # shellcheck disable=SC2086 # one word per target
@@ -131,9 +139,20 @@ tsan() {
 }
 
 total_start=$(date +%s)
-for step in asan fuzz tsan; do
+failed_steps=()
+for step in ${SANITIZER_STEPS:-asan fuzz tsan}; do
   begin "$step"
-  if "$step"; then end "$step" "passed"; else end "$step" "FAILED"; status=1; fi
+  if "$step"; then
+    end "$step" "passed"
+  else
+    end "$step" "FAILED"
+    status=1
+    failed_steps+=("$step")
+  fi
 done
-echo "run-sanitizers: all steps in $(($(date +%s) - total_start)) s, status $status"
+if ((status == 0)); then
+  echo "run-sanitizers: all steps passed in $(($(date +%s) - total_start)) s"
+else
+  echo "run-sanitizers: FAILED: ${failed_steps[*]} after $(($(date +%s) - total_start)) s" >&2
+fi
 exit "$status"

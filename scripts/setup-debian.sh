@@ -6,7 +6,7 @@ set -euo pipefail
 
 # tinygltf's header includes nlohmann/json.hpp and the stb headers, hence both below.
 packages=(
-  cmake g++ make pkg-config
+  cmake g++ make pkg-config ccache  # ccache: scripts/run-sanitizers.sh uses it when present
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev
   libgtest-dev libcli11-dev
   libglfw3-dev libosmesa6-dev libimgui-dev libgl-dev xvfb  # presenters, courtyard demo
