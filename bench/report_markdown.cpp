@@ -79,7 +79,7 @@ void writeTable1(std::ostream& out, const BenchResults& r, std::uint32_t threads
             out << " | " << sig3(fps(g.median)) << " | " << fixed(buildPercent(g.median), 0)
                 << "% | " << sig3(frameMraysPerSecond(g.median));
         }
-        out << " | not implemented in the module |\n";
+        out << " | Mray/s in \"Soft shadows\" below |\n";
     }
     out << "\nMray/s as in the paper: every ray of the frame (one eye ray per pixel, plus one "
            "shadow ray per pixel on a visible surface) over the whole frame time, build "
