@@ -47,8 +47,11 @@ TEST(GridBudget, SpotGridOf2To32ReferencesIsReducedNotOverrun) {
     Camera cam = view({0.6f, 1.6f, 0.9f}, {0, 0, 0}, 60.0f);
     cam.width = 64;
     cam.height = 48;
+    // Ties: the stack's triangles are 2000 wide at ~1 from the light and 0.01 apart, so the
+    // reference's end margins (scaled by each crossing's condition, ~2000 here) call about a
+    // third of the pixels end ties; the rest must agree.
     const ModuleFrame m = expectFrameMatchesReference("256 stacked triangles, spot 4096", s.input(),
-                                                      cam, spot, options);
+                                                      cam, spot, options, {.maxTieFraction = 0.5});
     ASSERT_TRUE(m.result.ok()) << m.result.message;
     // Halved until 257 triangles x res^2 fit 2^25: 4096 -> 2048 -> 1024 -> 512 -> 256.
     // (FrameStats::lights points into the system renderWithModule has destroyed: the totals.)
