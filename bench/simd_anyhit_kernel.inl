@@ -2,46 +2,15 @@
 // and grid/light_grid.h (LightTriangle) before it, no includes of its own.
 //
 // The shadow any-hit kernel for a packet of 16 rays that share one light-grid cell (paper 5.2):
-// LightGrid::occluded's test, q . edge[i] >= 0 for i = 0..2 and q . normal > det, run on the
-// lanes against each listed triangle's setup broadcast to all of them. The bench's own copy of
-// the test the module runs on its per-cell ray batches (shadows/src/trace/shadow_local_kernel.inl,
-// testLocalBatch, which adds the alpha lookups), kept stand-alone so that it can be measured
-// against the same kernel in Highway by bench/simd_width_bench.cpp (docs/simd.md).
+// q . edge[i] >= 0 for i = 0..2 and q . normal > det, run on the lanes against each listed
+// triangle's setup broadcast to all of them. The bench's own copy of the test the module runs on
+// its per-cell ray batches (shadows/src/trace/shadow_local_kernel.inl, testLocalBatch, which adds
+// the alpha lookups), kept stand-alone so that it can be measured against the same kernel in
+// Highway by bench/simd_width_bench.cpp (docs/simd.md).
 //
 // Each dot product is glm::dot's (q.x * e.x + q.y * e.y) + q.z * e.z with contraction off, so
 // every width gives the scalar code's bits, lane for lane. Lanes are walked N at a time, each
 // group down the list until all of its lanes are occluded (for N = 16: the whole packet).
-
-/// Lane i of a comparison mask (0/-1 lanes; N = 1: 0/1) as bit i. Simd<N> has no mask
-/// operations, and GCC 12 compiles a plain loop over the lanes to N lane extractions; in the
-/// any-hit loop, where the early exit tests the mask per triangle, that halved the AVX-512
-/// speed (docs/simd.md). Each width's one-instruction form: movmskps (SSE2, AVX) and vpcmpd
-/// into a k mask (AVX-512F). It belongs in simd/simd_width.h as Simd<N>::bits when this kernel is
-/// wired.
-template <int N>
-std::uint32_t laneBits(typename Simd<N>::I m) {
-    if constexpr (N == 1) {
-        return std::uint32_t(m != 0);
-#if defined(__AVX512F__)
-    } else if constexpr (N == 16) {
-        // vpcmpd != 0 into a k mask; this builtin has the same form in GCC and Clang.
-        return __builtin_ia32_cmpd512_mask(m, typename Simd<16>::I{}, 4, 0xFFFF);
-#endif
-#if defined(__AVX__)
-    } else if constexpr (N == 8) {
-        return std::uint32_t(__builtin_ia32_movmskps256(typename Simd<8>::F(m)));
-#endif
-#if defined(__SSE2__)
-    } else if constexpr (N == 4) {
-        return std::uint32_t(__builtin_ia32_movmskps(typename Simd<4>::F(m)));
-#endif
-    } else {
-        std::uint32_t bits = 0;
-        for (int i = 0; i < N; ++i)
-            bits |= std::uint32_t(m[i] != 0) << i;
-        return bits;
-    }
-}
 
 /// Bit i of the result is set when ray i is blocked. qx, qy, qz: 16 light-relative ray
 /// vectors, SoA, each from the light to its (offset) shading point, so only t in (0, 1) counts;
@@ -68,11 +37,12 @@ std::uint32_t occludedLanes16(const float* qx, const float* qy, const float* qz,
             const F e1 = (x * t.edge[1].x + y * t.edge[1].y) + z * t.edge[1].z;
             const F e2 = (x * t.edge[2].x + y * t.edge[2].y) + z * t.edge[2].z;
             const F plane = (x * t.normal.x + y * t.normal.y) + z * t.normal.z;
-            // t = det / (q . normal) < 1, without the division, as in LightGrid::occluded.
+            // t = det / (q . normal) < 1, without the division, as in testLocalBatch
+            // (trace/shadow_local_kernel.inl).
             occluded |= (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) & (t.det < plane) & (own != id);
-            if (laneBits<N>(occluded) == (1u << N) - 1) break;
+            if (Simd<N>::bits(occluded) == (1u << N) - 1) break;
         }
-        blocked |= laneBits<N>(occluded) << base;
+        blocked |= Simd<N>::bits(occluded) << base;
     }
     return blocked;
 }

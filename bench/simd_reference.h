@@ -1,8 +1,8 @@
 #pragma once
 // Plain per-pixel and per-ray loops that the kernels are checked against in
-// gnomon-simd-bench: written from the setups' definitions (grid/eye_grid.h, grid/light_grid.h)
-// and LightGrid::occluded, not from the kernels, in the same IEEE operation order so that the
-// expected answer is exact to the bit.
+// gnomon-simd-bench: written from the setups' definitions (grid/eye_grid.h, grid/light_grid.h),
+// not from the kernels, in the same IEEE operation order so that the expected answer is exact
+// to the bit.
 
 #include <cstdint>
 

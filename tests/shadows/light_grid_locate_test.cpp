@@ -2,6 +2,7 @@
 // or a corner (|dx| == |dy| == |dz|) belongs to exactly one face (ties go to x, then y, then z),
 // cellDirection and locate are inverse, and occlusion along such rays is exact.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -171,7 +172,7 @@ TEST(LightGridLocate, OcclusionAlongExactEdgeAndCornerRays) {
         for (std::uint32_t res : {1u, 2u, 7u, 200u}) {
             detail::LightGrid grid;
             grid.build(scene.input(), light, res, serial);
-            std::size_t checked = 0;
+            std::size_t checked = 0, blockers = 0;
             for (const glm::vec3& q0 : dirs)
                 for (float len : {1.0f, 0.25f}) {
                     const glm::vec3 q = len * q0;
@@ -180,20 +181,24 @@ TEST(LightGridLocate, OcclusionAlongExactEdgeAndCornerRays) {
                         EXPECT_EQ(light.type, LightType::kSpot) << "a point light owns every ray";
                         continue;
                     }
-                    // The truth: does any triangle cross the open segment (0, q)?
-                    bool blocked = false;
+                    // The truth: every triangle crossing the open segment (0, q) must be listed
+                    // in the ray's cell (the kernels test only the cell's list).
+                    const auto listed = grid.cellTriangles(face, cell);
                     for (const reference::Crossing& c : reference::crossings(
                              fromLight, tris, glm::dvec3(q), reference::Culling::kNone)) {
                         ASSERT_GT(c.edge, 1e-3)
                             << "test geometry should keep rays off triangle edges";
-                        blocked = blocked || c.t < 1.0;
+                        if (!(c.t < 1.0)) continue;
+                        ++blockers;
+                        EXPECT_NE(std::find(listed.begin(), listed.end(), c.triangle), listed.end())
+                            << (light.type == LightType::kSpot ? "spot" : "point") << " resolution "
+                            << res << " q = (" << q.x << ", " << q.y << ", " << q.z << ")"
+                            << " misses triangle " << c.triangle;
                     }
-                    EXPECT_EQ(grid.occluded(q, face, cell, kNoTriangle, scene.input()), blocked)
-                        << (light.type == LightType::kSpot ? "spot" : "point") << " resolution "
-                        << res << " q = (" << q.x << ", " << q.y << ", " << q.z << ")";
                     ++checked;
                 }
             EXPECT_GT(checked, dirs.size() / 2);
+            EXPECT_GT(blockers, 0u) << "the test rays must cross some triangle";
         }
 }
 

@@ -176,21 +176,6 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
                        });
 }
 
-bool DirectionalGrid::occluded(const glm::vec3& p, float pu, float pv, std::uint32_t cell,
-                               std::uint32_t exclude, const TriangleInput& in) const {
-    for (std::uint32_t id : cellTriangles(cell)) {
-        if (id == exclude) continue;
-        const SunTriangle& t = setup_[id];
-        const float e0 = t.du[0] * (pv - t.bv[0]) - t.dv[0] * (pu - t.bu[0]);
-        const float e1 = t.du[1] * (pv - t.bv[1]) - t.dv[1] * (pu - t.bu[1]);
-        const float e2 = t.du[2] * (pv - t.bv[2]) - t.dv[2] * (pu - t.bu[2]);
-        if (e0 >= 0.0f && e1 >= 0.0f && e2 >= 0.0f && glm::dot(t.normal, p - t.v0) > t.slack &&
-            (!hasAlpha(in, id) || alphaSolidAt(in, id, e0, e1, e2)))
-            return true;
-    }
-    return false;
-}
-
 std::size_t DirectionalGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(SunTriangle) +
            (refCount_.capacity() + rect_.capacity()) * sizeof(std::uint32_t) +

@@ -79,11 +79,6 @@ public:
     const float* cellMinima() const { return cellMin_.data(); }
     const SunTriangle& triangle(std::uint32_t id) const { return setup_[id]; }
 
-    /// Any-hit: is the ray from p against the light blocked by a triangle of the cell other
-    /// than `exclude`? (pu, pv) are p's light-plane coordinates; p is the offset shading point
-    /// (geometry/hit_offset.h); alpha-masked triangles are holes where their mask says so.
-    bool occluded(const glm::vec3& p, float pu, float pv, std::uint32_t cell, std::uint32_t exclude,
-                  const TriangleInput& triangles) const;
     /// Magnitude of P - receivers' centre for any receiver P: the query side of the tests'
     /// rounding (the testScale of hitOffset).
     float testScale() const { return testScale_; }

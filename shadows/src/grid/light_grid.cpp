@@ -232,22 +232,6 @@ glm::vec3 LightGrid::cellDirection(std::uint32_t face, float fx, float fy) const
     return f.w + x * f.u + y * f.v;
 }
 
-bool LightGrid::occluded(const glm::vec3& q, std::uint32_t face, std::uint32_t cell,
-                         std::uint32_t exclude, const TriangleInput& in) const {
-    for (std::uint32_t id : cellTriangles(face, cell)) {
-        if (id == exclude) continue;
-        const LightTriangle& t = setup_[id];
-        const float e0 = glm::dot(q, t.edge[0]);
-        const float e1 = glm::dot(q, t.edge[1]);
-        const float e2 = glm::dot(q, t.edge[2]);
-        // t = det / (q . normal) < 1, without the division.
-        if (e0 >= 0.0f && e1 >= 0.0f && e2 >= 0.0f && t.det < glm::dot(q, t.normal) &&
-            (!hasAlpha(in, id) || alphaSolidAt(in, id, e0, e1, e2)))
-            return true;
-    }
-    return false;
-}
-
 std::size_t LightGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(LightTriangle) + rects_.capacity() * sizeof(FaceRect) +
            refCount_.capacity() * sizeof(std::uint32_t) +

@@ -87,12 +87,6 @@ public:
     const float* cellMinima() const { return cellMin_.data(); }
     const SpotCone& cone() const { return cone_; }  ///< spot lights only
 
-    /// Any-hit: is the segment from the light to light + q (t in (0, 1)) blocked by a
-    /// triangle of the cell other than `exclude`? q ends at the offset shading point
-    /// (geometry/hit_offset.h); alpha-masked triangles are holes where their mask says so.
-    bool occluded(const glm::vec3& q, std::uint32_t face, std::uint32_t cell, std::uint32_t exclude,
-                  const TriangleInput& triangles) const;
-
     std::uint32_t cellsPerFace() const { return resolution_ * resolution_; }
     std::uint64_t references() const { return bins_.references(); }
     std::size_t memoryBytes() const;

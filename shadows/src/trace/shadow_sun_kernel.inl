@@ -92,8 +92,8 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
             if (!S::any(surface)) {
                 S::store(lit + p, value);
                 if (rec.active())
-                    recordDecided<N>(rec, p, count, surface, surface, surface, surface,
-                                     [](int) { return std::size_t(0); });
+                    for (int i = 0; i < count; ++i)
+                        rec.kind(p + std::uint32_t(i), ShadowQueryKind::kBackground);
                 continue;
             }
             const F px = S::load(s.pointX.data() + p), py = S::load(s.pointY.data() + p),

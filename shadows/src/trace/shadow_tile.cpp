@@ -7,8 +7,6 @@
 
 #include <glm/geometric.hpp>
 
-#include "geometry/hit_offset.h"
-#include "geometry/triangle_setup.h"
 #include "grid/spot_cone.h"
 #include "trace/shadow_query_kind.h"
 #include "trace/soft_tile.h"
