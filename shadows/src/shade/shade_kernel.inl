@@ -54,14 +54,24 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                         std::memcpy(o + 4 * i, &kBackground, 4);
                 continue;
             }
-            const I vertex = (surface ? I(ids) : lane & 0) * 9;
+            // Lanes without a surface read triangle 0's data and are never used. When the N
+            // pixels share a triangle (the common case, as in the resolve step), its corner
+            // attributes are loaded once instead of gathered per lane: 18 gathers fewer, the
+            // same values, so the same bits.
+            const I id = surface ? I(ids) : I{};
+            const std::uint32_t first = S::lane(U(id), 0);
+            const bool shared = S::all(id == I{} + std::int32_t(first));
+            const I vertex = id * 9;
+            auto corner = [&](const float* attribute, int k) {
+                return shared ? S::splat(attribute[std::size_t(first) * 9 + std::size_t(k)])
+                              : S::gather(attribute + k, vertex);
+            };
             const F b1 = S::load(s.bary1.data() + p), b2 = S::load(s.bary2.data() + p);
             const F b0 = (1.0f - b1) - b2;
             F albedo[3], n[3];
             for (int c = 0; c < 3; ++c) {
-                albedo[c] = colors ? (b0 * S::gather(colors + c, vertex) +
-                                      b1 * S::gather(colors + 3 + c, vertex)) +
-                                         b2 * S::gather(colors + 6 + c, vertex)
+                albedo[c] = colors ? (b0 * corner(colors, c) + b1 * corner(colors, 3 + c)) +
+                                         b2 * corner(colors, 6 + c)
                                    : S::splat(1.0f);
             }
             n[0] = S::load(s.normalX.data() + p);
@@ -70,9 +80,8 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
             if (normals) {
                 F sn[3];
                 for (int c = 0; c < 3; ++c)
-                    sn[c] = (b0 * S::gather(normals + c, vertex) +
-                             b1 * S::gather(normals + 3 + c, vertex)) +
-                            b2 * S::gather(normals + 6 + c, vertex);
+                    sn[c] = (b0 * corner(normals, c) + b1 * corner(normals, 3 + c)) +
+                            b2 * corner(normals, 6 + c);
                 const F len = S::sqrt((sn[0] * sn[0] + sn[1] * sn[1]) + sn[2] * sn[2]);
                 // The shading normal is flipped to the side the eye sees, like the geometric one.
                 const I flip = ((sn[0] * n[0] + sn[1] * n[1]) + sn[2] * n[2]) < 0.0f;
