@@ -185,10 +185,24 @@ MaskImage latticeMask() {
     return m;
 }
 
+// Not a power of two on either side: the alpha kernel (trace/alpha_lanes.inl) takes its scalar
+// path for such masks, so the scene checks both paths against the reference.
+MaskImage slatMask() {
+    MaskImage m;
+    m.width = 12;
+    m.height = 5;
+    m.alpha.resize(60);
+    for (std::uint32_t y = 0; y < 5; ++y)
+        for (std::uint32_t x = 0; x < 12; ++x)
+            m.alpha[y * 12 + x] = (x % 4 < 3 && y != 2) ? 200 : 40;
+    m.cutoff = 0.5f;
+    return m;
+}
+
 TestScene foliageScene() {
     TestScene s;
     s.name = "foliage";
-    s.masks = {leafMask(), latticeMask()};
+    s.masks = {leafMask(), latticeMask(), slatMask()};
     s.add(grid({-3.0f, 0.0f, -3.0f}, {0, 0, 6}, {6, 0, 0}, 4, 4), false);
     s.add(transformed(box({0.12f, 0.8f, 0.12f}), place({0.0f, 0.8f, 0.0f})), true);
     for (int k = 0; k < 5; ++k) {
@@ -203,6 +217,10 @@ TestScene foliageScene() {
     }
     const IndexedMesh fence = grid({-2.0f, 0.0f, -1.5f}, {4.0f, 0, 0}, {0, 1.2f, 0}, 3, 1);
     s.addAlpha(fence, 1, [](const glm::vec3& p) { return glm::vec2(p.x * 1.5f, -p.y * 2.5f); });
+    const IndexedMesh slats =
+        transformed(grid({-0.8f, -0.5f, 0.0f}, {1.6f, 0, 0}, {0, 1.0f, 0}, 2, 2),
+                    place({1.4f, 1.1f, -0.6f}, {20.0f, -40.0f, 0.0f}));
+    s.addAlpha(slats, 2, [](const glm::vec3& p) { return glm::vec2(0.9f * p.x, 1.3f * p.y); });
     s.views = {view({2.5f, 2.2f, 3.5f}, {0.0f, 0.8f, 0.0f}, 50.0f),
                view({-1.0f, 1.0f, -4.0f}, {0.0f, 0.6f, 0.5f}, 55.0f)};
     s.lights = {pointLight({1.0f, 3.5f, 1.5f}),

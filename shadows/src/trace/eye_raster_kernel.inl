@@ -1,11 +1,11 @@
-// Included inside an ISA namespace by trace/eye_raster_isa.cpp; no includes of its own.
+// Included inside an ISA namespace by trace/tile_kernels_isa.cpp; no includes of its own.
 // The lanes run the scalar code's exact IEEE operations in the same order, (c0 + py * cy) +
 // px * cx and det / plane (contraction off), so every width gives bit-identical hits — and a
 // shared edge still evaluates to exactly opposite values in its two triangles (no cracks).
 
-// Alpha-masked triangles (kAlpha) look up their mask (geometry/alpha_sample.h) in every lane
-// that would otherwise take the hit, one lane at a time: only those lookups are counted in
-// `lookups`, as an eye ray tests the mask only where the triangle is the nearest so far.
+// Alpha-masked triangles (kAlpha) look up their mask (trace/alpha_lanes.inl) in every lane
+// that would otherwise take the hit: only those lookups are counted in `lookups`, as an eye
+// ray tests the mask only where the triangle is the nearest so far.
 template <int N, bool kAlpha = false>
 void rasterizeRows(const EyeTriangle& et, std::uint32_t id, const TileRect& rect,
                    std::uint32_t stride, float* t, std::uint32_t* tri,
@@ -46,16 +46,8 @@ void rasterizeRows(const EyeTriangle& et, std::uint32_t id, const TileRect& rect
                     (plane > 0.0f) & (tt < old);
             if constexpr (kAlpha) {
                 if (!S::any(hit)) continue;
-                if constexpr (N == 1) {
-                    ++*lookups;
-                    hit = alphaSolidAt(*alpha, id, e0, e1, e2);
-                } else {
-                    for (int i = 0; i < N; ++i) {
-                        if (!hit[i]) continue;
-                        ++*lookups;
-                        if (!alphaSolidAt(*alpha, id, e0[i], e1[i], e2[i])) hit[i] = 0;
-                    }
-                }
+                *lookups += S::count(hit);
+                hit = alphaSolidLanes<N>(*alpha, id, e0, e1, e2, hit);  // trace/alpha_lanes.inl
             }
             S::store(tRow + lx, hit ? tt : old);
             const typename S::U oldId = S::load(idRow + lx);

@@ -42,15 +42,8 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
         I hit =
             active & (exclude != id) & (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) & (t.det < plane);
         if (!S::any(hit)) continue;
-        if (hasAlpha(in, id)) {
-            if constexpr (N == 1) {
-                hit = alphaSolidAt(in, id, e0, e1, e2);
-            } else {
-                for (int i = 0; i < N; ++i)
-                    if (hit[i] && !blocked[i] && !alphaSolidAt(in, id, e0[i], e1[i], e2[i]))
-                        hit[i] = 0;
-            }
-        }
+        // Rays already blocked need no lookup (trace/alpha_lanes.inl).
+        if (hasAlpha(in, id)) hit = alphaSolidLanes<N>(in, id, e0, e1, e2, S::andNot(blocked, hit));
         blocked |= hit;
         if (S::all(blocked == active)) break;  // every ray of the batch is blocked
     }

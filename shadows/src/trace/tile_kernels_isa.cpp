@@ -20,6 +20,7 @@
 namespace gnomon::detail::GNOMON_ISA {
 
 #include "shade/shade_kernel.inl"
+#include "trace/alpha_lanes.inl"
 #include "trace/eye_raster_kernel.inl"
 #include "trace/eye_resolve_kernel.inl"
 #include "trace/shadow_batch.inl"

@@ -1,0 +1,78 @@
+// Included inside an ISA namespace by trace/tile_kernels_isa.cpp; no includes of its own.
+// The alpha test of geometry/alpha_sample.h for N rays against one alpha-masked triangle, with
+// the same result as alphaSolidAt lane by lane. It was a scalar call per lane, with two double
+// floors each, and that was the eye pass's hot spot on the courtyard's leaf cards (the
+// alpha-tested raster took 14% of a 1-thread frame against 3% for every opaque triangle).
+//
+// Why the float path gives alphaSolidAt's texel: for a power-of-two size, x = u * size is exact
+// in float (a change of exponent), and for |x| < 2^23 so are trunc(x), the floor made from it
+// and floor(x) mod size as the low bits of its two's complement. wrapTexel computes the same
+// integers exactly in double. Other sizes, and coordinates beyond 2^23 texels, take the scalar
+// test.
+
+template <int N>
+typename Simd<N>::I alphaSolidLanes(const TriangleInput& in, std::uint32_t id,
+                                    typename Simd<N>::F w0, typename Simd<N>::F w1,
+                                    typename Simd<N>::F w2, typename Simd<N>::I test) {
+    using S = Simd<N>;
+    using F = typename S::F;
+    using I = typename S::I;
+    constexpr std::int32_t kTrue = N == 1 ? 1 : -1;  // a comparison's lane value
+    const AlphaMask& mask = in.alphaMasks[in.alphaMask[id]];
+    const glm::vec2* uv = in.uvs + 3 * std::size_t(id);
+
+    // alphaSolidAt's operations in its order: s = (w0 + w1) + w2, then (w0 / s) * uv[0] + ...
+    const F s = (w0 + w1) + w2;
+    const F a0 = w0 / s, a1 = w1 / s, a2 = w2 / s;
+    const F u = (a0 * uv[0].x + a1 * uv[1].x) + a2 * uv[2].x;
+    const F v = (a0 * uv[0].y + a1 * uv[1].y) + a2 * uv[2].y;
+    // Solid without a lookup: s == 0, or a non-finite coordinate (NaN s included).
+    const F big = S::splat(3.40282347e38f);
+    const I lookup = test & (s != 0.0f) & (S::abs(u) <= big) & (S::abs(v) <= big);
+    I solid = S::andNot(lookup, test);
+    if (!S::any(lookup)) return solid;
+
+    const std::uint32_t width = mask.width, height = mask.height;
+    const bool powerOfTwo = width != 0 && height != 0 && (width & (width - 1)) == 0 &&
+                            (height & (height - 1)) == 0 && width <= (1u << 15) &&
+                            height <= (1u << 15);
+    I fast = lookup & 0;
+    if (powerOfTwo) {
+        const F x = u * float(width), y = v * float(height);
+        const F limit = S::splat(8388608.0f);  // 2^23
+        fast = lookup & (S::abs(x) < limit) & (S::abs(y) < limit);
+        // floor from truncation (of 0 off the fast path: only in-range values are converted):
+        // one less where truncation went up, i.e. for negative non-integers.
+        auto floorInt = [&](F f) {
+            const F inRange = fast ? f : S::splat(0.0f);
+            const I t = S::toInt(inRange);
+            return inRange < S::toFloat(t) ? t - 1 : t;
+        };
+        const I col = floorInt(x) & std::int32_t(width - 1);
+        const I row = floorInt(y) & std::int32_t(height - 1);
+        const I texel = row * std::int32_t(width) + col;
+        // Every lane's byte is read (lanes off the fast path read texel 0), so the loop has no
+        // branch on the mask's random alpha: branching per lane cost half the time.
+        std::int32_t texels[N], bytes[N];
+        std::memcpy(texels, &texel, sizeof texel);
+        for (int i = 0; i < N; ++i)
+            bytes[i] = mask.alpha[texels[i]];
+        I byte;
+        std::memcpy(&byte, bytes, sizeof byte);
+        solid |= fast & (S::toFloat(byte) >= mask.cutoff * 255.0f);
+        if (S::all(fast == lookup)) return solid;
+    }
+    std::int32_t result[N];
+    std::memcpy(result, &solid, sizeof solid);
+    // The rest (other sizes, far coordinates) exactly as the scalar test does it.
+    float e0[N], e1[N], e2[N];
+    std::memcpy(e0, &w0, sizeof w0);
+    std::memcpy(e1, &w1, sizeof w1);
+    std::memcpy(e2, &w2, sizeof w2);
+    for (std::uint32_t m = S::bits(S::andNot(fast, lookup)); m != 0; m &= m - 1) {
+        const int i = __builtin_ctz(m);
+        if (alphaSolidAt(in, id, e0[i], e1[i], e2[i])) result[i] = kTrue;
+    }
+    std::memcpy(&solid, result, sizeof solid);
+    return solid;
+}
