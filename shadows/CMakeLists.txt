@@ -41,7 +41,8 @@ set_target_properties(gnomon_shadows PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # (simd/kernel_isa.h); the objects go into gnomon_shadows itself, and the ISA is chosen at
 # run time from CPUID. x86-64 only for the SIMD copies; elsewhere the scalar one is used.
 function(gnomon_add_kernels isa lanes)
-  add_library(gnomon_kernels_${isa} OBJECT src/trace/tile_kernels_isa.cpp)
+  add_library(gnomon_kernels_${isa} OBJECT src/trace/tile_kernels_isa.cpp
+                                            src/grid/grid_kernels_isa.cpp)
   target_include_directories(gnomon_kernels_${isa} PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(gnomon_kernels_${isa} PRIVATE glm::glm gnomon_warnings)

@@ -2,10 +2,13 @@
 // corners), every triangle the ray from the light crosses (both sides for open meshes, only
 // back faces for closed ones) is listed in the cell `locate` returns, and no crossing is nearer
 // than the cell's minimum distance; every listed triangle is at least that far from the light.
+// The grids are built with the widest setup kernel this CPU runs (as frames are), and every
+// kernel width must list exactly what the one-lane kernel lists.
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -14,7 +17,9 @@
 #include <glm/geometric.hpp>
 
 #include "brute_force_tracer.h"
+#include "grid/grid_kernels.h"
 #include "grid/light_grid.h"
+#include "simd/kernel_isa.h"
 #include "test_scenes.h"
 #include "tie_policy.h"
 
@@ -39,7 +44,8 @@ Counts checkGrid(const TestScene& scene, std::size_t lightIndex, std::uint32_t r
     const reference::Triangles tris = reference::toDouble(scene.input());
     SerialScheduler serial;
     detail::LightGrid grid;
-    grid.build(scene.input(), light, resolution, serial);
+    const detail::GridKernels kernels = detail::gridKernelsFor(detail::detectKernelIsa());
+    grid.build(scene.input(), light, resolution, serial, detail::BinSort::kMaxReferences, &kernels);
     const bool spot = light.type == LightType::kSpot;
     Counts n;
     EXPECT_EQ(grid.faceCount(), spot ? 1u : 6u);
@@ -190,6 +196,50 @@ TEST_P(LightGridInvariant, ListsCoverRaysAndBoundDistances) {
             crossings += checkGrid(scene, l, res, res == 200 ? 600 : res * res).crossings;
         EXPECT_GT(crossings, 1000u) << "light " << l << " should see the scene";
     }
+}
+
+// The SIMD setup (grid/light_rect_kernel.inl) against its one-lane instance, which runs the
+// scalar build's operations: the same cells, lists and setups, bit for bit. The scenes put
+// lights in planes, on edges and inside rooms, so triangles crossing a face's near plane (the
+// lanes the kernel hands to the scalar clip) and directions on cube edges both occur.
+TEST_P(LightGridInvariant, EveryKernelWidthListsTheSameCells) {
+    const TestScene scene = generatedScene(GetParam());
+    const detail::KernelIsa widest = detail::detectKernelIsa();
+    int compared = 0;
+    for (const Light& light : scene.lights) {
+        if (light.type == LightType::kDirectional) continue;
+        for (std::uint32_t res : {7u, 200u}) {
+            SerialScheduler serial;
+            detail::LightGrid ref;
+            ref.build(scene.input(), light, res, serial);  // the one-lane kernel
+            for (detail::KernelIsa isa :
+                 {detail::KernelIsa::kSse2, detail::KernelIsa::kAvx2, detail::KernelIsa::kAvx512}) {
+                if (isa > widest) continue;
+                const detail::GridKernels kernels = detail::gridKernelsFor(isa);
+                detail::LightGrid got;
+                got.build(scene.input(), light, res, serial, detail::BinSort::kMaxReferences,
+                          &kernels);
+                ++compared;
+                const std::string where = scene.name + " " + detail::kernelIsaName(isa) +
+                                          " resolution " + std::to_string(res);
+                ASSERT_EQ(got.references(), ref.references()) << where;
+                ASSERT_GT(ref.references(), 0u) << where;
+                for (std::uint32_t c = 0; c < ref.faceCount() * ref.cellsPerFace(); ++c) {
+                    const auto a = ref.cellTrianglesAt(c), b = got.cellTrianglesAt(c);
+                    ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()))
+                        << where << " cell " << c;
+                    ASSERT_EQ(std::memcmp(&ref.cellMinima()[c], &got.cellMinima()[c], 4), 0)
+                        << where << " cell " << c;
+                    for (std::uint32_t id : a)
+                        ASSERT_EQ(std::memcmp(&ref.triangle(id), &got.triangle(id),
+                                              sizeof(detail::LightTriangle)),
+                                  0)
+                            << where << " triangle " << id;
+                }
+            }
+        }
+    }
+    if (compared == 0) GTEST_SKIP() << "this CPU runs no SIMD path";
 }
 
 INSTANTIATE_TEST_SUITE_P(Generated, LightGridInvariant, ::testing::ValuesIn(generatedSceneNames()),

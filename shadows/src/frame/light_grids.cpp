@@ -63,7 +63,7 @@ RenderResult ShadowSystemImpl::buildLightGrids(const TriangleInput& triangles,
                     gridBuilt_[i] = g.build(triangles, l,
                                             l.type == LightType::kPoint ? options.cubeFaceResolution
                                                                         : options.spotResolution,
-                                            scheduler, budget);
+                                            scheduler, budget, &gridKernels_);
                     ls.cells = g.faceCount() * g.cellsPerFace();
                     ls.resolution = g.resolution();
                     ls.triangleRefs = g.references();

@@ -155,6 +155,7 @@ void ShadowSystemImpl::setOptions(const Options& o) {
     pendingNote_ = clampOptions(options);
     isa_ = chooseIsa(options.simd, pendingNote_);
     kernels_ = tileKernelsFor(isa_);
+    gridKernels_ = gridKernelsFor(isa_);
 }
 
 RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskScheduler& scheduler,

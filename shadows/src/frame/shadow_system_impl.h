@@ -14,6 +14,7 @@
 #include "grid/directional_grid.h"
 #include "grid/eye_grid.h"
 #include "grid/eye_view.h"
+#include "grid/grid_kernels.h"
 #include "grid/light_grid.h"
 #include "grid/receiver_bounds.h"
 #include "shade/tone_map.h"
@@ -61,6 +62,7 @@ private:
     std::string pendingNote_;             // clamping note, reported once by the next frame
     KernelIsa isa_ = KernelIsa::kScalar;  // chosen when the options are set
     TileKernels kernels_;                 // isa_'s tile kernels
+    GridKernels gridKernels_{};           // and its grid-build kernels
     SrgbEncoder srgb_;
     EyeView view_;
     EyeGrid eyeGrid_;

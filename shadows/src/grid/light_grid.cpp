@@ -3,28 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 
 #include <glm/geometric.hpp>
 
-#include "geometry/alpha_sample.h"
 #include "geometry/hit_offset.h"
 #include "geometry/min_num.h"
-#include "geometry/near_clip.h"
 #include "geometry/point_triangle_distance.h"
 #include "geometry/triangle_setup.h"
+#include "grid/grid_kernels.h"
 #include "grid/spot_cone.h"
 
 namespace gnomon::detail {
 namespace {
 
 constexpr std::size_t kSetupGrain = 512;
-constexpr float kRelativeNear = 1e-6f;  // as for the eye grid: bounds only
-// Projected bounds grow by this relative amount so that rounding in projecting the vertices can
-// never leave out a cell whose direction meets the triangle (locate() maps directions with the
-// same monotone formula, so containment in the grown bounds implies the cell is listed).
-constexpr float kBoundsGrowth = 1e-5f;
-
 // Face coordinates (u, v, depth) of a light-relative vector. For the cube the components are
 // selected, not computed, so a direction on a face edge has |u| == depth exactly.
 glm::vec3 toFace(const LightFace& f, bool cube, std::uint32_t faceIndex, const glm::vec3& q) {
@@ -36,17 +28,12 @@ glm::vec3 toFace(const LightFace& f, bool cube, std::uint32_t faceIndex, const g
     return {glm::dot(f.u, q), glm::dot(f.v, q), glm::dot(f.w, q)};
 }
 
-std::uint32_t cellCoord(float x, float extent, std::uint32_t res) {
-    const float c = (x / extent + 1.0f) * 0.5f * float(res);
-    if (!(c > 0.0f)) return 0;
-    if (c >= float(res)) return res - 1;
-    return std::uint32_t(c);
-}
-
 }  // namespace
 
 bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint32_t resolution,
-                      TaskScheduler& scheduler, std::uint64_t maxReferences) {
+                      TaskScheduler& scheduler, std::uint64_t maxReferences,
+                      const GridKernels* kernels) {
+    const GridKernels setupKernels = kernels ? *kernels : gridKernelsFor(KernelIsa::kScalar);
     requested_ = std::clamp<std::uint32_t>(resolution, 1, 4096);
     position_ = light.position;
     const bool cube = light.type == LightType::kPoint;
@@ -79,7 +66,7 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
     // Over the budget, the grid is rebuilt at half the resolution: references of triangles
     // larger than a cell fall with the square of it, and a coarser grid is still exact.
     for (resolution_ = requested_;; resolution_ /= 2) {
-        setupTriangles(input, cube, scheduler);
+        setupTriangles(input, cube, scheduler, setupKernels);
         if (binTriangles(maxReferences, scheduler)) break;
         if (resolution_ == 1) return false;
     }
@@ -98,84 +85,30 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
     return true;
 }
 
-void LightGrid::setupTriangles(const TriangleInput& input, bool cube, TaskScheduler& scheduler) {
-    const std::uint32_t res = resolution_;
-    const float extent = extent_;
-    // The cell rectangle of one face from the face coordinates of the three vertices; false when
-    // the face is not touched. The first test is exactly clipToNear's (a vertex is kept iff
-    // depth >= near), so skipping a face all of whose vertices fail it changes nothing.
-    auto faceRect = [&](const glm::vec3(&fc)[3], float near, FaceRect& r) {
-        if (!(fc[0].z >= near) && !(fc[1].z >= near) && !(fc[2].z >= near)) return false;
-        const ClippedPolygon poly = clipToNear(fc, near);
-        float minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY;
-        for (std::uint32_t k = 0; k < poly.count; ++k) {
-            const float x = poly.v[k].x / poly.v[k].z, y = poly.v[k].y / poly.v[k].z;
-            minX = minNum(minX, x);
-            maxX = maxNum(maxX, x);
-            minY = minNum(minY, y);
-            maxY = maxNum(maxY, y);
-        }
-        minX -= kBoundsGrowth * (extent + std::fabs(minX));
-        minY -= kBoundsGrowth * (extent + std::fabs(minY));
-        maxX += kBoundsGrowth * (extent + std::fabs(maxX));
-        maxY += kBoundsGrowth * (extent + std::fabs(maxY));
-        if (maxX < -extent || maxY < -extent || minX > extent || minY > extent) return false;
-        r.x0 = std::uint16_t(cellCoord(minX, extent, res));
-        r.x1 = std::uint16_t(cellCoord(maxX, extent, res));
-        r.y0 = std::uint16_t(cellCoord(minY, extent, res));
-        r.y1 = std::uint16_t(cellCoord(maxY, extent, res));
-        return true;
-    };
-
+void LightGrid::setupTriangles(const TriangleInput& input, bool cube, TaskScheduler& scheduler,
+                               const GridKernels& kernels) {
+    LightRectJob job;
+    job.input = &input;
+    job.light = position_;
+    job.cube = cube;
+    job.face = faces_[0];
+    job.extent = extent_;
+    job.resolution = resolution_;
+    job.rects = rects_.data();
+    job.refCount = refCount_.data();
     scheduler.parallelFor(
         input.count, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t) {
+            // Which triangles are kept and their cell rectangles: the SIMD step
+            // (grid/light_rect_kernel.inl). Then the setup of the kept ones, which the any-hit
+            // test reads.
+            kernels.lightRects(job, b, e);
             for (std::size_t i = b; i < e; ++i) {
-                refCount_[i] = 0;
+                if (refCount_[i] == 0) continue;
                 const glm::vec3* v = input.positions + 3 * i;
-                if (isUnusableTriangle(v[0], v[1], v[2])) continue;
                 const glm::vec3 rel[3] = {v[0] - position_, v[1] - position_, v[2] - position_};
                 const EdgeSetup s = edgeSetup(rel[0], rel[1], rel[2]);
-                if (!(s.det != 0.0f) || !std::isfinite(s.det)) continue;
-                // det > 0: the light sees the back face. Closed meshes keep only those (paper 5.2).
-                const bool closed = input.flags && (input.flags[i] & kTriangleClosed) &&
-                                    !hasAlpha(input, std::uint32_t(i));
-                if (closed && s.det < 0.0f) continue;
                 const float sign = s.det > 0.0f ? 1.0f : -1.0f;
-
                 const float scale = maxNum(maxAbs(rel[0]), maxNum(maxAbs(rel[1]), maxAbs(rel[2])));
-                const float near = kRelativeNear * scale;
-                std::uint32_t refs = 0;
-                FaceRect* rects = rects_.data() + i * kMaxFaces;
-                auto count = [&](std::uint32_t f, const glm::vec3(&fc)[3]) {
-                    FaceRect& r = rects[f];
-                    r = {1, 1, 0, 0};
-                    if (faceRect(fc, near, r)) refs += (r.x1 - r.x0 + 1u) * (r.y1 - r.y0 + 1u);
-                };
-                if (cube) {
-                    // Face 2k + 1 looks down -axis k: its coordinates are those of face 2k with the
-                    // depth negated (toFace); components are selected at compile time (glm's
-                    // run-time operator[] is a switch per access).
-                    auto axis = [&]<int K>(std::integral_constant<int, K>) {
-                        constexpr int A = (K + 1) % 3, C = (K + 2) % 3;
-                        glm::vec3 fc[3];
-                        for (int j = 0; j < 3; ++j)
-                            fc[j] = {rel[j][A], rel[j][C], rel[j][K]};
-                        count(2 * K, fc);
-                        for (int j = 0; j < 3; ++j)
-                            fc[j].z = -fc[j].z;
-                        count(2 * K + 1, fc);
-                    };
-                    axis(std::integral_constant<int, 0>{});
-                    axis(std::integral_constant<int, 1>{});
-                    axis(std::integral_constant<int, 2>{});
-                } else {
-                    const glm::vec3 fc[3] = {toFace(faces_[0], false, 0, rel[0]),
-                                             toFace(faces_[0], false, 0, rel[1]),
-                                             toFace(faces_[0], false, 0, rel[2])};
-                    count(0, fc);
-                }
-                if (refs == 0) continue;
-                refCount_[i] = refs;
                 LightTriangle& t = setup_[i];
                 for (int k = 0; k < 3; ++k)
                     t.edge[k] = sign * s.n[k];
@@ -220,8 +153,8 @@ bool LightGrid::locate(const glm::vec3& q, std::uint32_t& face, std::uint32_t& c
         if (!cone_.contains(q)) return false;
         fc = toFace(faces_[0], false, 0, q);
     }
-    cell = cellCoord(fc.y / fc.z, extent_, resolution_) * resolution_ +
-           cellCoord(fc.x / fc.z, extent_, resolution_);
+    cell = lightCellCoord(fc.y / fc.z, extent_, resolution_) * resolution_ +
+           lightCellCoord(fc.x / fc.z, extent_, resolution_);
     return true;
 }
 

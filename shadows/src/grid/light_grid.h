@@ -15,9 +15,12 @@
 #include "gnomon/task_scheduler.h"
 #include "gnomon/triangle_input.h"
 #include "grid/bin_sort.h"
+#include "grid/light_face_rect.h"
 #include "grid/spot_cone.h"
 
 namespace gnomon::detail {
+
+struct GridKernels;  // grid/grid_kernels.h
 
 /// A face's frame: face coordinates of a light-relative vector q are (u.q, v.q, w.q); the face
 /// covers directions with |u.q / w.q| <= extent and |v.q / w.q| <= extent.
@@ -38,11 +41,6 @@ struct LightTriangle {
     float minDistance;  ///< lower bound of the distance from the light to the triangle
 };
 
-/// Per-triangle, per-face inclusive cell rectangle (x0 > x1 when the face is not touched).
-struct FaceRect {
-    std::uint16_t x0, y0, x1, y1;
-};
-
 class LightGrid {
 public:
     static constexpr std::uint32_t kMaxFaces = 6;
@@ -50,9 +48,10 @@ public:
     /// Rebuilds the grid. `resolution` is the cells per face edge, in [1, 4096]; while the
     /// references would exceed `maxReferences` it is halved (resolution() tells what was
     /// built). Returns false, leaving a grid that must not be queried, when even one cell per
-    /// face holds too many.
+    /// face holds too many. `kernels` picks the ISA of the setup step (null: the scalar one).
     bool build(const TriangleInput& triangles, const Light& light, std::uint32_t resolution,
-               TaskScheduler& scheduler, std::uint64_t maxReferences = BinSort::kMaxReferences);
+               TaskScheduler& scheduler, std::uint64_t maxReferences = BinSort::kMaxReferences,
+               const GridKernels* kernels = nullptr);
 
     std::uint32_t faceCount() const { return faceCount_; }
     std::uint32_t resolution() const { return resolution_; }
@@ -93,7 +92,8 @@ public:
 
 private:
     // Setup, face rectangles and reference counts of every triangle at resolution_.
-    void setupTriangles(const TriangleInput& triangles, bool cube, TaskScheduler& scheduler);
+    void setupTriangles(const TriangleInput& triangles, bool cube, TaskScheduler& scheduler,
+                        const GridKernels& kernels);
     bool binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler);
 
     std::uint32_t faceCount_ = 0, resolution_ = 0, requested_ = 0;

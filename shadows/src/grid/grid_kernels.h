@@ -1,0 +1,66 @@
+#pragma once
+// Entry points of the grid-build kernels, compiled once per ISA (grid/grid_kernels_isa.cpp)
+// like the tile kernels (trace/tile_kernels.h), and the table that picks them.
+
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+#include "gnomon/triangle_input.h"
+#include "grid/light_face_rect.h"
+#include "grid/light_grid.h"
+#include "simd/kernel_isa.h"
+
+namespace gnomon::detail {
+
+/// One light grid's first setup step: which triangles it keeps (usable, not culled) and the
+/// cell rectangle each covers on each face (grid/light_rect_kernel.inl).
+struct LightRectJob {
+    const TriangleInput* input = nullptr;
+    glm::vec3 light{0.0f};
+    bool cube = true;
+    LightFace face{};  // a spot light's frame
+    float extent = 1.0f;
+    std::uint32_t resolution = 1;
+    FaceRect* rects = nullptr;          // LightGrid::kMaxFaces per triangle
+    std::uint32_t* refCount = nullptr;  // per triangle; 0 when it is not inserted
+};
+
+struct GridKernels {
+    /// Triangles [begin, end) of the job: refCount and, for kept triangles, rects.
+    void (*lightRects)(const LightRectJob& job, std::size_t begin, std::size_t end);
+};
+
+#define GNOMON_DECLARE_GRID_KERNELS(isa)                                          \
+    namespace isa {                                                               \
+    void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end); \
+    }
+GNOMON_DECLARE_GRID_KERNELS(scalar)
+GNOMON_DECLARE_GRID_KERNELS(sse2)
+GNOMON_DECLARE_GRID_KERNELS(avx2)
+GNOMON_DECLARE_GRID_KERNELS(avx512)
+#undef GNOMON_DECLARE_GRID_KERNELS
+
+/// Positions are gathered with 32-bit indices relative to the group's first triangle, so any
+/// triangle count works; the limit is only that of TriangleInput (2^31 - 1).
+inline GridKernels gridKernelsFor(KernelIsa isa) {
+#if defined(GNOMON_SCALAR_KERNELS_ONLY)
+    (void)isa;
+    return {scalar::lightRects};
+#else
+    switch (isa) {
+        case KernelIsa::kScalar:
+            return {scalar::lightRects};
+        case KernelIsa::kSse2:
+            return {sse2::lightRects};
+        case KernelIsa::kAvx2:
+            return {avx2::lightRects};
+        case KernelIsa::kAvx512:
+            return {avx512::lightRects};
+    }
+    return {scalar::lightRects};
+#endif
+}
+
+}  // namespace gnomon::detail

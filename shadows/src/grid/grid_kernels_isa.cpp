@@ -1,0 +1,25 @@
+// Compiled once per ISA, as trace/tile_kernels_isa.cpp is (shadows/CMakeLists.txt).
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+#include "geometry/alpha_sample.h"
+#include "geometry/min_num.h"
+#include "grid/grid_kernels.h"
+#include "simd/simd_width.h"
+
+#ifndef GNOMON_ISA
+#error "GNOMON_ISA (namespace) and GNOMON_ISA_LANES must be defined by the build"
+#endif
+
+namespace gnomon::detail::GNOMON_ISA {
+
+#include "grid/light_rect_kernel.inl"
+
+void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end) {
+    lightRectRows<GNOMON_ISA_LANES>(job, begin, end);
+}
+
+}  // namespace gnomon::detail::GNOMON_ISA

@@ -1,0 +1,187 @@
+// Included inside an ISA namespace by grid/grid_kernels_isa.cpp; no includes of its own.
+// The transform, cull, clip and bin step of a light grid's build, N triangles at a time: each
+// lane runs the scalar build's IEEE operations in its order (isUnusableTriangle, the plane of
+// edgeSetup, maxAbs with maxNum, lightFaceRect), so every width gives the same rectangles. A
+// triangle that crosses a face's near plane takes the scalar lightFaceRect for that face: it
+// is the one case that needs clipping, and it is rare (triangles straddling a plane through
+// the light). This step was the bulk of the light grid's setup: per triangle six faces of
+// branchy projection code, ~180 cycles (perf, courtyard, one thread).
+
+template <int N>
+void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) {
+    using S = Simd<N>;
+    using F = typename S::F;
+    using I = typename S::I;
+    constexpr float kFloatMax = 3.40282347e38f;
+    const TriangleInput& in = *job.input;
+    const float extent = job.extent;
+    const std::uint32_t res = job.resolution;
+    const I lane = S::laneIndex();
+    const I gatherIndex = lane * 9;
+
+    // Masks are built from I operands: with one lane a comparison is a bool.
+    auto minNumV = [](F x, F y) { return (I(x <= y) | (y != y)) ? x : y; };
+    auto maxNumV = [](F x, F y) { return (I(x >= y) | (y != y)) ? x : y; };
+    auto finite = [&](F x) { return S::abs(x) <= kFloatMax; };  // isFinite's exponent test
+    auto maxAbsV = [&](const F(&v)[3]) {
+        return maxNumV(S::abs(v[0]), maxNumV(S::abs(v[1]), S::abs(v[2])));
+    };
+    // lightCellCoord; only in-range values are converted (a NaN or huge c becomes 0 first).
+    auto cellCoord = [&](F x) {
+        const F c = (x / extent + 1.0f) * 0.5f * float(res);
+        const I positive = c > 0.0f, over = c >= float(res);
+        const I inRange = S::andNot(over, positive);
+        const I cell = S::toInt(inRange ? c : S::splat(0.0f));
+        return over ? S::splat(std::int32_t(res - 1)) : (inRange ? cell : lane & 0);
+    };
+
+    for (std::size_t first = begin; first < end; first += N) {
+        const int count = end - first < std::size_t(N) ? int(end - first) : N;
+        const I valid = lane < count;
+        // Lanes past the end read the group's first triangle again and are never stored.
+        const I index = valid ? gatherIndex : lane & 0;
+        const float* base = reinterpret_cast<const float*>(in.positions + 3 * first);
+        F v[3][3];  // [vertex][component]
+        for (int j = 0; j < 3; ++j)
+            for (int c = 0; c < 3; ++c)
+                v[j][c] = S::gather(base + 3 * j + c, index);
+
+        // isUnusableTriangle: a non-finite coordinate or a zero (or non-finite) area.
+        I usable = valid;
+        for (int j = 0; j < 3; ++j)
+            for (int c = 0; c < 3; ++c)
+                usable &= finite(v[j][c]);
+        {
+            F e1[3], e2[3];
+            for (int c = 0; c < 3; ++c)
+                e1[c] = v[1][c] - v[0][c], e2[c] = v[2][c] - v[0][c];
+            const F nx = e1[1] * e2[2] - e2[1] * e1[2];
+            const F ny = e1[2] * e2[0] - e2[2] * e1[0];
+            const F nz = e1[0] * e2[1] - e2[0] * e1[1];
+            usable &= (I(nx != 0.0f) | (ny != 0.0f) | (nz != 0.0f)) & finite(nx) & finite(ny) &
+                      finite(nz);
+        }
+        // Light-relative vertices and edgeSetup's plane: normal = (b - a) x (c - a), det = a . n.
+        F rel[3][3];
+        for (int j = 0; j < 3; ++j)
+            for (int c = 0; c < 3; ++c)
+                rel[j][c] = v[j][c] - job.light[c];
+        F ab[3], ac[3];
+        for (int c = 0; c < 3; ++c)
+            ab[c] = rel[1][c] - rel[0][c], ac[c] = rel[2][c] - rel[0][c];
+        const F n0 = ab[1] * ac[2] - ac[1] * ab[2];
+        const F n1 = ab[2] * ac[0] - ac[2] * ab[0];
+        const F n2 = ab[0] * ac[1] - ac[0] * ab[1];
+        const F det = (rel[0][0] * n0 + rel[0][1] * n1) + rel[0][2] * n2;
+        I keep = usable & (det != 0.0f) & finite(det);
+        // det > 0: the light sees the back face. Closed meshes keep only those (paper 5.2).
+        if (in.flags) {
+            std::int32_t closed[N];
+            for (int i = 0; i < N; ++i) {
+                const std::size_t t = first + std::size_t(i < count ? i : 0);
+                closed[i] = (in.flags[t] & kTriangleClosed) && !hasAlpha(in, std::uint32_t(t))
+                                ? (N == 1 ? 1 : -1)
+                                : 0;
+            }
+            I closedMask;
+            std::memcpy(&closedMask, closed, sizeof closedMask);
+            keep = S::andNot(closedMask & (det < 0.0f), keep);
+        }
+
+        std::uint32_t refs[N] = {};
+        std::int32_t keepLane[N];
+        std::memcpy(keepLane, &keep, sizeof keep);
+        if (S::any(keep)) {
+            const F scale = maxNumV(maxAbsV(rel[0]), maxNumV(maxAbsV(rel[1]), maxAbsV(rel[2])));
+            const F near = kLightRelativeNear * scale;
+            float nearLane[N];
+            std::memcpy(nearLane, &near, sizeof near);
+
+            // One face from the face coordinates (u, v, depth) of the three vertices.
+            auto face = [&](std::uint32_t f, const F(&fc)[3][3]) {
+                const I in0 = fc[0][2] >= near, in1 = fc[1][2] >= near, in2 = fc[2][2] >= near;
+                const I all = keep & in0 & in1 & in2;
+                const I partial = S::andNot(all, keep & (in0 | in1 | in2));
+                I touched = all;
+                I x0 = lane & 0, x1 = x0, y0 = x0, y1 = x0;
+                if (S::any(all)) {
+                    F minX = S::splat(INFINITY), minY = minX;
+                    F maxX = S::splat(-INFINITY), maxY = maxX;
+                    for (int j = 0; j < 3; ++j) {
+                        const F x = fc[j][0] / fc[j][2], y = fc[j][1] / fc[j][2];
+                        minX = minNumV(minX, x);
+                        maxX = maxNumV(maxX, x);
+                        minY = minNumV(minY, y);
+                        maxY = maxNumV(maxY, y);
+                    }
+                    minX = minX - kBoundsGrowth * (extent + S::abs(minX));
+                    minY = minY - kBoundsGrowth * (extent + S::abs(minY));
+                    maxX = maxX + kBoundsGrowth * (extent + S::abs(maxX));
+                    maxY = maxY + kBoundsGrowth * (extent + S::abs(maxY));
+                    const I outside =
+                        I(maxX < -extent) | (maxY < -extent) | (minX > extent) | (minY > extent);
+                    touched = S::andNot(outside, all);
+                    x0 = cellCoord(minX), x1 = cellCoord(maxX);
+                    y0 = cellCoord(minY), y1 = cellCoord(maxY);
+                }
+                std::int32_t t[N], rx0[N], rx1[N], ry0[N], ry1[N], cross[N];
+                std::memcpy(t, &touched, sizeof t);
+                std::memcpy(rx0, &x0, sizeof rx0);
+                std::memcpy(rx1, &x1, sizeof rx1);
+                std::memcpy(ry0, &y0, sizeof ry0);
+                std::memcpy(ry1, &y1, sizeof ry1);
+                std::memcpy(cross, &partial, sizeof cross);
+                float lanes[3][3][N];
+                if (S::any(partial)) std::memcpy(lanes, fc, sizeof lanes);
+                for (int i = 0; i < count; ++i) {
+                    if (!keepLane[i]) continue;
+                    FaceRect& r = job.rects[(first + std::size_t(i)) * LightGrid::kMaxFaces + f];
+                    r = {1, 1, 0, 0};
+                    if (cross[i]) {
+                        const glm::vec3 p[3] = {{lanes[0][0][i], lanes[0][1][i], lanes[0][2][i]},
+                                                {lanes[1][0][i], lanes[1][1][i], lanes[1][2][i]},
+                                                {lanes[2][0][i], lanes[2][1][i], lanes[2][2][i]}};
+                        if (!lightFaceRect(p, nearLane[i], extent, res, r)) continue;
+                    } else if (t[i]) {
+                        r = {std::uint16_t(rx0[i]), std::uint16_t(ry0[i]), std::uint16_t(rx1[i]),
+                             std::uint16_t(ry1[i])};
+                    } else {
+                        continue;
+                    }
+                    refs[i] += (r.x1 - r.x0 + 1u) * (r.y1 - r.y0 + 1u);
+                }
+            };
+
+            if (job.cube) {
+                // Face 2k + 1 looks down -axis k: face 2k's coordinates with the depth negated.
+                auto axis = [&]<int K>(std::integral_constant<int, K>) {
+                    constexpr int A = (K + 1) % 3, C = (K + 2) % 3;
+                    F fc[3][3];
+                    for (int j = 0; j < 3; ++j) {
+                        fc[j][0] = rel[j][A];
+                        fc[j][1] = rel[j][C];
+                        fc[j][2] = rel[j][K];
+                    }
+                    face(2 * K, fc);
+                    for (int j = 0; j < 3; ++j)
+                        fc[j][2] = -fc[j][2];
+                    face(2 * K + 1, fc);
+                };
+                axis(std::integral_constant<int, 0>{});
+                axis(std::integral_constant<int, 1>{});
+                axis(std::integral_constant<int, 2>{});
+            } else {
+                const LightFace& lf = job.face;
+                F fc[3][3];
+                for (int j = 0; j < 3; ++j) {
+                    fc[j][0] = (lf.u.x * rel[j][0] + lf.u.y * rel[j][1]) + lf.u.z * rel[j][2];
+                    fc[j][1] = (lf.v.x * rel[j][0] + lf.v.y * rel[j][1]) + lf.v.z * rel[j][2];
+                    fc[j][2] = (lf.w.x * rel[j][0] + lf.w.y * rel[j][1]) + lf.w.z * rel[j][2];
+                }
+                face(0, fc);
+            }
+        }
+        for (int i = 0; i < count; ++i)
+            job.refCount[first + std::size_t(i)] = keepLane[i] ? refs[i] : 0u;
+    }
+}
