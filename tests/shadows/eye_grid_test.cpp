@@ -1,8 +1,11 @@
 // Test 3a: the eye grid's tile lists hold every triangle any pixel ray of the tile crosses
-// (not only the nearest; closed triangles only from the front), in ascending order.
+// (not only the nearest; closed triangles only from the front), in ascending order. Grids are
+// built with the widest setup kernel this CPU runs, as frames are, and every kernel width must
+// produce what the one-lane kernel produces.
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -11,6 +14,8 @@
 #include "brute_force_tracer.h"
 #include "grid/eye_grid.h"
 #include "grid/eye_view.h"
+#include "grid/grid_kernels.h"
+#include "simd/kernel_isa.h"
 #include "test_scenes.h"
 #include "tie_policy.h"
 
@@ -46,7 +51,9 @@ TEST_P(EyeGridInvariant, EveryCrossedTriangleIsListedInItsTile) {
 
         for (std::uint32_t tileSize : {64u, 16u, 7u, 1u}) {
             detail::EyeGrid grid;
-            grid.build(scene.input(), eyeView, tileSize, serial);
+            const detail::GridKernels kernels = detail::gridKernelsFor(detail::detectKernelIsa());
+            grid.build(scene.input(), eyeView, tileSize, serial, detail::BinSort::kMaxReferences,
+                       &kernels);
             ASSERT_EQ(grid.tileSize(), tileSize);
             ASSERT_EQ(grid.tilesX(), (kW + tileSize - 1) / tileSize);
             ASSERT_EQ(grid.tilesY(), (kH + tileSize - 1) / tileSize);
@@ -85,6 +92,53 @@ TEST_P(EyeGridInvariant, EveryCrossedTriangleIsListedInItsTile) {
             EXPECT_EQ(missing, 0u);
         }
     }
+}
+
+// The SIMD setup (grid/eye_setup_kernel.inl) against its one-lane instance: the same tile
+// lists and setups, bit for bit, and the same count of unusable triangles. The views include
+// eyes close to surfaces, so triangles crossing the near plane (the lanes handed to the scalar
+// clip) occur; a second pass puts the eye inside the scene's first triangle's plane.
+TEST_P(EyeGridInvariant, EveryKernelWidthBuildsTheSameGrid) {
+    const TestScene scene = generatedScene(GetParam());
+    SerialScheduler serial;
+    const detail::KernelIsa widest = detail::detectKernelIsa();
+    int compared = 0;
+    std::vector<Camera> views = scene.views;
+    Camera inPlane = scene.views[0];
+    inPlane.eye = scene.positions[0] * 0.5f + scene.positions[1] * 0.5f;
+    inPlane.target = scene.positions[2];
+    views.push_back(inPlane);
+    for (Camera cam : views) {
+        cam.width = 203;
+        cam.height = 117;
+        detail::EyeView eyeView;
+        if (!detail::makeEyeView(cam, eyeView)) continue;
+        detail::EyeGrid ref;
+        ref.build(scene.input(), eyeView, 16, serial);  // the one-lane kernel
+        for (detail::KernelIsa isa :
+             {detail::KernelIsa::kSse2, detail::KernelIsa::kAvx2, detail::KernelIsa::kAvx512}) {
+            if (isa > widest) continue;
+            const detail::GridKernels kernels = detail::gridKernelsFor(isa);
+            detail::EyeGrid got;
+            got.build(scene.input(), eyeView, 16, serial, detail::BinSort::kMaxReferences,
+                      &kernels);
+            ++compared;
+            const std::string where = scene.name + " " + detail::kernelIsaName(isa);
+            ASSERT_EQ(got.references(), ref.references()) << where;
+            ASSERT_EQ(got.skippedTriangles(), ref.skippedTriangles()) << where;
+            for (std::uint32_t t = 0; t < ref.tileCount(); ++t) {
+                const auto a = ref.tileTriangles(t), b = got.tileTriangles(t);
+                ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()))
+                    << where << " tile " << t;
+                for (std::uint32_t id : a)
+                    ASSERT_EQ(std::memcmp(&ref.triangle(id), &got.triangle(id),
+                                          sizeof(detail::EyeTriangle)),
+                              0)
+                        << where << " triangle " << id;
+            }
+        }
+    }
+    if (compared == 0) GTEST_SKIP() << "this CPU runs no SIMD path";
 }
 
 INSTANTIATE_TEST_SUITE_P(Generated, EyeGridInvariant, ::testing::ValuesIn(generatedSceneNames()),

@@ -187,8 +187,8 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
 
     // Build: the eye grid, where its triangles can be seen (the receivers), which lights
     // reach them, then one grid per traced light. Each build is itself parallel over triangles.
-    if (!eyeGrid_.build(triangles, view_, options.eyeTileSize, scheduler,
-                        options.maxGridReferences))
+    if (!eyeGrid_.build(triangles, view_, options.eyeTileSize, scheduler, options.maxGridReferences,
+                        &gridKernels_))
         return {Status::kOutOfMemory, "the eye grid would hold " +
                                           std::to_string(eyeGrid_.references()) +
                                           " triangle references, over options.maxGridReferences (" +

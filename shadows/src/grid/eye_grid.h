@@ -17,6 +17,8 @@
 
 namespace gnomon::detail {
 
+struct GridKernels;  // grid/grid_kernels.h
+
 /// Per-triangle setup for eye rays, camera-relative. For the pixel-centre coordinate (px, py)
 /// edge function i is e_i = c0[i] + px * cx[i] + py * cy[i] (i = 3: the plane function); the
 /// ray hits the triangle iff e_0..e_2 >= 0 (inclusive, so a shared edge is covered by both
@@ -35,8 +37,10 @@ public:
     /// Rebuilds the grid for this frame. `tileSize` is the tile edge in pixels (>= 1).
     /// Returns false, leaving a grid that must not be queried, when the references exceed
     /// `maxReferences` (references() then tells how many they were).
+    /// `kernels` picks the ISA of the setup step (null: the scalar one).
     bool build(const TriangleInput& triangles, const EyeView& view, std::uint32_t tileSize,
-               TaskScheduler& scheduler, std::uint64_t maxReferences = BinSort::kMaxReferences);
+               TaskScheduler& scheduler, std::uint64_t maxReferences = BinSort::kMaxReferences,
+               const GridKernels* kernels = nullptr);
 
     std::uint32_t tileSize() const { return tileSize_; }
     std::uint32_t tilesX() const { return tilesX_; }

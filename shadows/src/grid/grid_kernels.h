@@ -8,6 +8,8 @@
 #include <glm/vec3.hpp>
 
 #include "gnomon/triangle_input.h"
+#include "grid/eye_grid.h"
+#include "grid/eye_view.h"
 #include "grid/light_face_rect.h"
 #include "grid/light_grid.h"
 #include "simd/kernel_isa.h"
@@ -27,14 +29,27 @@ struct LightRectJob {
     std::uint32_t* refCount = nullptr;  // per triangle; 0 when it is not inserted
 };
 
+/// The eye grid's setup step (grid/eye_setup_kernel.inl).
+struct EyeSetupJob {
+    const TriangleInput* input = nullptr;
+    EyeView view;
+    std::uint32_t tileSize = 1;
+    EyeTriangle* setup = nullptr;       // written for triangles that may be seen
+    std::uint32_t* refCount = nullptr;  // tiles per triangle; 0 when it cannot be seen
+};
+
 struct GridKernels {
     /// Triangles [begin, end) of the job: refCount and, for kept triangles, rects.
     void (*lightRects)(const LightRectJob& job, std::size_t begin, std::size_t end);
+    /// Triangles [begin, end): refCount and setups; returns how many were unusable
+    /// (non-finite or zero area).
+    std::uint64_t (*eyeSetup)(const EyeSetupJob& job, std::size_t begin, std::size_t end);
 };
 
-#define GNOMON_DECLARE_GRID_KERNELS(isa)                                          \
-    namespace isa {                                                               \
-    void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end); \
+#define GNOMON_DECLARE_GRID_KERNELS(isa)                                                \
+    namespace isa {                                                                     \
+    void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end);       \
+    std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end); \
     }
 GNOMON_DECLARE_GRID_KERNELS(scalar)
 GNOMON_DECLARE_GRID_KERNELS(sse2)
@@ -47,19 +62,19 @@ GNOMON_DECLARE_GRID_KERNELS(avx512)
 inline GridKernels gridKernelsFor(KernelIsa isa) {
 #if defined(GNOMON_SCALAR_KERNELS_ONLY)
     (void)isa;
-    return {scalar::lightRects};
+    return {scalar::lightRects, scalar::eyeSetup};
 #else
     switch (isa) {
         case KernelIsa::kScalar:
-            return {scalar::lightRects};
+            return {scalar::lightRects, scalar::eyeSetup};
         case KernelIsa::kSse2:
-            return {sse2::lightRects};
+            return {sse2::lightRects, sse2::eyeSetup};
         case KernelIsa::kAvx2:
-            return {avx2::lightRects};
+            return {avx2::lightRects, avx2::eyeSetup};
         case KernelIsa::kAvx512:
-            return {avx512::lightRects};
+            return {avx512::lightRects, avx512::eyeSetup};
     }
-    return {scalar::lightRects};
+    return {scalar::lightRects, scalar::eyeSetup};
 #endif
 }
 

@@ -7,6 +7,7 @@
 
 #include "geometry/alpha_sample.h"
 #include "geometry/min_num.h"
+#include "grid/eye_pixel_rect.h"
 #include "grid/grid_kernels.h"
 #include "simd/simd_width.h"
 
@@ -16,10 +17,15 @@
 
 namespace gnomon::detail::GNOMON_ISA {
 
+#include "grid/eye_setup_kernel.inl"
 #include "grid/light_rect_kernel.inl"
 
 void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end) {
     lightRectRows<GNOMON_ISA_LANES>(job, begin, end);
+}
+
+std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end) {
+    return eyeSetupRows<GNOMON_ISA_LANES>(job, begin, end);
 }
 
 }  // namespace gnomon::detail::GNOMON_ISA

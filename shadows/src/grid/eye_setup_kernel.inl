@@ -1,0 +1,206 @@
+// Included inside an ISA namespace by grid/grid_kernels_isa.cpp; no includes of its own.
+// The eye grid's triangle setup (paper 5.1), N triangles at a time: usability, edge normals and
+// plane (geometry/triangle_setup.h), back-face culling of closed meshes, the camera-space
+// vertices, the pixel rectangle (grid/eye_pixel_rect.h) and the edge functions in pixel
+// coordinates. Each lane runs the scalar operations in their order, so every width writes the
+// same setups; the one-lane instance is the scalar build. Triangles that cross the near plane
+// take the scalar eyePixelRect for their rectangle (the one step that needs clipping).
+
+template <int N>
+std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_t end) {
+    using S = Simd<N>;
+    using F = typename S::F;
+    using I = typename S::I;
+    constexpr float kFloatMax = 3.40282347e38f;
+    const TriangleInput& in = *job.input;
+    const EyeView& view = job.view;
+    const I lane = S::laneIndex();
+    const I gatherIndex = lane * 9;
+    const int w = int(view.width), h = int(view.height);
+
+    // Masks are built from I operands: with one lane a comparison is a bool.
+    auto minNumV = [](F x, F y) { return (I(x <= y) | (y != y)) ? x : y; };
+    auto maxNumV = [](F x, F y) { return (I(x >= y) | (y != y)) ? x : y; };
+    auto finite = [](F x) { return S::abs(x) <= kFloatMax; };  // isFinite's exponent test
+    auto select = [](I m, F a, F b) { return m ? a : b; };
+    struct V3 {
+        F x, y, z;
+    };
+    auto sub = [](const V3& a, const V3& b) { return V3{a.x - b.x, a.y - b.y, a.z - b.z}; };
+    // glm::cross and glm::dot, operation for operation.
+    auto cross = [](const V3& a, const V3& b) {
+        return V3{a.y * b.z - b.y * a.z, a.z * b.x - b.z * a.x, a.x * b.y - b.x * a.y};
+    };
+    auto dot = [](const V3& a, const V3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; };
+    auto dotC = [](const V3& a, const glm::vec3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; };
+    // edgeNormal: base x (other - base) from the lexicographically smaller end.
+    auto edgeNormal = [&](const V3& p, const V3& q) {
+        const I pFirst =
+            I(p.x != q.x) ? I(p.x < q.x) : (I(p.y != q.y) ? I(p.y < q.y) : I(p.z < q.z));
+        const V3 a = cross(p, sub(q, p)), b = cross(q, sub(p, q));
+        return V3{select(pFirst, a.x, -b.x), select(pFirst, a.y, -b.y), select(pFirst, a.z, -b.z)};
+    };
+    // clampPixel(floor(v), limit) without a floor: floor(v) > 0 iff v >= 1, floor(v) >= limit
+    // iff v >= limit, and in between truncation is the floor (NaN fails both tests: 0).
+    auto clampFloor = [&](F v, int limit) {
+        const I positive = v >= 1.0f, over = v >= float(limit);
+        const I inRange = S::andNot(over, positive);
+        const I t = S::toInt(inRange ? v : S::splat(0.0f));
+        return over ? S::splat(std::int32_t(limit)) : (inRange ? t : lane & 0);
+    };
+    auto maxI = [](I a, I b) { return a < b ? b : a; };
+    auto minI = [](I a, I b) { return b < a ? b : a; };
+
+    std::uint64_t skipped = 0;
+    for (std::size_t first = begin; first < end; first += N) {
+        const int count = end - first < std::size_t(N) ? int(end - first) : N;
+        const I valid = lane < count;
+        // Lanes past the end read the group's first triangle again and are never stored.
+        const I index = valid ? gatherIndex : lane & 0;
+        const float* base = reinterpret_cast<const float*>(in.positions + 3 * first);
+        V3 v[3];
+        for (int j = 0; j < 3; ++j)
+            v[j] = {S::gather(base + 3 * j, index), S::gather(base + 3 * j + 1, index),
+                    S::gather(base + 3 * j + 2, index)};
+
+        // isUnusableTriangle: a non-finite coordinate or a zero (or non-finite) area.
+        I usable = valid;
+        for (int j = 0; j < 3; ++j)
+            usable &= I(finite(v[j].x)) & finite(v[j].y) & finite(v[j].z);
+        const V3 area = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+        usable &= (I(area.x != 0.0f) | (area.y != 0.0f) | (area.z != 0.0f)) & finite(area.x) &
+                  finite(area.y) & finite(area.z);
+        skipped += S::count(S::andNot(usable, valid));
+
+        const V3 eye{S::splat(view.eye.x), S::splat(view.eye.y), S::splat(view.eye.z)};
+        const V3 a = sub(v[0], eye), b = sub(v[1], eye), c = sub(v[2], eye);
+        const V3 normal = cross(sub(b, a), sub(c, a));
+        const F det = dot(a, normal);
+        // det < 0: counter-clockwise as seen from the eye, i.e. front-facing.
+        I keep = usable & (det != 0.0f) & finite(det);
+        const I backFacing = det > 0.0f;
+        if (in.flags) {
+            std::int32_t closed[N];
+            for (int i = 0; i < N; ++i)
+                closed[i] = (in.flags[first + std::size_t(i < count ? i : 0)] & kTriangleClosed)
+                                ? (N == 1 ? 1 : -1)
+                                : 0;
+            I closedMask;
+            std::memcpy(&closedMask, closed, sizeof closedMask);
+            keep = S::andNot(closedMask & backFacing, keep);  // back-face culling
+        }
+        std::int32_t keepLane[N];
+        std::memcpy(keepLane, &keep, sizeof keep);
+        if (!S::any(keep)) {
+            for (int i = 0; i < count; ++i)
+                job.refCount[first + std::size_t(i)] = 0;
+            continue;
+        }
+
+        // Camera-space vertices (right, up, forward) and their largest coordinate.
+        V3 cam[3];
+        const V3* rel[3] = {&a, &b, &c};
+        F scale = S::splat(0.0f);
+        for (int j = 0; j < 3; ++j) {
+            cam[j] = {dotC(*rel[j], view.right), dotC(*rel[j], view.up),
+                      dotC(*rel[j], view.forward)};
+            scale = maxNumV(scale,
+                            maxNumV(S::abs(cam[j].x), maxNumV(S::abs(cam[j].y), S::abs(cam[j].z))));
+        }
+        const F near = kEyeRelativeNear * scale;
+        const I in0 = cam[0].z >= near, in1 = cam[1].z >= near, in2 = cam[2].z >= near;
+        const I all = keep & in0 & in1 & in2;
+        const I partial = S::andNot(all, keep & (in0 | in1 | in2));
+        // Projected bounds of the unclipped triangle (eyePixelRect's loop for three vertices).
+        const float inv = 1.0f / view.pixelSize;
+        F minX = S::splat(INFINITY), minY = minX, maxX = S::splat(-INFINITY), maxY = maxX;
+        for (int j = 0; j < 3; ++j) {
+            const F px = view.halfWidth + cam[j].x / cam[j].z * inv;
+            const F py = view.halfHeight - cam[j].y / cam[j].z * inv;
+            minX = minNumV(minX, px);
+            maxX = maxNumV(maxX, px);
+            minY = minNumV(minY, py);
+            maxY = maxNumV(maxY, py);
+        }
+        const I offScreen = I(maxX < 0.0f) | (maxY < 0.0f) | (minX > float(w)) | (minY > float(h));
+        const I x0 = maxI(lane & 0, clampFloor(minX - 0.5f, w) - kEyePixelMargin);
+        const I y0 = maxI(lane & 0, clampFloor(minY - 0.5f, h) - kEyePixelMargin);
+        const I x1 =
+            minI(S::splat(std::int32_t(w - 1)), clampFloor(maxX - 0.5f, w) + kEyePixelMargin);
+        const I y1 =
+            minI(S::splat(std::int32_t(h - 1)), clampFloor(maxY - 0.5f, h) + kEyePixelMargin);
+        const I seen = S::andNot(offScreen, all) & (x0 <= x1) & (y0 <= y1);
+
+        // Edge functions in pixel coordinates, pre-multiplied by the sign of det:
+        // e_i(px, py) = E_i . direction(px, py) = c0 + px cx + py cy.
+        const F sign = select(backFacing, S::splat(1.0f), S::splat(-1.0f));
+        V3 e[4] = {edgeNormal(b, c), edgeNormal(c, a), edgeNormal(a, b), normal};
+        F c0[4], cx[4], cy[4];
+        for (int k = 0; k < 4; ++k) {
+            const V3 s{sign * e[k].x, sign * e[k].y, sign * e[k].z};
+            cx[k] = view.pixelSize * dotC(s, view.right);
+            cy[k] = -view.pixelSize * dotC(s, view.up);
+            c0[k] = dotC(s, view.forward) - view.halfWidth * cx[k] - view.halfHeight * cy[k];
+        }
+        // The unit normal turned towards the eye: glm::normalize is v * (1 / sqrt(v . v)).
+        const V3 facing{select(backFacing, -normal.x, normal.x),
+                        select(backFacing, -normal.y, normal.y),
+                        select(backFacing, -normal.z, normal.z)};
+        const F invLength = 1.0f / S::sqrt(dot(facing, facing));
+        const F absDet = S::abs(det);
+
+        float lc0[4][N], lcx[4][N], lcy[4][N], ldet[N], ln[3][N], lcam[3][3][N];
+        std::int32_t lx0[N], ly0[N], lx1[N], ly1[N], lseen[N], lpartial[N];
+        float lscale[N];
+        std::memcpy(lc0, c0, sizeof lc0);
+        std::memcpy(lcx, cx, sizeof lcx);
+        std::memcpy(lcy, cy, sizeof lcy);
+        std::memcpy(ldet, &absDet, sizeof ldet);
+        const F nx = facing.x * invLength, ny = facing.y * invLength, nz = facing.z * invLength;
+        std::memcpy(ln[0], &nx, sizeof ln[0]);
+        std::memcpy(ln[1], &ny, sizeof ln[1]);
+        std::memcpy(ln[2], &nz, sizeof ln[2]);
+        std::memcpy(lx0, &x0, sizeof lx0);
+        std::memcpy(ly0, &y0, sizeof ly0);
+        std::memcpy(lx1, &x1, sizeof lx1);
+        std::memcpy(ly1, &y1, sizeof ly1);
+        std::memcpy(lseen, &seen, sizeof lseen);
+        std::memcpy(lpartial, &partial, sizeof lpartial);
+        const bool anyPartial = S::any(partial);
+        if (anyPartial) {
+            for (int j = 0; j < 3; ++j) {
+                std::memcpy(lcam[j][0], &cam[j].x, sizeof lcam[j][0]);
+                std::memcpy(lcam[j][1], &cam[j].y, sizeof lcam[j][1]);
+                std::memcpy(lcam[j][2], &cam[j].z, sizeof lcam[j][2]);
+            }
+            std::memcpy(lscale, &scale, sizeof lscale);
+        }
+        const std::uint32_t tile = job.tileSize;
+        for (int i = 0; i < count; ++i) {
+            const std::size_t t = first + std::size_t(i);
+            job.refCount[t] = 0;
+            if (!keepLane[i]) continue;
+            PixelRect r{lx0[i], ly0[i], lx1[i], ly1[i]};
+            if (anyPartial && lpartial[i]) {
+                const glm::vec3 p[3] = {{lcam[0][0][i], lcam[0][1][i], lcam[0][2][i]},
+                                        {lcam[1][0][i], lcam[1][1][i], lcam[1][2][i]},
+                                        {lcam[2][0][i], lcam[2][1][i], lcam[2][2][i]}};
+                if (!eyePixelRect(p, lscale[i], view, r)) continue;
+            } else if (!lseen[i]) {
+                continue;
+            }
+            EyeTriangle& et = job.setup[t];
+            for (int k = 0; k < 4; ++k) {
+                et.c0[k] = lc0[k][i];
+                et.cx[k] = lcx[k][i];
+                et.cy[k] = lcy[k][i];
+            }
+            et.det = ldet[i];
+            et.normal = {ln[0][i], ln[1][i], ln[2][i]};
+            et.x0 = r.x0, et.y0 = r.y0, et.x1 = r.x1, et.y1 = r.y1;
+            job.refCount[t] = (std::uint32_t(r.x1) / tile - std::uint32_t(r.x0) / tile + 1) *
+                              (std::uint32_t(r.y1) / tile - std::uint32_t(r.y0) / tile + 1);
+        }
+    }
+    return skipped;
+}
