@@ -11,17 +11,12 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
     using S = Simd<N>;
     using F = typename S::F;
     using I = typename S::I;
-    constexpr float kFloatMax = 3.40282347e38f;
     const TriangleInput& in = *job.input;
     const EyeView& view = job.view;
     const I lane = S::laneIndex();
     const I gatherIndex = lane * 9;
     const int w = int(view.width), h = int(view.height);
 
-    // Masks are built from I operands: with one lane a comparison is a bool.
-    auto minNumV = [](F x, F y) { return (I(x <= y) | (y != y)) ? x : y; };
-    auto maxNumV = [](F x, F y) { return (I(x >= y) | (y != y)) ? x : y; };
-    auto finite = [](F x) { return S::abs(x) <= kFloatMax; };  // isFinite's exponent test
     auto select = [](I m, F a, F b) { return m ? a : b; };
     struct V3 {
         F x, y, z;
@@ -66,10 +61,10 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
         // isUnusableTriangle: a non-finite coordinate or a zero (or non-finite) area.
         I usable = valid;
         for (int j = 0; j < 3; ++j)
-            usable &= I(finite(v[j].x)) & finite(v[j].y) & finite(v[j].z);
+            usable &= S::finite(v[j].x) & S::finite(v[j].y) & S::finite(v[j].z);
         const V3 area = cross(sub(v[1], v[0]), sub(v[2], v[0]));
-        usable &= (I(area.x != 0.0f) | (area.y != 0.0f) | (area.z != 0.0f)) & finite(area.x) &
-                  finite(area.y) & finite(area.z);
+        usable &= (I(area.x != 0.0f) | (area.y != 0.0f) | (area.z != 0.0f)) & S::finite(area.x) &
+                  S::finite(area.y) & S::finite(area.z);
         skipped += S::count(S::andNot(usable, valid));
 
         const V3 eye{S::splat(view.eye.x), S::splat(view.eye.y), S::splat(view.eye.z)};
@@ -77,7 +72,7 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
         const V3 normal = cross(sub(b, a), sub(c, a));
         const F det = dot(a, normal);
         // det < 0: counter-clockwise as seen from the eye, i.e. front-facing.
-        I keep = usable & (det != 0.0f) & finite(det);
+        I keep = usable & (det != 0.0f) & S::finite(det);
         const I backFacing = det > 0.0f;
         if (in.flags) {
             std::int32_t closed[N];
@@ -104,8 +99,8 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
         for (int j = 0; j < 3; ++j) {
             cam[j] = {dotC(*rel[j], view.right), dotC(*rel[j], view.up),
                       dotC(*rel[j], view.forward)};
-            scale = maxNumV(scale,
-                            maxNumV(S::abs(cam[j].x), maxNumV(S::abs(cam[j].y), S::abs(cam[j].z))));
+            scale = S::maxNum(
+                scale, S::maxNum(S::abs(cam[j].x), S::maxNum(S::abs(cam[j].y), S::abs(cam[j].z))));
         }
         const F near = kEyeRelativeNear * scale;
         const I in0 = cam[0].z >= near, in1 = cam[1].z >= near, in2 = cam[2].z >= near;
@@ -117,10 +112,10 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
         for (int j = 0; j < 3; ++j) {
             const F px = view.halfWidth + cam[j].x / cam[j].z * inv;
             const F py = view.halfHeight - cam[j].y / cam[j].z * inv;
-            minX = minNumV(minX, px);
-            maxX = maxNumV(maxX, px);
-            minY = minNumV(minY, py);
-            maxY = maxNumV(maxY, py);
+            minX = S::minNum(minX, px);
+            maxX = S::maxNum(maxX, px);
+            minY = S::minNum(minY, py);
+            maxY = S::maxNum(maxY, py);
         }
         const I offScreen = I(maxX < 0.0f) | (maxY < 0.0f) | (minX > float(w)) | (minY > float(h));
         const I x0 = maxI(lane & 0, clampFloor(minX - 0.5f, w) - kEyePixelMargin);

@@ -12,19 +12,14 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
     using S = Simd<N>;
     using F = typename S::F;
     using I = typename S::I;
-    constexpr float kFloatMax = 3.40282347e38f;
     const TriangleInput& in = *job.input;
     const float extent = job.extent;
     const std::uint32_t res = job.resolution;
     const I lane = S::laneIndex();
     const I gatherIndex = lane * 9;
 
-    // Masks are built from I operands: with one lane a comparison is a bool.
-    auto minNumV = [](F x, F y) { return (I(x <= y) | (y != y)) ? x : y; };
-    auto maxNumV = [](F x, F y) { return (I(x >= y) | (y != y)) ? x : y; };
-    auto finite = [&](F x) { return S::abs(x) <= kFloatMax; };  // isFinite's exponent test
     auto maxAbsV = [&](const F(&v)[3]) {
-        return maxNumV(S::abs(v[0]), maxNumV(S::abs(v[1]), S::abs(v[2])));
+        return S::maxNum(S::abs(v[0]), S::maxNum(S::abs(v[1]), S::abs(v[2])));
     };
     // lightCellCoord; only in-range values are converted (a NaN or huge c becomes 0 first).
     auto cellCoord = [&](F x) {
@@ -50,7 +45,7 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
         I usable = valid;
         for (int j = 0; j < 3; ++j)
             for (int c = 0; c < 3; ++c)
-                usable &= finite(v[j][c]);
+                usable &= S::finite(v[j][c]);
         {
             F e1[3], e2[3];
             for (int c = 0; c < 3; ++c)
@@ -58,8 +53,8 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
             const F nx = e1[1] * e2[2] - e2[1] * e1[2];
             const F ny = e1[2] * e2[0] - e2[2] * e1[0];
             const F nz = e1[0] * e2[1] - e2[0] * e1[1];
-            usable &= (I(nx != 0.0f) | (ny != 0.0f) | (nz != 0.0f)) & finite(nx) & finite(ny) &
-                      finite(nz);
+            usable &= (I(nx != 0.0f) | (ny != 0.0f) | (nz != 0.0f)) & S::finite(nx) &
+                      S::finite(ny) & S::finite(nz);
         }
         // Light-relative vertices and edgeSetup's plane: normal = (b - a) x (c - a), det = a . n.
         F rel[3][3];
@@ -73,7 +68,7 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
         const F n1 = ab[2] * ac[0] - ac[2] * ab[0];
         const F n2 = ab[0] * ac[1] - ac[0] * ab[1];
         const F det = (rel[0][0] * n0 + rel[0][1] * n1) + rel[0][2] * n2;
-        I keep = usable & (det != 0.0f) & finite(det);
+        I keep = usable & (det != 0.0f) & S::finite(det);
         // det > 0: the light sees the back face. Closed meshes keep only those (paper 5.2).
         if (in.flags) {
             std::int32_t closed[N];
@@ -92,7 +87,7 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
         std::int32_t keepLane[N];
         std::memcpy(keepLane, &keep, sizeof keep);
         if (S::any(keep)) {
-            const F scale = maxNumV(maxAbsV(rel[0]), maxNumV(maxAbsV(rel[1]), maxAbsV(rel[2])));
+            const F scale = S::maxNum(maxAbsV(rel[0]), S::maxNum(maxAbsV(rel[1]), maxAbsV(rel[2])));
             const F near = kLightRelativeNear * scale;
             float nearLane[N];
             std::memcpy(nearLane, &near, sizeof near);
@@ -109,10 +104,10 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
                     F maxX = S::splat(-INFINITY), maxY = maxX;
                     for (int j = 0; j < 3; ++j) {
                         const F x = fc[j][0] / fc[j][2], y = fc[j][1] / fc[j][2];
-                        minX = minNumV(minX, x);
-                        maxX = maxNumV(maxX, x);
-                        minY = minNumV(minY, y);
-                        maxY = maxNumV(maxY, y);
+                        minX = S::minNum(minX, x);
+                        maxX = S::maxNum(maxX, x);
+                        minY = S::minNum(minY, y);
+                        maxY = S::maxNum(maxY, y);
                     }
                     minX = minX - kBoundsGrowth * (extent + S::abs(minX));
                     minY = minY - kBoundsGrowth * (extent + S::abs(minY));

@@ -200,6 +200,19 @@ struct Simd {
     static F max(F a, F b) {
         return a < b ? b : a;
     }
+    // geometry/min_num.h's minNum and maxNum (std::fmin and std::fmax: a NaN operand is
+    // ignored, a tie returns the first operand) lane by lane. Masks start from I operands:
+    // with one lane a comparison is a bool.
+    static F minNum(F x, F y) {
+        return (I(x <= y) | (y != y)) ? x : y;
+    }
+    static F maxNum(F x, F y) {
+        return (I(x >= y) | (y != y)) ? x : y;
+    }
+    /// Lanes that are neither infinite nor NaN (isFinite of geometry/triangle_setup.h).
+    static I finite(F x) {
+        return I(abs(x) <= 3.40282347e38f);
+    }
     /// Truncation towards zero, for lanes within the int32 range.
     static I toInt(F v) {
         if constexpr (N == 1) {

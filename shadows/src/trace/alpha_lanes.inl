@@ -27,8 +27,7 @@ typename Simd<N>::I alphaSolidLanes(const TriangleInput& in, std::uint32_t id,
     const F u = (a0 * uv[0].x + a1 * uv[1].x) + a2 * uv[2].x;
     const F v = (a0 * uv[0].y + a1 * uv[1].y) + a2 * uv[2].y;
     // Solid without a lookup: s == 0, or a non-finite coordinate (NaN s included).
-    const F big = S::splat(3.40282347e38f);
-    const I lookup = test & (s != 0.0f) & (S::abs(u) <= big) & (S::abs(v) <= big);
+    const I lookup = test & (s != 0.0f) & S::finite(u) & S::finite(v);
     I solid = S::andNot(lookup, test);
     if (!S::any(lookup)) return solid;
 
