@@ -46,7 +46,7 @@ void BinSort::offsetBands() {
     bandStart_[bands] = running;
 }
 
-void BinSort::sortByCell(TaskScheduler& scheduler) {
+void BinSort::sortByCell(TaskScheduler& scheduler, CellsDone cellsDone) {
     // Level 2: each band sorted by cell, independently. start_[c] is first used as a count.
     scheduler.parallelFor(bandCount_, 1, [&](std::size_t b, std::size_t e, std::uint32_t) {
         for (std::size_t band = b; band < e; ++band) {
@@ -69,6 +69,7 @@ void BinSort::sortByCell(TaskScheduler& scheduler) {
             for (std::uint32_t c = c1 - 1; c > c0; --c)
                 start_[c] = start_[c - 1];
             start_[c0] = r0;
+            cellsDone(BandLists{items_.data(), start_.data(), c0, c1, r1});
         }
     });
     start_[cellCount_] = std::uint32_t(total_);

@@ -17,6 +17,7 @@
 #include <span>
 #include <vector>
 
+#include "gnomon/function_ref.h"
 #include "gnomon/task_scheduler.h"
 
 namespace gnomon::detail {
@@ -34,7 +35,28 @@ public:
     /// `maxReferences` (capped at kMaxReferences); the lists must not be read after that.
     template <class Spans>
     bool build(std::span<const std::uint32_t> refCount, std::uint32_t cellCount,
-               std::uint64_t maxReferences, TaskScheduler& scheduler, Spans&& spans);
+               std::uint64_t maxReferences, TaskScheduler& scheduler, Spans&& spans) {
+        return build(refCount, cellCount, maxReferences, scheduler, spans, [](const BandLists&) {});
+    }
+    /// The final lists of cells [first, end) while the other bands are still being sorted
+    /// (cell() of the grid is not usable yet: a band's last list ends at the next one's start).
+    struct BandLists {
+        const std::uint32_t* items;
+        const std::uint32_t* start;
+        std::uint32_t first, end, stop;  // stop: where the last cell's list ends
+        std::span<const std::uint32_t> cell(std::uint32_t c) const {
+            return {items + start[c], items + (c + 1 < end ? start[c + 1] : stop)};
+        }
+    };
+    /// As above; `cellsDone` is called once per band when its lists are final, on the worker
+    /// that sorted them, while they are still in its cache: per-cell reductions (the light
+    /// grids' distance bounds) run there instead of in a pass of their own. The bands cover
+    /// all cells once; they are called concurrently.
+    using CellsDone = FunctionRef<void(const BandLists& lists)>;
+    template <class Spans>
+    bool build(std::span<const std::uint32_t> refCount, std::uint32_t cellCount,
+               std::uint64_t maxReferences, TaskScheduler& scheduler, Spans&& spans,
+               CellsDone cellsDone);
 
     std::span<const std::uint32_t> cell(std::uint32_t c) const {
         return {items_.data() + start_[c], items_.data() + start_[c + 1]};
@@ -54,7 +76,7 @@ private:
     // Sums the chunks' references; if they fit in maxReferences, sizes the buffers for them.
     bool allocate(std::uint64_t maxReferences);
     void offsetBands();
-    void sortByCell(TaskScheduler& scheduler);
+    void sortByCell(TaskScheduler& scheduler, CellsDone cellsDone);
     // Triangles [chunkBegin(k), chunkBegin(k + 1)) form chunk k.
     std::size_t chunkBegin(std::size_t k) const { return k * triangleCount_ / kChunks; }
 
@@ -72,7 +94,8 @@ private:
 
 template <class Spans>
 bool BinSort::build(std::span<const std::uint32_t> refCount, std::uint32_t cellCount,
-                    std::uint64_t maxReferences, TaskScheduler& scheduler, Spans&& spans) {
+                    std::uint64_t maxReferences, TaskScheduler& scheduler, Spans&& spans,
+                    CellsDone cellsDone) {
     setBands(refCount.size(), cellCount);
     const std::uint32_t bands = bandCount_, shift = bandShift_;
 
@@ -126,7 +149,7 @@ bool BinSort::build(std::span<const std::uint32_t> refCount, std::uint32_t cellC
             }
         }
     });
-    sortByCell(scheduler);
+    sortByCell(scheduler, cellsDone);
     return true;
 }
 

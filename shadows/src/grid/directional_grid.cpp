@@ -90,15 +90,6 @@ bool DirectionalGrid::build(const TriangleInput& input, const Light& light, cons
         if (resolution_ == 1) return false;
     }
 
-    cellMin_.resize(cellCount());
-    scheduler.parallelFor(cellCount(), 4096, [&](std::size_t b, std::size_t e, std::uint32_t) {
-        for (std::size_t c = b; c < e; ++c) {
-            float m = std::numeric_limits<float>::infinity();
-            for (std::uint32_t id : bins_.cell(std::uint32_t(c)))
-                m = minNum(m, setup_[id].minDepth);
-            cellMin_[c] = m;
-        }
-    });
     return true;
 }
 
@@ -168,12 +159,23 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
         }
     });
 
-    return bins_.build(refCount_, cellCount(), maxReferences, scheduler,
-                       [&](std::size_t i, auto&& sink) {
-                           const std::uint32_t* r = rect_.data() + 4 * i;
-                           for (std::uint32_t y = r[1]; y <= r[3]; ++y)
-                               sink(y * res + r[0], r[2] - r[0] + 1);
-                       });
+    cellMin_.resize(cellCount());
+    return bins_.build(
+        refCount_, cellCount(), maxReferences, scheduler,
+        [&](std::size_t i, auto&& sink) {
+            const std::uint32_t* r = rect_.data() + 4 * i;
+            for (std::uint32_t y = r[1]; y <= r[3]; ++y)
+                sink(y * res + r[0], r[2] - r[0] + 1);
+        },
+        // Each cell's nearest listed depth, as each band of lists is finished.
+        [&](const BinSort::BandLists& lists) {
+            for (std::uint32_t c = lists.first; c < lists.end; ++c) {
+                float m = std::numeric_limits<float>::infinity();
+                for (std::uint32_t id : lists.cell(c))
+                    m = minNum(m, setup_[id].minDepth);
+                cellMin_[c] = m;
+            }
+        });
 }
 
 std::size_t DirectionalGrid::memoryBytes() const {

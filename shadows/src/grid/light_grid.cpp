@@ -71,17 +71,6 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
         if (resolution_ == 1) return false;
     }
 
-    const std::uint32_t cells = faceCount_ * cellsPerFace();
-    cellMin_.resize(cells);
-    scheduler.parallelFor(cells, 4096, [&](std::size_t b, std::size_t e, std::uint32_t) {
-        const float* dist = minDistance_.data();
-        for (std::size_t c = b; c < e; ++c) {
-            float m = std::numeric_limits<float>::infinity();
-            for (std::uint32_t id : bins_.cell(std::uint32_t(c)))
-                m = minNum(m, dist[id]);
-            cellMin_[c] = m;
-        }
-    });
     return true;
 }
 
@@ -128,16 +117,28 @@ void LightGrid::setupTriangles(const TriangleInput& input, bool cube, TaskSchedu
 
 bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler) {
     const std::uint32_t res = resolution_, perFace = cellsPerFace(), faces = faceCount_;
-    return bins_.build(refCount_, faces * perFace, maxReferences, scheduler,
-                       [&](std::size_t i, auto&& sink) {
-                           const FaceRect* rects = rects_.data() + i * kMaxFaces;
-                           for (std::uint32_t f = 0; f < faces; ++f) {
-                               const FaceRect& r = rects[f];
-                               if (r.x0 > r.x1) continue;
-                               for (std::uint32_t y = r.y0; y <= r.y1; ++y)
-                                   sink(f * perFace + y * res + r.x0, r.x1 - r.x0 + 1u);
-                           }
-                       });
+    cellMin_.resize(std::size_t(faces) * perFace);
+    const float* dist = minDistance_.data();
+    return bins_.build(
+        refCount_, faces * perFace, maxReferences, scheduler,
+        [&](std::size_t i, auto&& sink) {
+            const FaceRect* rects = rects_.data() + i * kMaxFaces;
+            for (std::uint32_t f = 0; f < faces; ++f) {
+                const FaceRect& r = rects[f];
+                if (r.x0 > r.x1) continue;
+                for (std::uint32_t y = r.y0; y <= r.y1; ++y)
+                    sink(f * perFace + y * res + r.x0, r.x1 - r.x0 + 1u);
+            }
+        },
+        // The per-cell lower bound of paper 5.2, as each band of lists is finished.
+        [&](const BinSort::BandLists& lists) {
+            for (std::uint32_t c = lists.first; c < lists.end; ++c) {
+                float m = std::numeric_limits<float>::infinity();
+                for (std::uint32_t id : lists.cell(c))
+                    m = minNum(m, dist[id]);
+                cellMin_[c] = m;
+            }
+        });
 }
 
 bool LightGrid::locate(const glm::vec3& q, std::uint32_t& face, std::uint32_t& cell) const {
