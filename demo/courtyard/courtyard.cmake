@@ -14,6 +14,7 @@ add_library(courtyard_lib STATIC
   courtyard/prop_animation.cpp
   courtyard/run_modes.cpp
   courtyard/run_report.cpp
+  courtyard/scene_switch.cpp
   courtyard/trace_session.cpp
   courtyard/walkthrough.cpp
 )

@@ -291,8 +291,7 @@ void lightEditor(RigLight& light) {
 }
 
 void lightsSection(PanelModel& model) {
-    const gnomon::FrameStats* stats =
-        model.history.empty() ? nullptr : &model.history.last().trace.module;
+    const gnomon::FrameStats* stats = model.frameStats;
     std::size_t index = 0;
     // Two lines per light: what it is, then what its grid cost this frame (FrameStats::lights).
     for (RigLight& light : model.rig.lights()) {
@@ -359,19 +358,49 @@ void lightsSection(PanelModel& model) {
     }
 }
 
+void sceneSection(PanelModel& model) {
+    ImGui::PushItemWidth(kPanelWidth - 80.0f);
+    const bool enter =
+        ImGui::InputTextWithHint("##scene path", ".glb, .gltf or .obj file", model.scenePath.data(),
+                                 model.scenePath.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::PopItemWidth();
+    ImGui::SameLine();
+    if ((ImGui::Button("Load") || enter) && !model.scenePath.empty()) {
+        model.sceneRequest = std::string(model.scenePath.data());
+    }
+    const SceneLoadStatus& status = model.sceneStatus;
+    if (!status.attempted) return;
+    if (status.ok) {
+        ImGui::TextDisabled("loaded %s, seen from %s", status.path.c_str(),
+                            status.viewSource.c_str());
+    } else {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1.0f));
+        ImGui::TextWrapped("%s (kept the last scene)", status.error.c_str());
+        ImGui::PopStyleColor();
+    }
+    if (status.warnings > 0) {
+        ImGui::TextWrapped("%zu loader warning%s, first: %s", status.warnings,
+                           status.warnings == 1 ? "" : "s", status.firstWarning.c_str());
+    }
+}
+
 void cameraSection(PanelModel& model) {
     const glm::vec3& eye = model.camera.eye;
+    const char* back = model.home == CameraMode::kPath ? "back to the walkthrough (P)"
+                                                       : "back to the scene's view (P)";
     if (model.mode == CameraMode::kPath) {
         ImGui::Text("walkthrough %.1f / %.0f s", model.walkSeconds, model.walkPeriod);
+    } else if (model.mode == CameraMode::kView) {
+        ImGui::TextUnformatted("the loaded scene's view");
     } else {
         ImGui::TextUnformatted("free flight");
         ImGui::SameLine();
-        if (ImGui::SmallButton("back to the walkthrough (P)")) model.mode = CameraMode::kPath;
+        if (ImGui::SmallButton(back)) model.mode = model.home;
     }
     ImGui::Text("eye %.2f, %.2f, %.2f", eye.x, eye.y, eye.z);
     if (model.window) {
         ImGui::TextDisabled("WASD move, Q/E down/up, right mouse: look,");
-        ImGui::TextDisabled("Shift faster, P walkthrough, F1 panel, Esc quit");
+        ImGui::TextDisabled("Shift faster, P back, F1 panel, Esc quit");
     }
 }
 
@@ -401,12 +430,18 @@ void drawPanel(PanelModel& model) {
         ImGui::TextWrapped("%s", model.presenter.c_str());
         ImGui::PopStyleColor();
         if (!model.moduleMessage.empty()) ImGui::TextWrapped("%s", model.moduleMessage.c_str());
+        if (model.sceneStatus.attempted && !model.sceneStatus.ok) {  // also in "scene" below
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1.0f));
+            ImGui::TextWrapped("%s", model.sceneStatus.error.c_str());
+            ImGui::PopStyleColor();
+        }
         if (ImGui::CollapsingHeader("timing", ImGuiTreeNodeFlags_DefaultOpen)) timingSection(model);
         if (ImGui::CollapsingHeader("settings", ImGuiTreeNodeFlags_DefaultOpen)) {
             settingsSection(model);
         }
         if (ImGui::CollapsingHeader("lights", ImGuiTreeNodeFlags_DefaultOpen)) lightsSection(model);
         if (ImGui::CollapsingHeader("camera", ImGuiTreeNodeFlags_DefaultOpen)) cameraSection(model);
+        if (ImGui::CollapsingHeader("scene", ImGuiTreeNodeFlags_DefaultOpen)) sceneSection(model);
     }
     ImGui::End();
     ImGui::PopStyleVar(2);

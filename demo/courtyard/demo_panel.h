@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "gnomon/camera.h"
 #include "gnomon/options.h"
 #include "light_rig.h"
+#include "scene_switch.h"
 
 namespace gnomon::walkthrough {
 
@@ -19,7 +21,12 @@ struct PanelModel {
     Settings& settings;
     LightRig& rig;
     CameraMode& mode;
+    CameraMode home = CameraMode::kPath;  ///< what "back" (P) returns to: the loop or a view
     const FrameHistory& history;
+    /// This frame's module statistics, null when nothing was traced. Not history.last(): its
+    /// FrameStats::lights points into the ShadowSystem, which rewrites (and may reallocate) it
+    /// every frame and is rebuilt with the worker count or a new scene.
+    const gnomon::FrameStats* frameStats = nullptr;
     const gnomon::Options& options;  ///< in effect (after the module's clamping)
     std::uint32_t threadsInUse = 0;
     std::size_t triangles = 0;
@@ -34,10 +41,13 @@ struct PanelModel {
     std::span<const std::size_t> frameRigIndex;
     std::span<const std::string> lightErrors;  ///< per rig light: the module's message, or ""
     std::uint32_t heatTop = 0;                 ///< the heat views' largest count (legend)
+    std::span<char> scenePath;                 ///< the scene field's text (NUL-terminated)
+    std::optional<std::string>& sceneRequest;  ///< set by Load: the walkthrough loads it
+    const SceneLoadStatus& sceneStatus;        ///< the last load attempted
 };
 
 /// Widgets write straight into model.settings, model.rig (enable flags and the light editor's
-/// base values) and model.mode.
+/// base values), model.mode, model.scenePath and model.sceneRequest.
 void drawPanel(PanelModel& model);
 
 /// Panel placement: the left edge, kPanelWidth wide (tests/present rely on nothing outside it

@@ -6,7 +6,10 @@
 
 namespace gnomon::walkthrough {
 
-enum class CameraMode { kPath, kFly };
+/// kPath: the walkthrough's loop (the courtyard's); kView: the still view of a scene loaded
+/// while running (its camera, else a view of its bounds), which replaces the loop; kFly: free
+/// flight.
+enum class CameraMode { kPath, kView, kFly };
 
 /// What the panel edits (and the command line sets first).
 struct Settings {

@@ -36,7 +36,7 @@ void FlyCamera::update(const FlyInput& input, float seconds) {
         input.forward * forward() + input.right * right() + input.up * glm::vec3(0.0f, 1.0f, 0.0f);
     const float length = glm::length(move);
     if (length > 1.0f) move /= length;  // diagonals no faster than straight
-    position += move * (kSpeed * (input.fast ? kFastFactor : 1.0f) * seconds);
+    position += move * (kSpeed * speedScale * (input.fast ? kFastFactor : 1.0f) * seconds);
 }
 
 gnomon::Camera FlyCamera::camera(float fovYDegrees, std::uint32_t width,

@@ -26,6 +26,9 @@ public:
     glm::vec3 position{0.0f, 1.7f, 0.0f};
     float yawDegrees = 0.0f;
     float pitchDegrees = 0.0f;
+    /// Multiplies kSpeed: a scene loaded while running sets it to its size over the first
+    /// scene's (scene_switch.h), so flying crosses a bunny and a courtyard in the same time.
+    float speedScale = 1.0f;
 
     static constexpr float kSpeed = 3.0f;             ///< metres per second
     static constexpr float kFastFactor = 4.0f;        ///< with Shift

@@ -88,7 +88,8 @@ void LightRig::animate(double seconds) {
                 // A few centimetres of flame movement: the shadows' edges shiver with it.
                 const double t = seconds + light.phase;
                 light.current.position +=
-                    0.03f * glm::vec3(std::sin(7.3 * t), std::sin(9.1 * t), std::cos(8.2 * t));
+                    kFlameMovement * flameScale_ *
+                    glm::vec3(std::sin(7.3 * t), std::sin(9.1 * t), std::cos(8.2 * t));
                 break;
             }
             case RigLightKind::kLamp: {

@@ -34,16 +34,23 @@ public:
     /// The index in lights() of each of enabledLights(), after that call.
     const std::vector<std::size_t>& enabledIndices() const { return enabledIndex_; }
 
+    /// The torches' flame movement (kFlameMovement metres at 1) is multiplied by this: a scene
+    /// loaded while running moves the rig into its own size (scene_switch.h).
+    void setFlameScale(float scale) { flameScale_ = scale; }
+    float flameScale() const { return flameScale_; }
+
     std::vector<RigLight>& lights() { return lights_; }
     const std::vector<RigLight>& lights() const { return lights_; }
 
     static constexpr double kSunPeriod = 120.0;  ///< seconds per circle of the main light
     static constexpr float kSunRadius = 14.0f;   ///< metres from the courtyard's vertical axis
     static constexpr float kSunHeight = 30.0f;
-    static constexpr float kTorchRadius = 0.15f;  ///< metres: the flame and its bowl
+    static constexpr float kTorchRadius = 0.15f;    ///< metres: the flame and its bowl
+    static constexpr float kFlameMovement = 0.03f;  ///< metres each way
 
 private:
     std::vector<RigLight> lights_;
+    float flameScale_ = 1.0f;
     std::vector<gnomon::Light> enabled_;
     std::vector<std::size_t> enabledIndex_;
 };

@@ -93,7 +93,7 @@ RunFacts facts(const Walkthrough& walk, const CourtyardOptions& options, const s
                const std::string& sceneName) {
     RunFacts f;
     f.mode = mode;
-    f.scene = sceneName;
+    f.scene = walk.sceneName().empty() ? sceneName : walk.sceneName();  // after any load
     f.triangles = walk.triangleCount();
     f.threads = walk.session().threads();
     f.shadows = demo::shadowModeName(options.shadows);

@@ -7,13 +7,13 @@ namespace gnomon::walkthrough {
 TraceSession::TraceSession(engine::Scene& scene, std::uint32_t threads,
                            const gnomon::Options& options,
                            std::function<void(engine::Scene&, double)> onUpdate)
-    : scene_(scene), onUpdate_(std::move(onUpdate)) {
+    : scene_(&scene), onUpdate_(std::move(onUpdate)) {
     jobs_ = std::make_unique<engine::JobSystem>(threads);
     makeLoop(options);
 }
 
 void TraceSession::makeLoop(const gnomon::Options& options) {
-    loop_ = std::make_unique<engine::FrameLoop>(scene_, *jobs_, options);
+    loop_ = std::make_unique<engine::FrameLoop>(*scene_, *jobs_, options);
     // The scene's own glTF animations, looped; the demo's prop motions (onUpdate) come after.
     loop_->playAnimations = true;
     loop_->animationWrap = engine::AnimationWrap::kLoop;
@@ -26,6 +26,13 @@ void TraceSession::setThreads(std::uint32_t threads) {
     const gnomon::Options options = loop_->shadowSystem().options();
     loop_.reset();  // it refers to the old pool
     jobs_ = std::make_unique<engine::JobSystem>(threads);
+    makeLoop(options);
+}
+
+void TraceSession::setScene(engine::Scene& scene) {
+    const gnomon::Options options = loop_->shadowSystem().options();
+    loop_.reset();  // it refers to the old scene
+    scene_ = &scene;
     makeLoop(options);
 }
 

@@ -26,6 +26,10 @@ public:
     void setThreads(std::uint32_t threads);
     std::uint32_t threads() const { return jobs_->workerCount(); }
     void setOptions(const gnomon::Options& options);
+    /// Traces `scene` from the next frame on (it must outlive the session or the next
+    /// setScene): the frame loop is rebuilt over it, with the same workers and options, so its
+    /// caches and tone-mapping range start afresh. Nothing of the previous scene is kept.
+    void setScene(engine::Scene& scene);
     /// In effect (after the module's clamping).
     const gnomon::Options& options() const { return loop_->shadowSystem().options(); }
 
@@ -43,14 +47,14 @@ public:
     /// The heat views' largest count in the last frame (the legend's top; 0 for other views).
     std::uint32_t heatTop() const { return heatTop_; }
     std::size_t triangleCount() const { return loop_->triangleCount(); }
-    std::size_t animationCount() const { return scene_.animations.size(); }
+    std::size_t animationCount() const { return scene_->animations.size(); }
     /// Skinned mesh instances deformed in the last frame.
     std::size_t skinnedCount() const { return loop_->skinnedMeshes().instanceCount(); }
 
 private:
     void makeLoop(const gnomon::Options& options);
 
-    engine::Scene& scene_;
+    engine::Scene* scene_;
     std::function<void(engine::Scene&, double)> onUpdate_;
     std::unique_ptr<engine::JobSystem> jobs_;
     std::unique_ptr<engine::FrameLoop> loop_;

@@ -59,6 +59,8 @@ std::optional<std::size_t> rejectedLight(const std::string& message) {
 Walkthrough::Walkthrough(engine::Scene& scene, const WalkthroughConfig& config)
     : config_(config),
       settings_(config.settings),
+      scene_(&scene),
+      sceneBounds_(scene.worldBounds()),
       props_(scene, courtyardMotions()),
       session_(scene, static_cast<std::uint32_t>(std::max(config.settings.threads, 1)),
                moduleOptions(config.settings),
@@ -67,6 +69,53 @@ Walkthrough::Walkthrough(engine::Scene& scene, const WalkthroughConfig& config)
       path_(courtyardWaypoints(), kWalkSpeed, kCourtyardFocus, kCourtyardFocusWeight),
       walkSeconds_(config.startSeconds),
       animSeconds_(config.startSeconds) {}
+
+bool Walkthrough::loadScene(const std::filesystem::path& path) {
+    // The frame size the bounds view frames: the last frame's, else the window's usual shape.
+    const FrameRecord* last = history_.empty() ? nullptr : &history_.last();
+    SceneLoadAttempt attempt =
+        prepareScene(path, config_.fovYDegrees, last ? last->width : 16, last ? last->height : 9);
+    sceneStatus_ = SceneLoadStatus{};
+    sceneStatus_.attempted = true;
+    sceneStatus_.path = attempt.path;
+    sceneStatus_.warnings = attempt.warnings.size();
+    if (!attempt.warnings.empty()) sceneStatus_.firstWarning = attempt.warnings.front();
+    if (!attempt.ok()) {
+        sceneStatus_.error = attempt.error;
+        return false;  // nothing else touched: the last good scene keeps rendering
+    }
+
+    // Nothing below fails on bad input. Order matters: the props and the frame loop move to
+    // the new scene before the old one (if owned) is released.
+    PreparedScene& next = *attempt.scene;
+    const RigPlacement placement = placementBetween(sceneBounds_, next.bounds);
+    placeRig(rig_, placement);
+    for (std::optional<gnomon::Light>& good : lastGood_) {
+        if (good) good = placeLight(*good, placement);
+    }
+    lightErrors_.assign(lightErrors_.size(), std::string());
+    fly_.speedScale *= placement.scale;
+    props_ = PropAnimator(*next.scene, courtyardMotions());
+    session_.setScene(*next.scene);
+    owned_ = std::move(next.scene);
+    scene_ = owned_.get();
+    sceneBounds_ = next.bounds;
+    sceneView_ = next.view;
+    mode_ = CameraMode::kView;
+    config_.sceneName = next.name;
+    moduleMessage_.clear();
+    sceneStatus_.ok = true;
+    sceneStatus_.viewSource = next.viewSource;
+    return true;
+}
+
+gnomon::Camera Walkthrough::stillCamera(std::uint32_t width, std::uint32_t height) const {
+    if (!sceneView_) return path_.camera(walkSeconds_, config_.fovYDegrees, width, height);
+    gnomon::Camera camera = *sceneView_;
+    camera.width = width;
+    camera.height = height;
+    return camera;
+}
 
 void Walkthrough::advance(double seconds) {
     lastStep_ = seconds;
@@ -82,14 +131,14 @@ void Walkthrough::handleInput(const engine::InputState& input) {
     const bool keyboard = !input.uiWantsKeyboard;
     const bool mouse = !input.uiWantsMouse || input.rightButton;
     if (keyboard && input.wasPressed(Key::kP)) {
-        mode_ = CameraMode::kPath;
+        mode_ = homeMode();
         return;
     }
     // Any other key, or turning with the mouse, takes over from the walkthrough where it is.
     const bool otherKey = input.anyKeyPressed && !input.wasPressed(Key::kEscape) &&
                           !input.wasPressed(Key::kF1) && !input.wasPressed(Key::kP);
-    if (mode_ == CameraMode::kPath && ((keyboard && otherKey) || (mouse && input.rightButton))) {
-        const gnomon::Camera at = path_.camera(walkSeconds_, config_.fovYDegrees, 1, 1);
+    if (mode_ != CameraMode::kFly && ((keyboard && otherKey) || (mouse && input.rightButton))) {
+        const gnomon::Camera at = stillCamera(1, 1);
         fly_.lookAt(at.eye, at.target);
         mode_ = CameraMode::kFly;
     }
@@ -121,6 +170,11 @@ gnomon::RenderResult Walkthrough::frame(engine::Presenter& presenter,
                                         const std::function<void(engine::Presenter&)>& capture) {
     const Clock::time_point start = Clock::now();
     presenter.beginFrame();
+    if (requested_) {
+        const std::string path = std::move(*requested_);
+        requested_.reset();
+        loadScene(path);
+    }
     handleInput(presenter.input());
     applySettings();
 
@@ -129,9 +183,10 @@ gnomon::RenderResult Walkthrough::frame(engine::Presenter& presenter,
     const float scale = config_.window ? settings_.renderScale : 1.0f;
     const std::uint32_t width = scaled(framebuffer.width, scale);
     const std::uint32_t height = scaled(framebuffer.height, scale);
-    const gnomon::Camera camera =
-        mode_ == CameraMode::kPath ? path_.camera(walkSeconds_, config_.fovYDegrees, width, height)
-                                   : fly_.camera(config_.fovYDegrees, width, height);
+    const gnomon::Camera camera = mode_ == CameraMode::kFly
+                                      ? fly_.camera(config_.fovYDegrees, width, height)
+                                      : stillCamera(width, height);
+    lastCamera_ = camera;
     gnomon::RenderResult result;
     Clock::time_point traced = start;
     const bool trace = width > 0 && height > 0;  // 0 x 0 while a window is minimised
@@ -175,7 +230,8 @@ gnomon::RenderResult Walkthrough::frame(engine::Presenter& presenter,
     }
     const Clock::time_point uploaded = Clock::now();
     if (settings_.showUi) {
-        presenter.drawUi([&] { drawPanel(presenter, camera); });
+        const gnomon::FrameStats* stats = trace ? &record.trace.module : nullptr;
+        presenter.drawUi([&] { drawPanel(presenter, camera, stats); });
     }
     presenter.endFrame();
     const Clock::time_point composed = Clock::now();
@@ -189,16 +245,23 @@ gnomon::RenderResult Walkthrough::frame(engine::Presenter& presenter,
     record.presentMs = msBetween(captured, presented);
     record.frameMs = msBetween(start, composed) + record.presentMs;
     if (!trace) return result;  // nothing measured worth keeping
+    // Kept records hold numbers only: the module's per-light and per-tile views point into a
+    // ShadowSystem that the next frame rewrites (or a rebuild destroys).
+    record.trace.module.lights = {};
+    record.trace.module.eyeTileTriangles = {};
     history_.push(record);
     if (config_.keepRecords && records_.size() < kMaxRecords) records_.push_back(record);
     return result;
 }
 
-void Walkthrough::drawPanel(const engine::Presenter& presenter, const gnomon::Camera& camera) {
+void Walkthrough::drawPanel(const engine::Presenter& presenter, const gnomon::Camera& camera,
+                            const gnomon::FrameStats* frameStats) {
     PanelModel model{.settings = settings_,
                      .rig = rig_,
                      .mode = mode_,
+                     .home = homeMode(),
                      .history = history_,
+                     .frameStats = frameStats,
                      .options = session_.options(),
                      .threadsInUse = session_.threads(),
                      .triangles = session_.triangleCount(),
@@ -214,7 +277,10 @@ void Walkthrough::drawPanel(const engine::Presenter& presenter, const gnomon::Ca
                      .window = config_.window,
                      .frameRigIndex = frameRigIndex_,
                      .lightErrors = lightErrors_,
-                     .heatTop = session_.heatTop()};
+                     .heatTop = session_.heatTop(),
+                     .scenePath = scenePathField_,
+                     .sceneRequest = requested_,
+                     .sceneStatus = sceneStatus_};
     walkthrough::drawPanel(model);
 }
 

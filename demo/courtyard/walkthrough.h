@@ -3,8 +3,11 @@
 // flight) -> lights and props at the frame's time -> trace -> upload -> panel -> compose ->
 // present. The settings the panel edits are applied between frames.
 
+#include <array>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +21,7 @@
 #include "gnomon/engine/scene.h"
 #include "light_rig.h"
 #include "prop_animation.h"
+#include "scene_switch.h"
 #include "trace_session.h"
 
 namespace gnomon::walkthrough {
@@ -49,6 +53,23 @@ public:
     gnomon::RenderResult frame(engine::Presenter& presenter,
                                const std::function<void(engine::Presenter&)>& capture = {});
 
+    /// Loads `path` now and, if it loads and has triangles, shows it from the next frame on:
+    /// the frame loop traces the new scene (its glTF animations playing), the camera is its
+    /// still view (CameraMode::kView: its first camera, else a view of its bounds) instead of
+    /// the courtyard's loop, and the light rig is moved and scaled from the old scene's bounds
+    /// onto the new one's (placementBetween). If it fails (the loader's error, or no
+    /// triangles), nothing changes: the same scene, lights, camera and image as before, and the
+    /// error in sceneStatus(). Returns sceneStatus().ok.
+    bool loadScene(const std::filesystem::path& path);
+    /// The panel's Load button: loadScene(path) at the start of the next frame.
+    void requestScene(const std::string& path) { requested_ = path; }
+    const SceneLoadStatus& sceneStatus() const { return sceneStatus_; }
+    /// The scene being traced (the constructor's, or the last one loaded).
+    const engine::Scene& scene() const { return *scene_; }
+    const std::string& sceneName() const { return config_.sceneName; }
+    /// The camera of the last frame (traced or not).
+    const gnomon::Camera& lastCamera() const { return lastCamera_; }
+
     bool quitRequested() const { return quit_; }
     const FrameHistory& history() const { return history_; }
     const std::vector<FrameRecord>& records() const { return records_; }
@@ -68,10 +89,22 @@ public:
 private:
     void handleInput(const engine::InputState& input);
     void applySettings();
-    void drawPanel(const engine::Presenter& presenter, const gnomon::Camera& camera);
+    void drawPanel(const engine::Presenter& presenter, const gnomon::Camera& camera,
+                   const gnomon::FrameStats* frameStats);
+    /// The camera mode P and the panel's button go back to: the loop, or a loaded scene's view.
+    CameraMode homeMode() const { return sceneView_ ? CameraMode::kView : CameraMode::kPath; }
+    gnomon::Camera stillCamera(std::uint32_t width, std::uint32_t height) const;
 
     WalkthroughConfig config_;
     Settings settings_;
+    engine::Scene* scene_;                     // the constructor's, or owned_
+    std::unique_ptr<engine::Scene> owned_;     // a scene loaded while running
+    engine::Bounds sceneBounds_;               // scene_'s at rest: where the rig was placed
+    std::optional<gnomon::Camera> sceneView_;  // a loaded scene's still view
+    SceneLoadStatus sceneStatus_;
+    std::optional<std::string> requested_;
+    std::array<char, 1024> scenePathField_{};  // the panel's text field
+    gnomon::Camera lastCamera_;
     PropAnimator props_;
     TraceSession session_;
     LightRig rig_;

@@ -74,3 +74,15 @@ target_link_libraries(courtyard_animation_test PRIVATE courtyard_lib nlohmann_js
                                                        GTest::gtest_main gnomon_warnings)
 add_dependencies(courtyard_animation_test courtyard gnomon-render)
 gtest_discover_tests(courtyard_animation_test PROPERTIES LABELS present)
+
+# Loading a scene while the walkthrough runs: failed loads change nothing rendered, a good one
+# renders the new scene (against the brute-force reference). glTF files written at test time.
+add_executable(courtyard_scene_switch_test scene_switch_test.cpp)
+target_include_directories(courtyard_scene_switch_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../engine)
+target_compile_definitions(courtyard_scene_switch_test PRIVATE
+  GNOMON_COURTYARD_ASSET="${PROJECT_SOURCE_DIR}/assets/courtyard.glb"
+  GNOMON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../demo/data")
+target_link_libraries(courtyard_scene_switch_test PRIVATE courtyard_lib gnomon_reference
+                                                          nlohmann_json::nlohmann_json
+                                                          GTest::gtest_main gnomon_warnings)
+gtest_discover_tests(courtyard_scene_switch_test PROPERTIES LABELS present)
