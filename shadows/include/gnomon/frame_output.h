@@ -87,12 +87,21 @@ struct FrameStats {
     std::uint32_t lightsCulled = 0;       ///< lights that reach no visible surface: no cost
     std::size_t gridBytes = 0;            ///< memory held by all grids after this frame
     const char* kernelPath = "";          ///< ISA of the kernels that ran ("avx512", ...)
-    /// One entry per light, in light order; owned by the ShadowSystem, valid until its next
-    /// frame.
+    /// One entry per light, in light order. A view into storage the ShadowSystem owns, not a
+    /// copy: valid until the next renderFrame() or renderShadowMasks() call on the same system,
+    /// or until that system is destroyed or move-assigned to (moving a ShadowSystem hands the
+    /// storage to the system moved to, and the view stays valid there). The next call rewrites
+    /// the entries, and reallocates them when it has more lights than any call before, even if
+    /// it then fails; and a failed call leaves `*stats` as it was. So a FrameStats kept past its
+    /// frame (a history of frames, the stats of a frame before the system was rebuilt) easily
+    /// holds a dangling view while its numbers still read fine. To keep per-light figures past
+    /// the next call, copy the entries out: std::vector<LightStats>(lights.begin(), lights.end()).
     std::span<const LightStats> lights;
     /// Triangles listed in each eye-grid tile (row-major, eyeTilesX per row, eyeTileSize
-    /// pixels per edge): the eye-tile occupancy. Owned by the ShadowSystem, valid until its
-    /// next frame.
+    /// pixels per edge): the eye-tile occupancy. A view into ShadowSystem-owned storage, like
+    /// `lights`: valid until the system's next successful renderFrame() (which rewrites it, and
+    /// reallocates it when the image has more tiles than before) or its destruction or
+    /// move-assignment; renderShadowMasks() leaves it empty and does not touch the storage.
     std::span<const std::uint32_t> eyeTileTriangles;
     std::uint32_t eyeTilesX = 0, eyeTileSize = 0;
 

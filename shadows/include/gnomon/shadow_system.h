@@ -60,7 +60,8 @@ public:
     void setOptions(const Options& options);
 
     /// Renders one frame. Every parallel step goes through `scheduler`; nothing is left
-    /// running on return. Never throws.
+    /// running on return. Never throws. `*stats` is written only when the frame succeeds; its
+    /// spans point into this system and last until its next frame (FrameStats::lights).
     RenderResult renderFrame(const FrameInput& input, TaskScheduler& scheduler,
                              const FrameOutput& output, FrameStats* stats = nullptr) noexcept;
 
