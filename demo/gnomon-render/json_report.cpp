@@ -86,6 +86,7 @@ nlohmann::ordered_json jsonReport(const RunReport& report) {
     j["tile_size"] = report.tileSize;
     j["light_grid_resolution"] = report.lightGridResolution;
     j["spot_grid_resolution"] = report.spotGridResolution;
+    j["light_resolutions"] = report.lightResolutions;
     j["warnings"] = report.warnings;
     // Soft shadows (paper 5.3; Table 5 compares cells per ray with a regular grid's).
     auto perRay = [&](std::uint64_t count) -> nlohmann::ordered_json {

@@ -24,6 +24,10 @@ struct RunReport {
     std::uint32_t tileSize = 0;
     std::uint32_t lightGridResolution = 0;  ///< cells per edge of a point light's cube face
     std::uint32_t spotGridResolution = 0;
+    /// Per light, the last frame's LightStats::resolution: the grid resolution actually used,
+    /// below the option's when the grid was halved to fit Options::maxGridReferences; 0 for
+    /// lights not traced through a grid of their own (soft, culled, unshadowed).
+    std::vector<std::uint32_t> lightResolutions;
     std::size_t warnings = 0;       ///< loader warnings printed on stderr
     std::uint32_t softSamples = 0;  ///< soft-shadow rays per pixel and area light
 };

@@ -181,6 +181,9 @@ int run(int argc, char** argv) {
         if (i == 0 && !result.message.empty())
             std::cerr << kPrefix << "note: " << result.message << '\n';
     }
+    // Copied now: FrameStats::lights points into the shadow system, valid until its next frame.
+    for (const gnomon::LightStats& light : report.frames.back().module.lights)
+        report.lightResolutions.push_back(light.resolution);
     if (std::string error = writeOutputs(outputs, frame, options.width, options.height);
         !error.empty()) {
         return fail(kExitBadInput, error);

@@ -255,12 +255,44 @@ TEST_F(GnomonRenderCli, JsonLastLineHasEveryRequiredKey) {
     EXPECT_EQ(j["shadows"], "hard");
     EXPECT_EQ(j["eye_rays"], 64 * 48);
     EXPECT_EQ(j["skipped_triangles"], 0);
+    // The default point light's cube at the default 200 cells per face: 14 triangles are far
+    // inside the reference budget, so nothing is halved.
+    EXPECT_EQ(j["light_resolutions"], nlohmann::json::array({200}));
     for (const char* key : {"build_ms", "eye_ms", "shadow_ms", "shade_ms", "frame_ms"}) {
         EXPECT_GE(j[key].get<double>(), 0.0) << key;
     }
     if (!j["fps"].is_null()) {
         EXPECT_NEAR(j["fps"].get<double>(), 1000.0 / j["frame_ms"].get<double>(), 1e-6);
     }
+}
+
+// The resolution each light's grid actually used, against Options::maxGridReferences (2^25,
+// the default): 64 copies of a 2000-unit triangle stacked under a 90-degree spot 1 above them
+// (tests/robust/grid_budget_test.cpp's case) each cover the spot's whole footprint, so its grid
+// holds 64 x res^2 references. Asked for 4096, it is halved while that exceeds 2^25: 4096
+// (2^30), 2048 (2^28), 1024 (2^26), then 512 (2^24) fits. A point light beside it keeps its 200:
+// even all six faces full would be 64 x 6 x 200^2 = 15.4M references.
+TEST_F(GnomonRenderCli, JsonGivesEachLightsGridResolutionAfterTheBudgetHalvedIt) {
+    std::ofstream obj(dir_ / "stack.obj");
+    for (int i = 0; i < 64; ++i) {
+        const double y = -0.01 * i;
+        obj << "v -1000 " << y << " 1000\nv 1000 " << y << " 1000\nv 0 " << y << " -1000\n";
+    }
+    for (int i = 0; i < 64; ++i)
+        obj << "f " << 3 * i + 1 << ' ' << 3 * i + 2 << ' ' << 3 * i + 3 << '\n';
+    obj.close();
+    const ProcessResult r =
+        run({"--scene", (dir_ / "stack.obj").string(), "--width", "64", "--height", "48", "--eye",
+             "0.6,1.6,0.9", "--target", "0,0,0", "--light", "spot:0.05,1,0.02:0,-1,0:90", "--light",
+             "point:0.05,1,0.02", "--spot-res", "4096", "--threads", "2", "--json"});
+    ASSERT_EQ(r.exitStatus, 0) << r.err;
+    // The module says so once, as a note on stderr.
+    EXPECT_NE(r.err.find("lights[0]: shadow grid resolution reduced from 4096 to 512"),
+              std::string::npos)
+        << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.outLines().back());
+    EXPECT_EQ(j["spot_grid_resolution"], 4096);  // what was asked
+    EXPECT_EQ(j["light_resolutions"], nlohmann::json::array({512, 200}));
 }
 
 TEST_F(GnomonRenderCli, MalformedValuesExitOneWithOneLineNamingTheFlag) {
