@@ -365,18 +365,16 @@ void sceneSection(PanelModel& model) {
                                  model.scenePath.size(), ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::PopItemWidth();
     ImGui::SameLine();
-    if ((ImGui::Button("Load") || enter) && !model.scenePath.empty()) {
+    if ((ImGui::Button("Load") || enter) && !model.scenePath.empty() &&
+        model.scenePath[0] != '\0') {
         model.sceneRequest = std::string(model.scenePath.data());
     }
     const SceneLoadStatus& status = model.sceneStatus;
     if (!status.attempted) return;
+    // A failure is shown at the top of the panel, open or closed; here only what loaded.
     if (status.ok) {
         ImGui::TextDisabled("loaded %s, seen from %s", status.path.c_str(),
                             status.viewSource.c_str());
-    } else {
-        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1.0f));
-        ImGui::TextWrapped("%s (kept the last scene)", status.error.c_str());
-        ImGui::PopStyleColor();
     }
     if (status.warnings > 0) {
         ImGui::TextWrapped("%zu loader warning%s, first: %s", status.warnings,
@@ -430,18 +428,19 @@ void drawPanel(PanelModel& model) {
         ImGui::TextWrapped("%s", model.presenter.c_str());
         ImGui::PopStyleColor();
         if (!model.moduleMessage.empty()) ImGui::TextWrapped("%s", model.moduleMessage.c_str());
-        if (model.sceneStatus.attempted && !model.sceneStatus.ok) {  // also in "scene" below
+        if (model.sceneStatus.attempted && !model.sceneStatus.ok) {
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1.0f));
-            ImGui::TextWrapped("%s", model.sceneStatus.error.c_str());
+            ImGui::TextWrapped("%s (kept the last scene)", model.sceneStatus.error.c_str());
             ImGui::PopStyleColor();
         }
+        // Closed at first (one line), near the top so it is found without scrolling.
+        if (ImGui::CollapsingHeader("load another scene")) sceneSection(model);
         if (ImGui::CollapsingHeader("timing", ImGuiTreeNodeFlags_DefaultOpen)) timingSection(model);
         if (ImGui::CollapsingHeader("settings", ImGuiTreeNodeFlags_DefaultOpen)) {
             settingsSection(model);
         }
         if (ImGui::CollapsingHeader("lights", ImGuiTreeNodeFlags_DefaultOpen)) lightsSection(model);
         if (ImGui::CollapsingHeader("camera", ImGuiTreeNodeFlags_DefaultOpen)) cameraSection(model);
-        if (ImGui::CollapsingHeader("scene", ImGuiTreeNodeFlags_DefaultOpen)) sceneSection(model);
     }
     ImGui::End();
     ImGui::PopStyleVar(2);

@@ -88,6 +88,20 @@ bool Walkthrough::loadScene(const std::filesystem::path& path) {
     // Nothing below fails on bad input. Order matters: the props and the frame loop move to
     // the new scene before the old one (if owned) is released.
     PreparedScene& next = *attempt.scene;
+    // What the load replaces stays alive until the new scene's first frame succeeds. Two loads
+    // before that keep the older state, the last one proven to render.
+    if (!previous_) {
+        previous_.emplace(SceneState{.scene = scene_,
+                                     .owned = std::move(owned_),
+                                     .bounds = sceneBounds_,
+                                     .view = sceneView_,
+                                     .mode = mode_,
+                                     .name = config_.sceneName,
+                                     .rig = rig_,
+                                     .lastGood = lastGood_,
+                                     .props = props_,
+                                     .flySpeedScale = fly_.speedScale});
+    }
     const RigPlacement placement = placementBetween(sceneBounds_, next.bounds);
     placeRig(rig_, placement);
     for (std::optional<gnomon::Light>& good : lastGood_) {
@@ -107,6 +121,27 @@ bool Walkthrough::loadScene(const std::filesystem::path& path) {
     sceneStatus_.ok = true;
     sceneStatus_.viewSource = next.viewSource;
     return true;
+}
+
+void Walkthrough::restorePrevious(const std::string& moduleMessage) {
+    SceneState p = std::move(*previous_);
+    previous_.reset();
+    // The loop moves back before the failed scene is released.
+    props_ = std::move(p.props);
+    session_.setScene(*p.scene);
+    owned_ = std::move(p.owned);
+    scene_ = p.scene;
+    sceneBounds_ = p.bounds;
+    sceneView_ = p.view;
+    mode_ = p.mode;
+    config_.sceneName = p.name;
+    rig_ = std::move(p.rig);
+    lastGood_ = std::move(p.lastGood);
+    fly_.speedScale = p.flySpeedScale;
+    sceneStatus_.ok = false;
+    sceneStatus_.viewSource.clear();
+    sceneStatus_.error = sceneStatus_.path + ": its first frame failed (" + moduleMessage +
+                         "); kept " + config_.sceneName;
 }
 
 gnomon::Camera Walkthrough::stillCamera(std::uint32_t width, std::uint32_t height) const {
@@ -166,6 +201,46 @@ void Walkthrough::applySettings() {
     if (!sameOptions(wanted, session_.options())) session_.setOptions(wanted);
 }
 
+gnomon::Camera Walkthrough::currentCamera(std::uint32_t width, std::uint32_t height) {
+    lastCamera_ = mode_ == CameraMode::kFly ? fly_.camera(config_.fovYDegrees, width, height)
+                                            : stillCamera(width, height);
+    return lastCamera_;
+}
+
+gnomon::RenderResult Walkthrough::traceFrame(const gnomon::Camera& camera, FrameRecord& record) {
+    rig_.animate(animSeconds_);
+    frameLights_ = rig_.enabledLights();
+    frameRigIndex_ = rig_.enabledIndices();
+    const std::size_t rigCount = rig_.lights().size();
+    lastGood_.resize(rigCount);
+    lightErrors_.assign(rigCount, std::string());
+    gnomon::RenderResult result;
+    // Each rejected light is replaced by its last accepted value and the frame retried:
+    // validation comes first in the module, so a rejected attempt costs next to nothing.
+    for (std::size_t attempt = 0; attempt <= rigCount; ++attempt) {
+        result = session_.render(animSeconds_, camera, frameLights_, settings_.view,
+                                 static_cast<std::size_t>(std::max(settings_.maskLight, 0)),
+                                 record.trace);
+        if (result.status != gnomon::Status::kInvalidArgument) break;
+        const std::optional<std::size_t> bad = rejectedLight(result.message);
+        if (!bad || *bad >= frameLights_.size()) break;
+        const std::size_t r = frameRigIndex_[*bad];
+        if (!lightErrors_[r].empty()) break;  // its last good value was rejected too
+        lightErrors_[r] = result.message;
+        if (lastGood_[r]) {
+            frameLights_[*bad] = *lastGood_[r];
+        } else {
+            frameLights_.erase(frameLights_.begin() + static_cast<std::ptrdiff_t>(*bad));
+            frameRigIndex_.erase(frameRigIndex_.begin() + static_cast<std::ptrdiff_t>(*bad));
+        }
+    }
+    if (result.ok()) {
+        for (std::size_t k = 0; k < frameLights_.size(); ++k)
+            lastGood_[frameRigIndex_[k]] = frameLights_[k];
+    }
+    return result;
+}
+
 gnomon::RenderResult Walkthrough::frame(engine::Presenter& presenter,
                                         const std::function<void(engine::Presenter&)>& capture) {
     const Clock::time_point start = Clock::now();
@@ -183,43 +258,21 @@ gnomon::RenderResult Walkthrough::frame(engine::Presenter& presenter,
     const float scale = config_.window ? settings_.renderScale : 1.0f;
     const std::uint32_t width = scaled(framebuffer.width, scale);
     const std::uint32_t height = scaled(framebuffer.height, scale);
-    const gnomon::Camera camera = mode_ == CameraMode::kFly
-                                      ? fly_.camera(config_.fovYDegrees, width, height)
-                                      : stillCamera(width, height);
-    lastCamera_ = camera;
+    gnomon::Camera camera = currentCamera(width, height);
     gnomon::RenderResult result;
     Clock::time_point traced = start;
     const bool trace = width > 0 && height > 0;  // 0 x 0 while a window is minimised
     if (trace) {
-        rig_.animate(animSeconds_);
-        frameLights_ = rig_.enabledLights();
-        frameRigIndex_ = rig_.enabledIndices();
-        const std::size_t rigCount = rig_.lights().size();
-        lastGood_.resize(rigCount);
-        lightErrors_.assign(rigCount, std::string());
-        // Each rejected light is replaced by its last accepted value and the frame retried:
-        // validation comes first in the module, so a rejected attempt costs next to nothing.
-        for (std::size_t attempt = 0; attempt <= rigCount; ++attempt) {
-            result = session_.render(animSeconds_, camera, frameLights_, settings_.view,
-                                     static_cast<std::size_t>(std::max(settings_.maskLight, 0)),
-                                     record.trace);
-            if (result.status != gnomon::Status::kInvalidArgument) break;
-            const std::optional<std::size_t> bad = rejectedLight(result.message);
-            if (!bad || *bad >= frameLights_.size()) break;
-            const std::size_t r = frameRigIndex_[*bad];
-            if (!lightErrors_[r].empty()) break;  // its last good value was rejected too
-            lightErrors_[r] = result.message;
-            if (lastGood_[r]) {
-                frameLights_[*bad] = *lastGood_[r];
-            } else {
-                frameLights_.erase(frameLights_.begin() + static_cast<std::ptrdiff_t>(*bad));
-                frameRigIndex_.erase(frameRigIndex_.begin() + static_cast<std::ptrdiff_t>(*bad));
-            }
+        result = traceFrame(camera, record);
+        if (previous_ && !result.ok()) {
+            // A scene that loaded but that the module cannot trace (say its eye grid is over
+            // Options::maxGridReferences): back to the last good one, traced in this frame.
+            restorePrevious(result.message);
+            camera = currentCamera(width, height);
+            record = FrameRecord{};
+            result = traceFrame(camera, record);
         }
-        if (result.ok()) {
-            for (std::size_t k = 0; k < frameLights_.size(); ++k)
-                lastGood_[frameRigIndex_[k]] = frameLights_[k];
-        }
+        if (result.ok()) previous_.reset();  // the new scene is proven: let the old one go
         const std::vector<gnomon::Light>& lights = frameLights_;
         moduleMessage_ = result.message;
         traced = Clock::now();

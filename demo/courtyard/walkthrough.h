@@ -94,6 +94,26 @@ private:
     /// The camera mode P and the panel's button go back to: the loop, or a loaded scene's view.
     CameraMode homeMode() const { return sceneView_ ? CameraMode::kView : CameraMode::kPath; }
     gnomon::Camera stillCamera(std::uint32_t width, std::uint32_t height) const;
+    /// The frame's camera for the current mode; also kept as lastCamera().
+    gnomon::Camera currentCamera(std::uint32_t width, std::uint32_t height);
+    /// Lights at the frame's time, traced with the rejected-light fallback (see frame()).
+    gnomon::RenderResult traceFrame(const gnomon::Camera& camera, FrameRecord& record);
+    /// Back to previous_ after the new scene's first frame failed with `moduleMessage`.
+    void restorePrevious(const std::string& moduleMessage);
+
+    /// What a scene load replaces, kept until the new scene's first frame succeeds.
+    struct SceneState {
+        engine::Scene* scene;
+        std::unique_ptr<engine::Scene> owned;
+        engine::Bounds bounds;
+        std::optional<gnomon::Camera> view;
+        CameraMode mode;
+        std::string name;
+        LightRig rig;
+        std::vector<std::optional<gnomon::Light>> lastGood;
+        PropAnimator props;
+        float flySpeedScale;
+    };
 
     WalkthroughConfig config_;
     Settings settings_;
@@ -102,6 +122,7 @@ private:
     engine::Bounds sceneBounds_;               // scene_'s at rest: where the rig was placed
     std::optional<gnomon::Camera> sceneView_;  // a loaded scene's still view
     SceneLoadStatus sceneStatus_;
+    std::optional<SceneState> previous_;
     std::optional<std::string> requested_;
     std::array<char, 1024> scenePathField_{};  // the panel's text field
     gnomon::Camera lastCamera_;

@@ -84,6 +84,24 @@ GltfBuilder linesOnly() {
     return b;
 }
 
+/// `copies` copies of one 200 m triangle in z = 0 (three shared vertices), seen from a glTF
+/// camera 1 m in front of it: every pixel, so every eye tile, sees every copy.
+GltfBuilder wallOfCopies(std::size_t copies) {
+    GltfBuilder b;
+    const int corners = b.addVec3({{-100, -100, 0}, {100, -100, 0}, {0, 100, 0}});
+    std::vector<std::uint16_t> indices;
+    for (std::size_t i = 0; i < copies; ++i)
+        indices.insert(indices.end(), {0, 1, 2});
+    const int tris = b.addIndices(indices);
+    b.addMesh("wall", json::array({{{"attributes", {{"POSITION", corners}}}, {"indices", tris}}}));
+    b.addNode({{"name", "wall"}, {"mesh", 0}});
+    b.doc["cameras"] =
+        json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.01}}}}});
+    b.addNode({{"name", "eye"}, {"camera", 0}, {"translation", {0, 0, 1}}});
+    b.setScene({0, 1});
+    return b;
+}
+
 class SceneSwitch : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -101,11 +119,12 @@ protected:
     }
     void TearDown() override { fs::remove_all(dir_); }
 
-    void start(DebugView view, bool paused) {
+    void start(DebugView view, bool paused, int tileSize = 64) {
         WalkthroughConfig config;
         config.settings.threads = 2;
         config.settings.paused = paused;  // paused: every frame at the same time, the same image
         config.settings.view = view;
+        config.settings.tileSize = tileSize;
         config.startSeconds = 3.0;
         config.sceneName = "courtyard.glb";
         walk_ = std::make_unique<Walkthrough>(scene_, config);
@@ -167,6 +186,38 @@ TEST_F(SceneSwitch, AFailedLoadChangesNothingThatIsRendered) {
     walk_->requestScene(missing.string());
     EXPECT_EQ(frame(), good);
     EXPECT_NE(walk_->sceneStatus().error.find("no_such_scene.glb"), std::string::npos);
+}
+
+TEST_F(SceneSwitch, ASceneTheModuleCannotTraceGivesWayToTheLastGoodOne) {
+    start(DebugView::kColor, true, 4);  // 4-pixel eye tiles: 24 x 14 of them
+    frame();
+    const std::vector<std::uint8_t> good = frame();
+    const std::size_t triangles = walk_->triangleCount();
+    const std::vector<gnomon::Light> lights = walk_->frameLights();
+
+    // 200,000 copies over all 96 x 54 pixels: 200,000 x 336 tiles = 67.2M references, over the
+    // eye grid's budget (Options::maxGridReferences, 2^25 = 33.6M). The file itself is fine.
+    const fs::path path = dir_ / "wall.glb";
+    wallOfCopies(200000).writeGlb(path);
+    ASSERT_TRUE(walk_->loadScene(path)) << walk_->sceneStatus().error;
+    EXPECT_EQ(walk_->sceneName(), "wall.glb");
+
+    // Its first frame fails in the module: the walkthrough goes back to the courtyard and traces
+    // it in the same frame, so the frame succeeds.
+    frame();
+    const SceneLoadStatus& status = walk_->sceneStatus();
+    EXPECT_FALSE(status.ok);
+    EXPECT_NE(status.error.find("wall.glb"), std::string::npos) << status.error;
+    EXPECT_NE(status.error.find("eye grid"), std::string::npos) << status.error;
+    EXPECT_EQ(walk_->sceneName(), "courtyard.glb");
+    EXPECT_EQ(walk_->mode(), CameraMode::kPath);
+    EXPECT_EQ(walk_->triangleCount(), triangles);
+    ASSERT_EQ(walk_->frameLights().size(), lights.size());
+    for (std::size_t i = 0; i < lights.size(); ++i)
+        EXPECT_EQ(walk_->frameLights()[i].position, lights[i].position) << "light " << i;
+    // The frame loop was rebuilt over the courtyard, so its tone-mapping range restarted with
+    // that frame; from the next frame on, the image is the one before the attempt.
+    EXPECT_EQ(frame(), good);
 }
 
 TEST_F(SceneSwitch, AGoodLoadRendersTheNewSceneAsTheReferenceSeesIt) {

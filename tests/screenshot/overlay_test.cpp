@@ -3,8 +3,11 @@
 // which differ run to run, so here it is fed a fixed model: fixed frame records, a fixed
 // presenter line.
 
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -61,6 +64,9 @@ TEST(Screenshot, ImGuiOverlay) {
     walkthrough::CameraMode mode = walkthrough::CameraMode::kPath;
     const walkthrough::FrameHistory history = fixedHistory();
     const Options options;
+    std::array<char, 256> scenePath{};
+    std::optional<std::string> sceneRequest;
+    const walkthrough::SceneLoadStatus sceneStatus;  // nothing loaded while running
     const auto panel = [&] {
         walkthrough::PanelModel model{.settings = settings,
                                       .rig = rig,
@@ -79,7 +85,10 @@ TEST(Screenshot, ImGuiOverlay) {
                                       .window = false,
                                       .frameRigIndex = {},
                                       .lightErrors = {},
-                                      .heatTop = 0};
+                                      .heatTop = 0,
+                                      .scenePath = scenePath,
+                                      .sceneRequest = sceneRequest,
+                                      .sceneStatus = sceneStatus};
         walkthrough::drawPanel(model);
     };
 
