@@ -1,7 +1,7 @@
-// Extreme but valid geometry against the brute-force reference: 200,000 tiny triangles inside
-// one eye tile (a million would take the O(rays x triangles) reference minutes; 200k already
-// puts ~50 triangles behind every pixel of the tile), and a scene placed around 1e6 from the
-// origin, where float positions are quantised to 1/16.
+// Extreme but valid geometry against the brute-force reference: 200,000 and 1,000,000 tiny
+// triangles inside one eye tile (~50 and ~250 triangles behind every pixel of the cloud; the
+// O(rays x triangles) reference checks fewer rays of the million), and a scene placed around
+// 1e6 from the origin, where float positions are quantised to 1/16.
 
 #include <cmath>
 #include <cstdio>
@@ -25,18 +25,21 @@ Camera sized(Camera c, std::uint32_t w, std::uint32_t h) {
     return c;
 }
 
-TEST(ExtremeGeometry, TwoHundredThousandTinyTrianglesInOneTile) {
-    constexpr std::size_t kCount = 200000;
+// `count` tiny triangles in the centre eye tile of a 3 x 3 tile image (tile 64); the reference
+// checks the pixels `sampled` picks in that tile.
+template <class Sampled>
+void tinyTrianglesInOneTile(std::size_t count, const char* what, Sampled&& sampled) {
     constexpr float kSize = 0.004f;
-    // A 3 x 3 tile image (tile 64); the eye looks at the cloud from 8 away with a 20-degree
-    // field of view: one pixel is ~0.014 across there, the cloud (0.5 wide) covers ~36 pixels
-    // in the middle of the centre tile (64..127), away from its borders.
+    // The eye looks at the cloud from 8 away with a 20-degree field of view: one pixel is
+    // ~0.014 across there, the cloud (0.5 wide) covers ~36 pixels in the middle of the centre
+    // tile (64..127), away from its borders.
     const Camera cam = sized(view({0, 0, 8}, {0, 0, 0}, 20.0f), 192, 192);
     TestScene s;
     s.name = "tiny triangles";
     std::mt19937 rng(12345);
     std::uniform_real_distribution<float> pos(-0.25f, 0.25f), dir(-1.0f, 1.0f);
-    for (std::size_t i = 0; i < kCount; ++i) {
+    s.positions.reserve(3 * count + 64);
+    for (std::size_t i = 0; i < count; ++i) {
         const glm::vec3 c(pos(rng), pos(rng), pos(rng));
         const glm::vec3 a(dir(rng), dir(rng), dir(rng)), b(dir(rng), dir(rng), dir(rng));
         s.positions.insert(s.positions.end(), {c, c + kSize * a, c + kSize * b});
@@ -58,19 +61,37 @@ TEST(ExtremeGeometry, TwoHundredThousandTinyTrianglesInOneTile) {
     // Random corners may be nearly collinear but not exactly: nothing is skipped, and every
     // tiny triangle sits in the centre tile alone (the ground's 8 add at most 9 tiles each).
     EXPECT_EQ(m.stats.skippedTriangles, 0u);
-    EXPECT_GE(m.stats.eyeTriangleRefs, kCount);
-    EXPECT_LE(m.stats.eyeTriangleRefs, kCount + 8 * 9);
+    EXPECT_GE(m.stats.eyeTriangleRefs, count);
+    EXPECT_LE(m.stats.eyeTriangleRefs, count + 8 * 9);
 
-    // The reference at every pixel of the cloud's rows and columns through the tile's centre
-    // and on a grid of every 4th pixel of the tile (~1100 rays of 200k triangles each).
     std::vector<std::uint32_t> pixels;
     for (std::uint32_t y = 64; y < 128; ++y)
         for (std::uint32_t x = 64; x < 128; ++x)
-            if ((x % 4 == 0 && y % 4 == 0) || x == 96 || y == 96) pixels.push_back(y * 192 + x);
-    // ~50 triangles behind each pixel put an edge within the tie distance of many rays: ties
-    // are intrinsic to the density here (measured 15% of eye rays, 5% of shadow rays).
-    expectPixelsMatchReference("200k tiny triangles in one tile", s.input(), cam, lights, m, pixels,
-                               {.maxTieFraction = 0.3});
+            if (sampled(x, y)) pixels.push_back(y * 192 + x);
+    // Dozens of triangles behind each pixel put an edge within the tie distance of many rays:
+    // ties are intrinsic to the density here (200k: measured 15% of eye rays, 5% of shadow rays).
+    expectPixelsMatchReference(what, s.input(), cam, lights, m, pixels, {.maxTieFraction = 0.3});
+}
+
+TEST(ExtremeGeometry, TwoHundredThousandTinyTrianglesInOneTile) {
+    // Every pixel of the cloud's row and column through the tile's centre and a grid of every
+    // 4th pixel of the tile (~1100 rays of 200k triangles each).
+    tinyTrianglesInOneTile(200000, "200k tiny triangles in one tile",
+                           [](std::uint32_t x, std::uint32_t y) {
+                               return (x % 4 == 0 && y % 4 == 0) || x == 96 || y == 96;
+                           });
+}
+
+TEST(ExtremeGeometry, OneMillionTinyTrianglesInOneTile) {
+    // ~250 triangles behind each pixel of the cloud. The reference is O(rays x triangles), so
+    // it checks fewer rays: every 8th pixel of the cloud's rows and columns through the centre
+    // and a grid of every 16th pixel of the tile (~40 rays of a million triangles each).
+    tinyTrianglesInOneTile(
+        1000000, "1M tiny triangles in one tile", [](std::uint32_t x, std::uint32_t y) {
+            const bool cloud = x >= 78 && x < 114 && y >= 78 && y < 114;
+            return (x % 16 == 0 && y % 16 == 0) ||
+                   (cloud && ((x == 96 && y % 8 == 0) || (y == 96 && x % 8 == 0)));
+        });
 }
 
 TEST(ExtremeGeometry, SceneAroundOneMillionFromTheOrigin) {
