@@ -4,8 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <limits>
 #include <ostream>
 
 #include "cpu_meter.h"
@@ -13,30 +11,12 @@
 #include "gnomon/engine/job_system.h"
 #include "gnomon_side.h"
 #include "medians.h"
+#include "run_frames.h"
 
 namespace gnomon::bench {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 using Clock = std::chrono::steady_clock;
-
-// Runs `frames` frames of one ray-tracing side; false with `error` set on the first failure.
-template <class SideT>
-bool runTraced(SideT& side, Mode mode, std::uint32_t frames, std::vector<PhaseTimes>& out,
-               std::string& error) {
-    out.clear();
-    for (std::uint32_t i = 0; i < frames; ++i) {
-        PhaseTimes t;
-        if (!side.renderFrame(mode, t, error)) return false;
-        out.push_back(t);
-    }
-    return true;
-}
-
-double ratio(double otherMs, double gnomonMs) {
-    if (!(otherMs > 0.0) || !(gnomonMs > 0.0)) return kNaN;
-    return otherMs / gnomonMs;
-}
 
 std::string formatMs(const SideResult& r, std::size_t round) {
     if (round >= r.roundMedians.size()) return "-";
@@ -80,13 +60,6 @@ const SceneResult* BenchResults::scene(const std::string& key) const {
 }
 
 namespace {
-
-std::string loadAverage() {
-    std::ifstream file("/proc/loadavg");
-    std::string one, five, fifteen;
-    file >> one >> five >> fifteen;
-    return one.empty() ? "unknown" : one + " " + five + " " + fifteen;
-}
 
 // Per round and phase, each side's time at the run's first thread count over its time here.
 void computeScaling(std::vector<CellResult>& cells) {

@@ -51,4 +51,11 @@ double foreignShare(const CpuSample& before, const CpuSample& after) {
     return std::clamp((busy - ours) / total, 0.0, 1.0);
 }
 
+std::string loadAverage() {
+    std::ifstream file("/proc/loadavg");
+    std::string one, five, fifteen;
+    file >> one >> five >> fifteen;
+    return one.empty() ? "unknown" : one + " " + five + " " + fifteen;
+}
+
 }  // namespace gnomon::bench

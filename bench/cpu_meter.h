@@ -5,6 +5,7 @@
 
 #include <sys/types.h>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace gnomon::bench {
@@ -21,5 +22,8 @@ CpuSample sampleCpu(const std::vector<pid_t>& children);
 /// Share of the machine's CPU time between two samples that other processes (or the
 /// hypervisor, through steal time) took, in [0, 1]; NaN if nothing elapsed.
 double foreignShare(const CpuSample& before, const CpuSample& after);
+
+/// /proc/loadavg's 1, 5 and 15-minute load averages, "unknown" if unreadable.
+std::string loadAverage();
 
 }  // namespace gnomon::bench

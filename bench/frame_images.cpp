@@ -2,13 +2,13 @@
 
 namespace gnomon::bench {
 
-void FrameImages::resize(std::uint32_t w, std::uint32_t h) {
+void FrameImages::resize(std::uint32_t w, std::uint32_t h, std::uint32_t lights) {
     width = w;
     height = h;
     const std::size_t pixels = std::size_t(w) * h;
     color.assign(4 * pixels, 0);
     depth.assign(pixels, 0.0f);
-    mask.assign(pixels, 0);
+    mask.assign(std::size_t(lights) * pixels, 0);
     triangleIds.assign(pixels, gnomon::kNoTriangle);
 }
 

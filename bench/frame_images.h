@@ -1,6 +1,6 @@
 #pragma once
 // The outputs every ray-tracing side writes each frame, so both do the same work: colour,
-// depth, the light's shadow mask and the visible triangle's id.
+// depth, each light's shadow mask and the visible triangle's id.
 
 #include <cstdint>
 #include <vector>
@@ -13,10 +13,10 @@ struct FrameImages {
     std::uint32_t width = 0, height = 0;
     std::vector<std::uint8_t> color;         ///< RGBA8, row 0 at the top
     std::vector<float> depth;                ///< distance along the pixel ray, +inf background
-    std::vector<std::uint8_t> mask;          ///< 255 lit, 0 shadowed, 128 background
+    std::vector<std::uint8_t> mask;          ///< light-major: 255 lit, 0 shadowed, 128 background
     std::vector<std::uint32_t> triangleIds;  ///< gnomon::kNoTriangle on background
 
-    void resize(std::uint32_t w, std::uint32_t h);  ///< one light
+    void resize(std::uint32_t w, std::uint32_t h, std::uint32_t lights = 1);
     gnomon::FrameOutput output();
 };
 

@@ -1,46 +1,45 @@
 #include "gnomon_side.h"
 
-#include <span>
-
 namespace gnomon::bench {
 namespace {
 
-gnomon::Options optionsFor(gnomon::ShadowMode mode) {
-    gnomon::Options o;  // the module's defaults: 64-pixel tiles, 200x200 cube faces (paper 5.2)
-    o.shadows = mode;
+gnomon::Options withMode(gnomon::Options o, gnomon::ShadowMode mode) {
+    o.shadows = mode;  // by default the module's: 64-pixel tiles, 200x200 cube faces (paper 5.2)
     return o;
 }
 
 }  // namespace
 
-GnomonSide::GnomonSide(const BenchScene& scene, engine::JobSystem& jobs)
+GnomonSide::GnomonSide(const BenchScene& scene, engine::JobSystem& jobs,
+                       const gnomon::Options& options, std::span<const gnomon::Light> lights)
     : scene_(scene),
       jobs_(jobs),
-      eyeOnly_(optionsFor(gnomon::ShadowMode::kOff)),
-      hard_(optionsFor(gnomon::ShadowMode::kHard)) {
-    images_.resize(scene.camera.width, scene.camera.height);
+      lights_(lights.empty() ? std::span<const gnomon::Light>(&scene.light, 1) : lights),
+      eyeOnly_(withMode(options, gnomon::ShadowMode::kOff)),
+      hard_(withMode(options, gnomon::ShadowMode::kHard)) {
+    images_.resize(scene.camera.width, scene.camera.height, std::uint32_t(lights_.size()));
 }
 
 bool GnomonSide::renderFrame(Mode mode, PhaseTimes& times, std::string& error) {
     gnomon::FrameInput input;
     input.triangles = scene_.input();
     input.camera = scene_.camera;
-    input.lights = std::span<const gnomon::Light>(&scene_.light, 1);
-    gnomon::FrameStats stats;
+    input.lights = lights_;
+    stats_ = {};
     gnomon::ShadowSystem& system = mode == Mode::kEye ? eyeOnly_ : hard_;
-    const gnomon::RenderResult result = system.renderFrame(input, jobs_, images_.output(), &stats);
+    const gnomon::RenderResult result = system.renderFrame(input, jobs_, images_.output(), &stats_);
     if (!result.ok()) {
         error = "gnomon: " + result.message;
         return false;
     }
-    times.buildMs = stats.buildMs;
-    times.eyeMs = stats.eyeMs;
-    times.shadowMs = stats.shadowMs;
-    times.shadeMs = stats.shadeMs;
-    times.frameMs = stats.totalMs;
-    times.eyeRays = stats.eyeRays;
+    times.buildMs = stats_.buildMs;
+    times.eyeMs = stats_.eyeMs;
+    times.shadowMs = stats_.shadowMs;
+    times.shadeMs = stats_.shadeMs;
+    times.frameMs = stats_.totalMs;
+    times.eyeRays = stats_.eyeRays;
     // With shadows off the module still classifies facing per pixel; only hard mode traces.
-    times.shadowRays = mode == Mode::kHard ? stats.shadowQueries : 0;
+    times.shadowRays = mode == Mode::kHard ? stats_.shadowQueries : 0;
     return true;
 }
 

@@ -25,6 +25,13 @@ inline double median(std::vector<double> values) {
     return 0.5 * (lower + upper);
 }
 
+/// `numerator / denominator` for two times, NaN unless both are positive: the per-round
+/// ratios the report takes medians of.
+inline double ratio(double numerator, double denominator) {
+    if (!(numerator > 0.0) || !(denominator > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+    return numerator / denominator;
+}
+
 /// Field-by-field median of frame timings (ray counts from the first frame: they do not vary).
 inline PhaseTimes medianTimes(const std::vector<PhaseTimes>& frames) {
     PhaseTimes out;

@@ -4,33 +4,54 @@
 #include <fstream>
 
 namespace gnomon::bench {
-namespace {
 
 using nlohmann::json;
 
-json number(double v) {
+json jsonNumber(double v) {
     return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
-json vec3(const glm::vec3& v) {
-    return json::array({v.x, v.y, v.z});
+json jsonTimes(const PhaseTimes& t) {
+    return {
+        {"build_ms", jsonNumber(t.buildMs)},
+        {"eye_ms", jsonNumber(t.eyeMs)},
+        {"shadow_ms", jsonNumber(t.shadowMs)},
+        {"shade_ms", jsonNumber(t.shadeMs)},
+        {"frame_ms", jsonNumber(t.frameMs)},
+        {"fps", jsonNumber(fps(t))},
+        {"build_percent", jsonNumber(buildPercent(t))},
+        {"eye_rays", t.eyeRays},
+        {"shadow_rays", t.shadowRays},
+        {"frame_mrays_per_s", jsonNumber(frameMraysPerSecond(t))},
+        {"eye_mrays_per_s", jsonNumber(t.eyeMs > 0.0 ? double(t.eyeRays) / (t.eyeMs * 1e3) : NAN)},
+        {"shadow_mrays_per_s",
+         jsonNumber(t.shadowMs > 0.0 && t.shadowRays ? double(t.shadowRays) / (t.shadowMs * 1e3)
+                                                     : NAN)}};
 }
 
-json times(const PhaseTimes& t) {
-    return {{"build_ms", number(t.buildMs)},
-            {"eye_ms", number(t.eyeMs)},
-            {"shadow_ms", number(t.shadowMs)},
-            {"shade_ms", number(t.shadeMs)},
-            {"frame_ms", number(t.frameMs)},
-            {"fps", number(fps(t))},
-            {"build_percent", number(buildPercent(t))},
-            {"eye_rays", t.eyeRays},
-            {"shadow_rays", t.shadowRays},
-            {"frame_mrays_per_s", number(frameMraysPerSecond(t))},
-            {"eye_mrays_per_s", number(t.eyeMs > 0.0 ? double(t.eyeRays) / (t.eyeMs * 1e3) : NAN)},
-            {"shadow_mrays_per_s",
-             number(t.shadowMs > 0.0 && t.shadowRays ? double(t.shadowRays) / (t.shadowMs * 1e3)
-                                                     : NAN)}};
+json jsonRunHeader(const BenchOptions& o, const MachineInfo& m) {
+    json report;
+    report["tool"] = "gnomon-bench";
+    report["format_version"] = 1;
+    report["command"] = o.commandLine;
+    report["machine"] = {
+        {"cpu", m.cpuModel},  {"cores", m.cores},       {"hardware_threads", m.hardwareThreads},
+        {"kernel", m.kernel}, {"compiler", m.compiler}, {"embree", m.embreeVersion}};
+    report["settings"] = {{"width", o.width},
+                          {"height", o.height},
+                          {"threads", o.threads},
+                          {"rounds", o.rounds},
+                          {"frames_per_round", o.frames},
+                          {"warmup_frames", o.warmupFrames},
+                          {"shadow_map_size", o.shadowMapSize},
+                          {"quick", o.quick}};
+    return report;
+}
+
+namespace {
+
+json vec3(const glm::vec3& v) {
+    return json::array({v.x, v.y, v.z});
 }
 
 json side(const SideResult& r) {
@@ -39,10 +60,10 @@ json side(const SideResult& r) {
         j["error"] = r.error;
         return j;
     }
-    j["median"] = times(r.median);
+    j["median"] = jsonTimes(r.median);
     json rounds = json::array();
     for (const PhaseTimes& t : r.roundMedians)
-        rounds.push_back(times(t));
+        rounds.push_back(jsonTimes(t));
     j["rounds"] = rounds;
     return j;
 }
@@ -78,29 +99,12 @@ json referenceAgreement(const ReferenceAgreement& a) {
 
 json jsonReport(const BenchResults& r, const std::vector<TargetResult>& targets) {
     const BenchOptions& o = r.options;
-    json report;
-    report["tool"] = "gnomon-bench";
-    report["format_version"] = 1;
-    report["command"] = o.commandLine;
-    report["machine"] = {{"cpu", r.machine.cpuModel},
-                         {"cores", r.machine.cores},
-                         {"hardware_threads", r.machine.hardwareThreads},
-                         {"kernel", r.machine.kernel},
-                         {"compiler", r.machine.compiler},
-                         {"embree", r.machine.embreeVersion},
-                         {"llvmpipe", r.llvmpipeRenderer}};
+    json report = jsonRunHeader(o, r.machine);
+    report["machine"]["llvmpipe"] = r.llvmpipeRenderer;
     json lp = json::array();
     for (const LlvmpipeInfo& l : r.llvmpipe)
         lp.push_back({{"lp_num_threads", l.threads}, {"context_threads", l.contextThreads}});
     report["llvmpipe_processes"] = lp;
-    report["settings"] = {{"width", o.width},
-                          {"height", o.height},
-                          {"threads", o.threads},
-                          {"rounds", o.rounds},
-                          {"frames_per_round", o.frames},
-                          {"warmup_frames", o.warmupFrames},
-                          {"shadow_map_size", o.shadowMapSize},
-                          {"quick", o.quick}};
     report["definitions"] = {
         {"ratio",
          "Gnomon's speed over the other side's: other side's ms / Gnomon's ms, per round, "
@@ -113,7 +117,7 @@ json jsonReport(const BenchResults& r, const std::vector<TargetResult>& targets)
     report["elapsed_s"] = r.elapsedSeconds;
     report["load_average_before"] = r.loadBefore;
     report["load_average_after"] = r.loadAfter;
-    report["foreign_cpu_share"] = number(r.foreignCpuShare);
+    report["foreign_cpu_share"] = jsonNumber(r.foreignCpuShare);
 
     json scenes = json::array();
     for (const SceneResult& s : r.scenes) {
@@ -124,7 +128,7 @@ json jsonReport(const BenchResults& r, const std::vector<TargetResult>& targets)
                    {"triangles", b.triangleCount()},
                    {"closed_triangles", b.closedTriangleCount()},
                    {"notes", b.notes},
-                   {"foreign_cpu_share", number(s.foreignCpuShare)},
+                   {"foreign_cpu_share", jsonNumber(s.foreignCpuShare)},
                    {"camera",
                     {{"eye", vec3(b.camera.eye)},
                      {"target", vec3(b.camera.target)},
@@ -152,8 +156,8 @@ json jsonReport(const BenchResults& r, const std::vector<TargetResult>& targets)
                 for (int m = 0; m < kModeCount; ++m) {
                     json phases;
                     for (int p = 0; p < kPhaseCount; ++p)
-                        phases[phaseName(Phase(p))] =
-                            number(c.ratios[std::size_t(other)][std::size_t(m)][std::size_t(p)]);
+                        phases[phaseName(Phase(p))] = jsonNumber(
+                            c.ratios[std::size_t(other)][std::size_t(m)][std::size_t(p)]);
                     modes[modeName(Mode(m))] = phases;
                 }
                 ratios[std::string("gnomon_over_") + sideName(otherSide(other))] = modes;
@@ -166,7 +170,7 @@ json jsonReport(const BenchResults& r, const std::vector<TargetResult>& targets)
                     json phases;
                     for (int p = 0; p < kPhaseCount; ++p)
                         phases[phaseName(Phase(p))] =
-                            number(c.scaling[std::size_t(sd)][std::size_t(m)][std::size_t(p)]);
+                            jsonNumber(c.scaling[std::size_t(sd)][std::size_t(m)][std::size_t(p)]);
                     modes[modeName(Mode(m))] = phases;
                 }
                 scaling[sideName(Side(sd))] = modes;
@@ -184,7 +188,7 @@ json jsonReport(const BenchResults& r, const std::vector<TargetResult>& targets)
         jt.push_back({{"id", t.id},
                       {"target", t.target},
                       {"goal", t.goal},
-                      {"measured", number(t.measured)},
+                      {"measured", jsonNumber(t.measured)},
                       {"unit", t.unit},
                       {"status", t.status},
                       {"note", t.note}});

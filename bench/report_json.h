@@ -12,6 +12,12 @@
 
 namespace gnomon::bench {
 
+/// What every bench.json starts with: tool, format_version, command, machine, settings.
+nlohmann::json jsonRunHeader(const BenchOptions& options, const MachineInfo& machine);
+/// One frame's (or median's) phases, rays and derived rates; NaN becomes null.
+nlohmann::json jsonTimes(const PhaseTimes& times);
+nlohmann::json jsonNumber(double v);  ///< null for NaN or infinity
+
 nlohmann::json jsonReport(const BenchResults& results, const std::vector<TargetResult>& targets);
 
 /// Writes `report` to `path`; empty on success, else one line naming the file.

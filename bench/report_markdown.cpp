@@ -22,8 +22,7 @@ void writeHeader(std::ostream& out, const BenchResults& r) {
     const MachineInfo& m = r.machine;
     const BenchOptions& o = r.options;
     out << "# gnomon-bench\n\n";
-    out << "- Machine: " << m.cpuModel << ", " << m.cores << " cores (" << m.hardwareThreads
-        << " hardware threads), " << m.kernel << "\n";
+    writeMachineLine(out, m);
     out << "- Software: " << m.compiler << "; Embree " << m.embreeVersion << "; "
         << (r.llvmpipeRenderer.empty() ? "llvmpipe unavailable" : r.llvmpipeRenderer) << "\n";
     out << "- Run: " << o.width << "x" << o.height << ", threads";
@@ -268,6 +267,11 @@ void writeNotes(std::ostream& out, const BenchResults& r) {
 }
 
 }  // namespace
+
+void writeMachineLine(std::ostream& out, const MachineInfo& m) {
+    out << "- Machine: " << m.cpuModel << ", " << m.cores << " cores (" << m.hardwareThreads
+        << " hardware threads), " << m.kernel << "\n";
+}
 
 void writeMarkdownReport(std::ostream& out, const BenchResults& r,
                          const std::vector<TargetResult>& targets) {
