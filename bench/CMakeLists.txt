@@ -59,6 +59,8 @@ add_executable(gnomon-bench
   report_json.cpp
   svg_charts.cpp
   soft_bench.cpp
+  sweep_run.cpp
+  sweep_report.cpp
 )
 # The shared reference scenes live beside the repository (../shared/scenes), the courtyard in it.
 target_compile_definitions(gnomon-bench PRIVATE GNOMON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -46,6 +46,11 @@ ParseResult parseBenchOptions(int argc, char** argv) {
         ->check(CLI::Range(16u, 8192u));
     bool noSoft = false;
     app.add_flag("--no-soft", noSoft, "skip the soft-shadow measurement (paper 5.3, Table 5)");
+    app.add_flag("--sweep-defaults", o.sweepDefaults,
+                 "instead of the comparison: Gnomon alone, hard shadows, varying one option at a "
+                 "time around the module's defaults (eyeTileSize, cubeFaceResolution, "
+                 "directionalResolution with a sun added), settings interleaved in rounds "
+                 "(default threads 1,2; with --quick 1 round and 2 settings per option)");
     app.add_option("--out-dir", outDir,
                    "directory for bench.json and the SVGs (default bench-results)");
 
@@ -65,12 +70,13 @@ ParseResult parseBenchOptions(int argc, char** argv) {
     if (o.quick) {
         if (!app.count("--width")) o.width = 960;
         if (!app.count("--height")) o.height = 600;
-        if (!app.count("--rounds")) o.rounds = 2;
+        if (!app.count("--rounds")) o.rounds = o.sweepDefaults ? 1 : 2;
         if (!app.count("--frames")) o.frames = 3;
         if (!app.count("--warmup")) o.warmupFrames = 1;
         if (sceneList.empty()) sceneList = "courtyard";
         if (threads.empty()) threads = {1, 2};
     }
+    if (threads.empty() && o.sweepDefaults) threads = {1, 2};
     if (threads.empty()) threads = {1, 2, 4, 8};
     for (std::uint32_t t : threads)  // a repeated count would only repeat a measurement
         if (std::find(o.threads.begin(), o.threads.end(), t) == o.threads.end())

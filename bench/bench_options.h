@@ -18,8 +18,9 @@ struct BenchOptions {
     std::uint32_t width = 1920, height = 1200;
     std::uint32_t shadowMapSize = 2048;  ///< llvmpipe cube-face edge, texels
     std::filesystem::path outDir = "bench-results";
-    bool soft = true;         ///< also measure soft shadows (soft_bench.h); --no-soft skips them
-    std::string commandLine;  ///< argv joined, for the report
+    bool soft = true;            ///< also measure soft shadows (soft_bench.h); --no-soft skips them
+    bool sweepDefaults = false;  ///< --sweep-defaults: Gnomon's cell-size sweep (sweep_run.h) only
+    std::string commandLine;     ///< argv joined, for the report
 };
 
 struct ParseResult {
@@ -31,7 +32,8 @@ struct ParseResult {
 
 /// Defaults: every scene, threads 1,2,4,8, 5 rounds of 3 frames, 1920x1200. --quick: the
 /// courtyard at 960x600, threads 1 and 2, 2 rounds of 3 frames, 1 warm-up frame; any flag given
-/// explicitly overrides the quick value.
+/// explicitly overrides the quick value. --sweep-defaults: threads 1,2 by default; with --quick
+/// also 1 round.
 ParseResult parseBenchOptions(int argc, char** argv);
 
 }  // namespace gnomon::bench

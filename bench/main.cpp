@@ -1,8 +1,9 @@
 // gnomon-bench: Gnomon beside Embree 3 and Mesa llvmpipe on the same scenes, views, light,
 // resolution and threads. This file only orchestrates: parse -> start the llvmpipe children
-// (before any thread exists) -> load scenes -> run the interleaved rounds -> report.
-// Exit status: 0 when every side ran everywhere, 1 on bad input or setup failure, 2 when the
-// report was written but some side failed somewhere (listed under "Skipped").
+// (before any thread exists) -> load scenes -> run the interleaved rounds -> report; or, with
+// --sweep-defaults, parse -> load scenes -> sweep Gnomon's options (sweep_run.h) -> report.
+// Exit status: 0 when every side (every setting) ran everywhere, 1 on bad input or setup
+// failure, 2 when the report was written but something failed somewhere (under "Skipped").
 
 #include <csignal>
 #include <exception>
@@ -20,6 +21,8 @@
 #include "scenes.h"
 #include "soft_bench.h"
 #include "svg_charts.h"
+#include "sweep_report.h"
+#include "sweep_run.h"
 #include "targets.h"
 
 #ifndef GNOMON_SOURCE_DIR
@@ -36,6 +39,31 @@ int fail(const std::string& line) {
     return 1;
 }
 
+// --sweep-defaults: Gnomon alone, so no llvmpipe children and no Embree.
+int runSweepMode(const BenchOptions& options) {
+    const SceneSet scenes =
+        loadBenchScenes(options.scenes, GNOMON_SOURCE_DIR, options.width, options.height);
+    if (!scenes.error.empty()) return fail(scenes.error);
+    for (const std::string& line : scenes.skipped)
+        std::cerr << kPrefix << line << '\n';
+    if (scenes.scenes.empty()) return fail("no scene left to run (every one was skipped)");
+
+    const SweepResults results = runSweep(options, scenes, std::cerr);
+    const std::filesystem::path jsonPath = options.outDir / "bench.json";
+    nlohmann::json report = jsonRunHeader(options, results.machine);
+    report["sweep"] = sweepJson(results);
+    if (std::string e = writeJsonFile(jsonPath, report); !e.empty()) return fail(e);
+    writeSweepMarkdown(std::cout, results);
+    std::cout.flush();
+    std::cerr << kPrefix << "wrote " << jsonPath.string() << " in " << results.elapsedSeconds
+              << " s\n";
+    if (!results.allRan()) {
+        std::cerr << kPrefix << "some settings did not run everywhere (see \"Skipped\")\n";
+        return 2;
+    }
+    return 0;
+}
+
 int run(int argc, char** argv) {
     const ParseResult parsed = parseBenchOptions(argc, argv);
     if (parsed.exit) {
@@ -43,13 +71,14 @@ int run(int argc, char** argv) {
         return parsed.exitCode;
     }
     const BenchOptions& options = parsed.options;
-    // A child that dies must turn into an error line, not a SIGPIPE on the next request.
-    std::signal(SIGPIPE, SIG_IGN);
-
     std::error_code ec;
     std::filesystem::create_directories(options.outDir, ec);
     if (ec || !std::filesystem::is_directory(options.outDir, ec))
         return fail(options.outDir.string() + ": cannot create the output directory");
+    if (options.sweepDefaults) return runSweepMode(options);
+
+    // A child that dies must turn into an error line, not a SIGPIPE on the next request.
+    std::signal(SIGPIPE, SIG_IGN);
 
     // Forked now, while this process is still single-threaded.
     LlvmpipePool llvmpipe;

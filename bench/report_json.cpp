@@ -44,7 +44,8 @@ json jsonRunHeader(const BenchOptions& o, const MachineInfo& m) {
                           {"frames_per_round", o.frames},
                           {"warmup_frames", o.warmupFrames},
                           {"shadow_map_size", o.shadowMapSize},
-                          {"quick", o.quick}};
+                          {"quick", o.quick},
+                          {"sweep_defaults", o.sweepDefaults}};
     return report;
 }
 

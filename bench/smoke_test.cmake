@@ -1,5 +1,6 @@
 # ctest smoke run of gnomon-bench (label "bench"): a tiny --quick run must exit 0 and write
-# bench.json with the report's keys. Asserts nothing about speed.
+# bench.json with the report's keys, and so must a tiny --quick --sweep-defaults run (one scene,
+# two settings per option, one round). Asserts nothing about speed.
 # Usage: cmake -DBENCH=<gnomon-bench> -DOUT_DIR=<dir> -P smoke_test.cmake
 file(REMOVE_RECURSE "${OUT_DIR}")
 execute_process(
@@ -53,3 +54,80 @@ if(NOT threads EQUAL 2)
   message(FATAL_ERROR "bench.json: --quick should measure 2 thread counts, found ${threads}")
 endif()
 message(STATUS "gnomon-bench smoke run: ok")
+
+# --sweep-defaults: Gnomon alone; per scene 2 thread counts x 3 options, each with 2 settings.
+set(SWEEP_DIR "${OUT_DIR}/sweep")
+execute_process(
+  COMMAND "${BENCH}" --quick --sweep-defaults --width 160 --height 100 --frames 2
+          --out-dir "${SWEEP_DIR}"
+  RESULT_VARIABLE status
+  OUTPUT_VARIABLE stdout
+  ERROR_VARIABLE stderr)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "gnomon-bench --sweep-defaults exited with ${status}\n"
+                      "stdout:\n${stdout}\nstderr:\n${stderr}")
+endif()
+foreach(section "## Defaults sweep: fastest setting" "## Defaults sweep: eyeTileSize"
+    "## Defaults sweep: cubeFaceResolution" "## Defaults sweep: directionalResolution")
+  string(FIND "${stdout}" "${section}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the sweep report on stdout has no '${section}' section:\n${stdout}")
+  endif()
+endforeach()
+file(READ "${SWEEP_DIR}/bench.json" json)
+foreach(path
+    "settings;sweep_defaults" "machine;cpu" "sweep;sun;direction" "sweep;parameters;2;default"
+    "sweep;scenes;0;key" "sweep;scenes;0;results;0;fastest"
+    "sweep;scenes;0;results;0;settings;1;median;frame_ms"
+    "sweep;scenes;0;results;0;settings;1;median;build_ms"
+    "sweep;scenes;0;results;0;settings;1;traced_shadow_rays"
+    "sweep;scenes;0;results;0;settings;1;speedup_over_default")
+  string(JSON value ERROR_VARIABLE error GET "${json}" ${path})
+  if(error)
+    message(FATAL_ERROR "bench.json: missing ${path}: ${error}")
+  endif()
+endforeach()
+string(JSON groups LENGTH "${json}" sweep scenes 0 results)
+if(NOT groups EQUAL 6)
+  message(FATAL_ERROR "bench.json: the quick sweep should hold 2 thread counts x 3 options, "
+                      "found ${groups} groups")
+endif()
+math(EXPR last "${groups} - 1")
+foreach(g RANGE ${last})
+  string(JSON name GET "${json}" sweep scenes 0 results ${g} parameter)
+  string(JSON count LENGTH "${json}" sweep scenes 0 results ${g} settings)
+  if(NOT count EQUAL 2)
+    message(FATAL_ERROR "bench.json: quick sweep of ${name}: ${count} settings, expected 2")
+  endif()
+  # Each group: the module's default among the settings, exactly one fastest, which is the
+  # group's "fastest" value, and the default's speed-up over itself exactly 1.
+  string(JSON want GET "${json}" sweep scenes 0 results ${g} default)
+  string(JSON fastestValue GET "${json}" sweep scenes 0 results ${g} fastest)
+  set(defaults 0)
+  set(fastest 0)
+  foreach(i 0 1)
+    string(JSON value GET "${json}" sweep scenes 0 results ${g} settings ${i} value)
+    string(JSON isDefault GET "${json}" sweep scenes 0 results ${g} settings ${i} default)
+    string(JSON isFastest GET "${json}" sweep scenes 0 results ${g} settings ${i} fastest)
+    if(isDefault)
+      math(EXPR defaults "${defaults} + 1")
+      string(JSON speedup GET "${json}" sweep scenes 0 results ${g} settings ${i}
+             speedup_over_default)
+      if(NOT value EQUAL want OR NOT speedup MATCHES "^1(\\.0*)?$")
+        message(FATAL_ERROR "bench.json: ${name}: default setting ${value} (module default "
+                            "${want}) has speed-up ${speedup} over itself")
+      endif()
+    endif()
+    if(isFastest)
+      math(EXPR fastest "${fastest} + 1")
+      if(NOT value EQUAL fastestValue)
+        message(FATAL_ERROR "bench.json: ${name}: fastest ${fastestValue} but ${value} marked")
+      endif()
+    endif()
+  endforeach()
+  if(NOT defaults EQUAL 1 OR NOT fastest EQUAL 1)
+    message(FATAL_ERROR "bench.json: ${name}: ${defaults} default and ${fastest} fastest "
+                        "settings, expected one each")
+  endif()
+endforeach()
+message(STATUS "gnomon-bench --sweep-defaults smoke run: ok")
