@@ -42,7 +42,10 @@ std::string settingLabel(const SweepSetting& s) {
         text += " (default)";
     else if (s.fastest)
         text += " (fastest)";
-    if (s.ran && s.applied != s.value) text += ", used " + std::to_string(s.applied);
+    if (s.ran && s.applied == 0)
+        text += ", light culled";
+    else if (s.ran && s.applied != s.value)
+        text += ", used " + std::to_string(s.applied);
     return text;
 }
 
@@ -69,7 +72,8 @@ void writeHeader(std::ostream& out, const SweepResults& r) {
            "scene and thread count by that ratio is in bold. Traced shadow rays: the shadow "
            "queries of a frame that needed an any-hit ray (FrameStats::shadowRaysTraced; the "
            "cell minimum or facing decided the rest). \"used N\": the module ran another value "
-           "(clamped, or halved to fit Options::maxGridReferences).\n\n";
+           "(clamped, or halved to fit Options::maxGridReferences); \"light culled\": the "
+           "swept light reached no visible surface, so its grid was never built.\n\n";
 }
 
 void writeParameter(std::ostream& out, const SweepResults& r, SweepParameter p) {
