@@ -35,9 +35,10 @@ struct ShadowBatches {
         return -1;
     }
 
+    // The slot holding `cell`'s open batch, opened (in an empty slot, else by testing the
+    // round-robin victim) when there is none.
     template <class Test>
-    void add(std::uint32_t cell, const float (&ray)[kFloats], std::uint32_t exclude,
-             std::uint32_t pixel, Test&& test) {
+    int open(std::uint32_t cell, Test&& test) {
         int i = find(cell);
         if (i < 0) {
             i = find(kEmpty);
@@ -48,13 +49,39 @@ struct ShadowBatches {
             }
             slot[i].cell = keys[i] = cell;
         }
-        Slot& b = slot[i];
-        for (int k = 0; k < kFloats; ++k)
-            b.ray[k][b.count] = ray[k];
-        b.exclude[b.count] = exclude, b.pixel[b.count] = pixel;
-        if (++b.count == std::uint32_t(N)) {
-            test(b);
-            keys[i] = kEmpty;
+        return i;
+    }
+
+    /// The traced lanes (`lanes`) of N consecutive pixels from `pixel` join their cells'
+    /// batches in lane order. A run of lanes in one cell searches the slots once: a light cell
+    /// spans several pixels, so that is the common case (the search per lane was ~10% of the
+    /// shadow kernel). Batches fill and are tested exactly as with one search per lane.
+    template <class Test>
+    void addLanes(typename Simd<N>::I lanes, typename Simd<N>::U cells,
+                  const typename Simd<N>::F (&rays)[kFloats], typename Simd<N>::U excluded,
+                  std::uint32_t pixel, Test&& test) {
+        std::uint32_t cell[N], exclude[N];
+        float ray[kFloats][N];
+        std::memcpy(cell, &cells, sizeof cell);
+        std::memcpy(exclude, &excluded, sizeof exclude);
+        std::memcpy(ray, rays, sizeof ray);
+        int open = -1;
+        std::uint32_t openCell = kEmpty;
+        for (std::uint32_t m = Simd<N>::bits(lanes); m != 0; m &= m - 1) {
+            const int i = __builtin_ctz(m);
+            if (cell[i] != openCell || open < 0) {
+                open = this->open(cell[i], test);
+                openCell = cell[i];
+            }
+            Slot& b = slot[open];
+            for (int k = 0; k < kFloats; ++k)
+                b.ray[k][b.count] = ray[k][i];
+            b.exclude[b.count] = exclude[i], b.pixel[b.count] = pixel + std::uint32_t(i);
+            if (++b.count == std::uint32_t(N)) {
+                test(b);
+                keys[open] = kEmpty;
+                open = -1;
+            }
         }
     }
     template <class Test>

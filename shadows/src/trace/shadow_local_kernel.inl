@@ -173,12 +173,8 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
                     return grid.cellTrianglesAt(S::lane(U(cell), i)).size();
                 });
             if (S::any(trace)) {
-                for (int i = 0; i < N; ++i) {
-                    if (!S::lane(U(trace), i)) continue;
-                    const float ray[3] = {S::lane(qx, i), S::lane(qy, i), S::lane(qz, i)};
-                    batches.add(S::lane(U(cell), i), ray, S::lane(ids, i), p + std::uint32_t(i),
-                                test);
-                }
+                const F ray[3] = {qx, qy, qz};
+                batches.addLanes(trace, U(cell), ray, ids, p, test);
             }
         }
     }

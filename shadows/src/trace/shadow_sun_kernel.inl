@@ -130,13 +130,8 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
                     rec, p, count, surface, S::andNot(open, surface), early, trace,
                     [&](int i) { return grid.cellTriangles(S::lane(U(cell), i)).size(); });
             if (S::any(trace)) {
-                for (int i = 0; i < N; ++i) {
-                    if (!S::lane(U(trace), i)) continue;
-                    const float ray[5] = {S::lane(x, i), S::lane(yy, i), S::lane(z, i),
-                                          S::lane(pu, i), S::lane(pv, i)};
-                    batches.add(S::lane(U(cell), i), ray, S::lane(ids, i), p + std::uint32_t(i),
-                                test);
-                }
+                const F ray[5] = {x, yy, z, pu, pv};
+                batches.addLanes(trace, U(cell), ray, ids, p, test);
             }
         }
     }
