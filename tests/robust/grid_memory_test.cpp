@@ -59,9 +59,10 @@ std::size_t gridBound(const GridShape& g, std::size_t eyeRefs, std::size_t light
         return r;
     };
     for (std::size_t cells : g.lightCells) {
-        // Setup, face rectangles, reference count and the packed distance bound.
+        // Setup, face rectangles, reference count, the packed distance bound and the byte
+        // saying which faces are listed by rows.
         const std::size_t perTriangle = sizeof(detail::LightTriangle) +
-                                        detail::LightGrid::kMaxFaces * sizeof(detail::FaceRect) + 8;
+                                        detail::LightGrid::kMaxFaces * sizeof(detail::FaceRect) + 9;
         bytes += g.triangles * perTriangle + 4 * cells + binSortBound(cells, chargeRefs());
     }
     for (std::size_t cells : g.sunCells) {

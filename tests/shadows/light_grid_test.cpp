@@ -158,15 +158,24 @@ Counts checkGrid(const TestScene& scene, std::size_t lightIndex, std::uint32_t r
             }
         }
     }
-    // Rays aimed at points of every triangle the grid must hold: random interior points and
-    // the corners (a corner ray touches its own triangle only at the boundary: an edge tie).
+    // Rays aimed at points of every triangle the grid must hold: random interior points, the
+    // corners (a corner ray touches its own triangle only at the boundary: an edge tie), and
+    // points 1e-4 inside each edge, where a large triangle's rows of cells end
+    // (grid/light_face_rect.h lightFaceSpans).
     for (std::size_t i = 0; i < tris.size(); ++i) {
         const glm::dvec3 a = tris.vertex(i, 0), b = tris.vertex(i, 1), c = tris.vertex(i, 2);
-        for (int k = 0; k < 6; ++k) {
+        for (int k = 0; k < 12; ++k) {
             glm::dvec3 w;
             if (k < 3) {
                 w = glm::dvec3(0.0);
                 w[k] = 1.0;
+            } else if (k >= 6) {
+                const int e = k % 3;  // the edge opposite vertex e
+                const double along = unit(rng), inside = 1e-4;
+                w = glm::dvec3(0.0);
+                w[(e + 1) % 3] = (1.0 - inside) * along;
+                w[(e + 2) % 3] = (1.0 - inside) * (1.0 - along);
+                w[e] = inside;
             } else {
                 w = glm::dvec3(unit(rng), unit(rng), unit(rng));
                 w /= w.x + w.y + w.z;
