@@ -67,7 +67,7 @@ std::size_t gridBound(const GridShape& g, std::size_t eyeRefs, std::size_t light
     }
     for (std::size_t cells : g.sunCells) {
         // Setup, reference count and a 4-entry cell rectangle per triangle.
-        const std::size_t perTriangle = sizeof(detail::SunTriangle) + 4 + 16;
+        const std::size_t perTriangle = sizeof(detail::SunTriangle) + 4 + 16 + 1;
         bytes += g.triangles * perTriangle + 4 * cells + binSortBound(cells, chargeRefs());
     }
     return bytes;

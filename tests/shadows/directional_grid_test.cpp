@@ -42,9 +42,7 @@ TEST_P(DirectionalGridInvariant, ListsCoverRaysAndBoundDepths) {
             std::size_t rays = 0, crossings = 0, ties = 0, failures = 0;
             std::mt19937 rng(res);
             std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-            for (int k = 0; k < 4000; ++k) {
-                const glm::vec3 p =
-                    box.min + glm::vec3(unit(rng), unit(rng), unit(rng)) * (box.max - box.min);
+            auto check = [&](const glm::vec3& p) {
                 const float pu = grid.projectU(p), pv = grid.projectV(p);
                 const std::uint32_t cell = grid.locate(pu, pv);
                 const auto list = grid.cellTriangles(cell);
@@ -74,7 +72,22 @@ TEST_P(DirectionalGridInvariant, ListsCoverRaysAndBoundDepths) {
                                       << " crosses the ray from (" << p.x << ", " << p.y << ", "
                                       << p.z << ") but is not listed in cell " << cell;
                 }
-            }
+            };
+            for (int k = 0; k < 4000; ++k)
+                check(box.min + glm::vec3(unit(rng), unit(rng), unit(rng)) * (box.max - box.min));
+            // Points downstream of spots 1e-4 inside every triangle edge, where a large
+            // triangle's rows of cells end (DirectionalGrid::rowSpans).
+            const glm::vec3 along = glm::normalize(light.direction);
+            for (std::size_t i = 0; i < tris.size(); ++i)
+                for (int e = 0; e < 3; ++e) {
+                    const float a = unit(rng), inside = 1e-4f;
+                    const glm::vec3& p0 = scene.positions[3 * i + std::size_t((e + 1) % 3)];
+                    const glm::vec3& p1 = scene.positions[3 * i + std::size_t((e + 2) % 3)];
+                    const glm::vec3& opposite = scene.positions[3 * i + std::size_t(e)];
+                    const glm::vec3 q =
+                        (1.0f - inside) * (a * p0 + (1.0f - a) * p1) + inside * opposite;
+                    check(q + 0.25f * along);
+                }
             std::printf(
                 "[directional grid] %s resolution %u: %zu rays, %zu crossings, %zu "
                 "missing at edge ties, %zu failures\n",
