@@ -4,7 +4,9 @@
 // brute-force reference (many lights with ranges, a light budget, culled lights), and a
 // counterfactual (alpha holes show what is behind them).
 
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -119,6 +121,62 @@ TEST(Exactness, FlatSurfaceNeverShadowsItself) {
             EXPECT_GT(surface, n / 3);
             EXPECT_EQ(shadowed, 0u) << "light " << l << " at offset " << offset;
         }
+    }
+}
+
+// An occluder whose plane passes 2^-10 from a point light (docs/robustness.md, "Occluders whose
+// plane passes near a point light"): the light at the origin, a right triangle with 2048-unit
+// legs in the plane y = h = 2^-10, and a wall in the plane x = -1 standing on it, facing the
+// light, seen from just above the occluder's plane. Every coordinate and every product of the plane
+// test is exact in float here. By hand: the segment from a wall point P (|P.z| <= 1/2) to the
+// light crosses the occluder's plane at t = h / P.y, at (-t, h, t P.z), inside the triangle
+// (x + z = t (P.z - 1) <= 0) whenever P.y > h: every wall point above the plane is shadowed.
+// The same for a sun low over +x, whose ray from P runs down to the plane at x ~ -1. The module
+// may leave lit only the band of its shading points' own rounding (~2^-19 of their ~1 unit
+// distance from the light or of the receivers' extent, plus their depth error); an allowance
+// scaled with the occluder's size (2^-19 x 1024 = 2^-9 beyond the plane) left the rows up to
+// P.y = 3 h lit.
+TEST(Exactness, OccluderPlaneNearTheLightShadowsEverythingBeyondIt) {
+    const float h = 0x1p-10f;
+    TestScene s;
+    s.positions = {{-1024.0f, h, -1024.0f}, {1024.0f, h, -1024.0f}, {-1024.0f, h, 1024.0f}};
+    s.flags = {0};
+    s.add(grid({-1.0f, h, -0.5f}, {0.0f, 0.0f, 1.0f}, {0.0f, 0x1p-6f - h, 0.0f}, 4, 1), false);
+    const std::vector<Light> lights = {pointLight({0.0f, 0.0f, 0.0f}),
+                                       sunLight({-0.5f, 1.0f, 0.0f})};
+    // Pitched up by 0.6 degrees, so that the view frustum (whose contents bound a sun's
+    // receivers, and so its offset) holds the wall and not the far reaches of the occluder.
+    Camera cam = view({-0.5f, 0.001f, 0.0f}, {-1.0f, 0.001f + 0.0052360f, 0.0f}, 1.0f);
+    cam.width = 24;
+    cam.height = 96;
+    SerialScheduler serial;
+    const ModuleFrame m = renderWithModule(s.input(), cam, lights, Options{}, serial);
+    ASSERT_TRUE(m.result.ok()) << m.result.message;
+    const std::optional<reference::PixelCamera> pc = reference::makePixelCamera(cam);
+    ASSERT_TRUE(pc);
+    // Well beyond the module's own rounding (~1e-6 here), well inside the old band (2^-9).
+    const double band = 0x1p-16;
+    const std::size_t n = std::size_t(cam.width) * cam.height;
+    for (std::size_t l = 0; l < lights.size(); ++l) {
+        std::size_t decided = 0, inOldBand = 0, leaks = 0;
+        for (std::uint32_t y = 0; y < cam.height; ++y)
+            for (std::uint32_t x = 0; x < cam.width; ++x) {
+                const std::size_t i = std::size_t(y) * cam.width + x;
+                if (m.ids[i] == 0 || m.ids[i] == kNoTriangle) continue;  // not the wall
+                const glm::dvec3 d = pc->direction(x, y);
+                const glm::dvec3 p = pc->eye + ((-1.0 - pc->eye.x) / d.x) * d;  // on x = -1
+                if (!(p.y > double(h) + band) || std::abs(p.z) > 0.5) continue;
+                ++decided;
+                inOldBand += p.y < 3.0 * double(h);
+                if (m.masks[l * n + i] != kShadowed && ++leaks <= 5) {
+                    ADD_FAILURE() << "light " << l << ": pixel (" << x << ", " << y
+                                  << ") sees the wall " << p.y - double(h)
+                                  << " beyond the occluder's plane and is not shadowed";
+                }
+            }
+        EXPECT_GT(inOldBand, 100u) << "light " << l << ": the view misses the band it tests";
+        EXPECT_GT(decided, n / 2) << "light " << l;
+        EXPECT_EQ(leaks, 0u) << "light " << l << " of " << decided << " wall pixels";
     }
 }
 

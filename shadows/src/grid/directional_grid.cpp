@@ -9,6 +9,7 @@
 #include "geometry/alpha_sample.h"
 #include "geometry/hit_offset.h"
 #include "geometry/min_num.h"
+#include "geometry/plane_rounding.h"
 #include "geometry/triangle_setup.h"
 
 namespace gnomon::detail {
@@ -113,19 +114,19 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
             if (empty_) continue;
             const glm::vec3* v = input.positions + 3 * i;
             if (isUnusableTriangle(v[0], v[1], v[2])) continue;
-            const glm::vec3 normal = glm::cross(v[1] - v[0], v[2] - v[0]);
+            const RoundedPlane plane = roundedPlane(v[0], v[1], v[2]);
+            const glm::vec3 normal = plane.normal;
             const float nw = glm::dot(normal, w_);
             // nw < 0: the light sees the front face. Closed meshes keep only back faces.
             const bool alpha = hasAlpha(input, std::uint32_t(i));
             const bool closed = input.flags && (input.flags[i] & kTriangleClosed) && !alpha;
             if (!(nw != 0.0f) || !std::isfinite(nw) || (closed && nw < 0.0f)) continue;
-            float pu[3], pv[3], depth = INFINITY, scale = 0.0f, reach = 0.0f;
+            float pu[3], pv[3], depth = INFINITY, scale = 0.0f;
             for (int k = 0; k < 3; ++k) {
                 pu[k] = projectU(v[k]);
                 pv[k] = projectV(v[k]);
                 depth = std::fmin(depth, glm::dot(w_, v[k]));
                 scale = std::fmax(scale, maxAbs(v[k]));
-                reach = std::fmax(reach, maxAbs(v[k] - centre));
             }
             // Entirely downstream of every receiver: it can shadow nothing visible.
             if (depth > maxDepth) continue;
@@ -154,9 +155,22 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
             }
             t.normal = nw > 0.0f ? normal : -normal;
             t.v0 = v[0];
-            // |P - v0| <= |P - centre| + |v0 - centre|: this triangle's share of the test's
-            // rounding; the query's share is in the shading point's offset.
-            t.slack = kTestRounding * reach * glm::length(normal);
+            // The kernel's up = fl(n . fl(P - v0)) errs by at most gamma(4) sum_i |n_i| |P_i -
+            // v0_i| from the exact n . (P - v0), and |P_i - v0_i| <= |P_i - c_i| + |v0_i - c_i|
+            // for the receivers' centre c: the first part is the query's share, in the shading
+            // point's offset (kTestRounding x the receivers' extent); the second is this
+            // triangle's, taken per component so that it scales with the actual products (an
+            // occluder in a plane of constant y adds only its |n_y| |v0_y - c_y|, however wide
+            // it is). The float plane through v0 with normal n is within plane.tilt of the
+            // exact one on the triangle (geometry/plane_rounding.h), which is where a crossing
+            // near P lies; farther upstream the rest scales the crossing's distance and keeps
+            // its sign unless the light is within rounding of edge-on. The sum is evaluated in
+            // double and rounded up, so slack bounds everything but the query's share.
+            double share = 0.0;
+            for (int k = 0; k < 3; ++k)
+                share +=
+                    std::fabs(double(normal[k])) * std::fabs(double(v[0][k]) - double(centre[k]));
+            t.slack = floatAtLeast((double(gamma(4)) * share + plane.tilt) * (1.0 + 0x1p-20));
             t.minDepth = depth - kDepthRounding * scale;
 
             std::uint32_t* r = rect_.data() + 4 * i;

@@ -35,7 +35,7 @@ struct SunTriangle {
     float du[3], dv[3];
     glm::vec3 normal;
     glm::vec3 v0;
-    float slack;     ///< rounding bound of normal . (P - v0) from v0's side (hit_offset.h)
+    float slack;     ///< rounding bound of normal . (P - v0) but P's share (directional_grid.cpp)
     float minDepth;  ///< lower bound of direction . x over the triangle
 };
 

@@ -11,6 +11,7 @@
 #include "geometry/hit_offset.h"
 #include "geometry/min_num.h"
 #include "geometry/near_clip.h"
+#include "geometry/plane_rounding.h"
 #include "geometry/point_triangle_distance.h"
 #include "geometry/triangle_setup.h"
 #include "grid/spot_cone.h"
@@ -175,14 +176,40 @@ void LightGrid::setupTriangles(const TriangleInput& input, bool cube, TaskSchedu
                     count(0, fc);
                 }
                 if (refs == 0) continue;
+                // The plane of the "t < 1" test, oriented on its own (the edges keep the sign
+                // of s.det, as they always did). The kernel calls a ray q blocked when
+                // fl(q . n) > t.det. With A = v0 - light and N the exact normal, the exact test
+                // is q . N > A . N, and
+                //   q . n - A . n = (q - A) . N + (q - A) . (n - N).
+                // Near the plane (the only place rounding can decide) the crossing x = t q lies
+                // on the triangle, where |(x - A) . (n - N)| <= plane.tilt
+                // (geometry/plane_rounding.h); farther along the ray the rest is a relative
+                // change of (q - x) . N, which keeps its sign (an end tie otherwise). A and the
+                // dot product with the float n are evaluated in double: det is within
+                // kDoubleRounding x magnitude of A . n, and the sums and the rounding to float
+                // are rounded upwards. So t.det >= |A . n| + |(x - A) . (n - N)|: a ray the
+                // exact plane test calls lit by more than the shading point's own rounding
+                // (fl(q . n) against q . n, covered by its offset: geometry/hit_offset.h) is
+                // lit, and one beyond the plane by more than (t.det - |A . N|) / |N| plus that
+                // rounding is blocked. Every term scales with the operands' actual products, so
+                // a plane passing near the light no longer widens the band with the occluder's
+                // size (it did, by kTestRounding x the largest coordinate: docs/robustness.md).
+                const RoundedPlane plane = roundedPlane(v[0], v[1], v[2]);
+                const glm::dvec3 a = glm::dvec3(v[0]) - glm::dvec3(position_);
+                const glm::dvec3 n(plane.normal);
+                const double det = (a.x * n.x + a.y * n.y) + a.z * n.z;
+                const double magnitude =
+                    (std::fabs(a.x * n.x) + std::fabs(a.y * n.y)) + std::fabs(a.z * n.z);
+                const float planeDet =
+                    floatAtLeast((std::fabs(det) + kDoubleRounding * magnitude + plane.tilt) *
+                                 (1.0 + kDoubleRounding));
+                if (!std::isfinite(planeDet)) continue;
                 refCount_[i] = refs;
                 LightTriangle& t = setup_[i];
                 for (int k = 0; k < 3; ++k)
                     t.edge[k] = sign * s.n[k];
-                t.normal = sign * s.normal;
-                // det = a . normal rounds (with a's own rounding) by gamma(4) |a| |normal|; the
-                // test's other side, q . normal, is covered by the shading point's offset.
-                t.det = std::fabs(s.det) + kTestRounding * scale * glm::length(s.normal);
+                t.normal = det < 0.0 ? -plane.normal : plane.normal;
+                t.det = planeDet;
                 // Shrunk by a bound on its own rounding (relative to the coordinates' size, since
                 // the closest point is computed from them), so the stored value stays a lower
                 // bound.

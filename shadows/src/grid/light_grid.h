@@ -27,13 +27,15 @@ struct LightFace {
 
 /// Light-relative setup of an inserted triangle: for a ray q (from the light to the shading
 /// point, unnormalised) edge i gives q . edge[i]; the ray's line hits the triangle iff all three
-/// are >= 0 and q . normal > 0, at t = det / (q . normal). Pre-multiplied by the sign of det
-/// (geometry/triangle_setup.h explains the separate plane).
+/// are >= 0 and q . normal > 0, at t = det / (q . normal). The edges are pre-multiplied by the
+/// sign of det (geometry/triangle_setup.h explains the separate plane), the plane by its own
+/// (geometry/plane_rounding.h: the normal is rounded once from double).
 struct LightTriangle {
     glm::vec3 edge[3];
     glm::vec3 normal;
-    /// |a . normal| with a relative to the light, > 0, plus a bound on the rounding of the
-    /// test (geometry/hit_offset.h): a crossing that close to the shading point is ignored.
+    /// |a . normal| with a relative to the light, plus a bound on the rounding of the plane
+    /// from the actual operands (LightGrid::setupTriangles): a crossing within it of the shading
+    /// point is ignored.
     float det;
     float minDistance;  ///< lower bound of the distance from the light to the triangle
 };
