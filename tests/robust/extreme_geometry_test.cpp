@@ -98,8 +98,9 @@ TEST(ExtremeGeometry, SceneAroundOneMillionFromTheOrigin) {
         // is a tie to it. Counted instead, by kind: mismatches within a pixel of a reference
         // shadow boundary (a boundary moved by the point's rounding), false light next to an
         // occluder (the shadow ray starts a rounding bound, ~0.7 here, off the surface), and
-        // false shadow with no occluder at all (docs/robustness.md: the spot cone re-tested at
-        // the offset point). Only the total is held to a limit until the last kind is fixed.
+        // false shadow with no occluder at all, which must not happen: the spot cone is decided
+        // on the unmoved point (it was once tested again at the offset point, which shadowed the
+        // band between the two). The total is held to a limit.
         SerialScheduler serial;
         const ModuleFrame m = renderWithModule(s.input(), cam, s.lights, {}, serial);
         ASSERT_TRUE(m.result.ok()) << m.result.message;
@@ -140,6 +141,7 @@ TEST(ExtremeGeometry, SceneAroundOneMillionFromTheOrigin) {
                 "a boundary, %zu false light, %zu false shadow without an occluder\n",
                 label.c_str(), l, compared, mismatches, nearBoundary, falseLight, falseShadow);
             EXPECT_LE(mismatches, compared / 10) << label << " light " << l;
+            EXPECT_EQ(falseShadow, 0u) << label << " light " << l;
         }
     }
 }

@@ -4,6 +4,7 @@
 // brute-force reference (many lights with ranges, a light budget, culled lights), and a
 // counterfactual (alpha holes show what is behind them).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -178,6 +179,61 @@ TEST(Exactness, OccluderPlaneNearTheLightShadowsEverythingBeyondIt) {
         EXPECT_GT(decided, n / 2) << "light " << l;
         EXPECT_EQ(leaks, 0u) << "light " << l << " of " << decided << " wall pixels";
     }
+}
+
+// A grazing shadow ray and an occluder just above the surface (fuzz_grid_trace found it:
+// tests/fuzz_corpus/grid_trace/false_light_near_shared_vertex). Pixel (2, 5) sees triangle 1
+// at P ~ (-0.1136, -0.1135, -0.1248), 0.016 from the vertex (-1/8, -1/8, -1/8) it shares with
+// triangle 2; the light is 1.5 degrees above triangle 1's plane (cos 0.027). By hand (the
+// numbers below are recomputed in double): the segment from P to the light crosses triangle 2
+// at 2.05e-5 of its length (2.2e-4 from P), well inside it (barycentrics
+// 0.088, 0.910, 0.0017), and P lies 1.8e-4 beyond triangle 2's plane, ten times the shading
+// point's offset, so float decides it: shadowed. The module used to move the ray's start 16
+// offset distances (2.9e-4) along the ray at grazing light, past that crossing, and said lit.
+TEST(Exactness, GrazingShadowRayFindsAnOccluderJustAboveItsSurface) {
+    TestScene s;
+    s.positions = {{0.125f, 0.0f, 0.0f},  {0.0f, -8.0f, 8.0f},         {0.0f, 14.25f, -9.0f},
+                   {3.75f, 6.625f, 0.0f}, {11.125f, -0.125f, -0.125f}, {-0.125f, -0.125f, -0.125f},
+                   {0.0f, 0.0f, -0.125f}, {-0.125f, -0.125f, -0.125f}, {0.125f, 0.0f, 0.0f},
+                   {0.0f, -8.0f, 8.0f},   {0.0f, 0.0f, 7.875f},        {2.0f, -1.0f, 0.0f}};
+    s.flags = {0, 0, 0, 0};
+    const std::vector<Light> lights = {pointLight({5.75f, -9.375f, 0.0f})};
+    Camera cam = view({-0.125f, -0.125f, 0.0f}, {0.0f, -0.125f, -0.125f}, 110.0f);
+    cam.width = cam.height = 12;
+    Options o;
+    o.eyeTileSize = 4;
+    o.cubeFaceResolution = 12;
+
+    // The expectation, from the pixel ray (CONTRACT.md) and the two triangles only.
+    const std::optional<reference::PixelCamera> pc = reference::makePixelCamera(cam);
+    ASSERT_TRUE(pc);
+    auto vertex = [&](int tri, int k) { return glm::dvec3(s.positions[3 * tri + k]); };
+    auto plane = [&](int tri) {
+        return glm::cross(vertex(tri, 1) - vertex(tri, 0), vertex(tri, 2) - vertex(tri, 0));
+    };
+    const glm::dvec3 d = pc->direction(2, 5), n1 = plane(1), n2 = glm::normalize(plane(2));
+    const glm::dvec3 p =
+        pc->eye + (glm::dot(vertex(1, 0) - pc->eye, n1) / glm::dot(d, n1)) * d;  // on triangle 1
+    const glm::dvec3 toLight = glm::dvec3(lights[0].position) - p;
+    const double along = glm::dot(vertex(2, 0) - p, n2) / glm::dot(toLight, n2);
+    const glm::dvec3 x = p + along * toLight;  // where the segment crosses triangle 2's plane
+    const glm::dvec3 a = vertex(2, 0), b = vertex(2, 1), c = vertex(2, 2);
+    const double area = glm::dot(glm::cross(b - a, c - a), n2);
+    const glm::dvec3 w(glm::dot(glm::cross(b - x, c - x), n2) / area,
+                       glm::dot(glm::cross(c - x, a - x), n2) / area,
+                       glm::dot(glm::cross(a - x, b - x), n2) / area);
+    EXPECT_GT(along, 1.5e-5);                            // between P and the light,
+    EXPECT_LT(along, 1.0);                               // beyond kEndTie from P,
+    EXPECT_GT(std::min(w.x, std::min(w.y, w.z)), 1e-3);  // inside triangle 2,
+    EXPECT_GT(std::abs(glm::dot(p - a, n2)), 1e-4);      // and P far beyond its plane
+    EXPECT_LT(std::abs(glm::dot(glm::normalize(n1), glm::normalize(toLight))), 0.03);  // grazing
+
+    SerialScheduler serial;
+    const ModuleFrame m = renderWithModule(s.input(), cam, lights, o, serial);
+    ASSERT_TRUE(m.result.ok()) << m.result.message;
+    const std::size_t i = 5 * cam.width + 2;
+    ASSERT_EQ(m.ids[i], 1u);
+    EXPECT_EQ(m.masks[i], kShadowed);
 }
 
 // Many lights at once, each with its own grid: ranged point lights (some reaching nothing

@@ -32,8 +32,15 @@ inline float interpolationError(const glm::vec3& n, const glm::vec2& b, const gl
 
 /// Relative rounding of an occlusion test (light-relative differences and dot products of
 /// three terms: below gamma(5) each side) with a factor two for the two sides of the
-/// comparison and sqrt(3) from max-norms to lengths, rounded up to a power of two.
+/// comparison and sqrt(3) from max-norms to lengths, rounded up to a power of two. The soft
+/// path's offset (both sides, trace/soft_tile.cpp).
 inline constexpr float kTestRounding = 32.0f * kUnitRoundoff;
+/// The query's side alone: gamma(5) sqrt(3) rounded up to a power of two. The hard-shadow
+/// kernels (trace/shadow_local_kernel.inl, shadow_sun_kernel.inl) offset by this much of the
+/// test's scale, since their grids bound the triangle's side of each test from its own
+/// operands (grid/light_grid.cpp, grid/directional_grid.cpp): a point d off an occluder's
+/// plane on the light's side is then never found beyond it.
+inline constexpr float kQueryRounding = 16.0f * kUnitRoundoff;
 
 /// The offset distance for a hit with interpolation error `pointError`, coordinates of
 /// magnitude `pointScale` (max-norm of the point: the offset's own addition rounds by that
@@ -42,9 +49,15 @@ inline float hitOffset(float pointError, float pointScale, float testScale) {
     return pointError + 4.0f * kUnitRoundoff * pointScale + kTestRounding * testScale;
 }
 
-/// Along the ray, at most this many offset distances: beyond that (light within ~3.6 degrees
-/// of the surface's plane) the rest of the clearance is taken along the normal.
-inline constexpr float kMaxAlongRay = 16.0f;
+/// Along the ray, at most this many offset distances: beyond that (light within ~14.5 degrees
+/// of the surface's plane) the rest of the clearance is taken along the normal. The move along
+/// the ray skips whatever crosses it there, so it must stay within the reference's end tie
+/// (tests/shadows/tie_policy.h, kEndTie = 1e-5 of the segment): 4 x the query's share
+/// (kQueryRounding x |q|) is 3.8e-6 of it. At 16 (with twice the offset) a grazing ray skipped
+/// an occluder crossing it 2e-5 of the segment from the point, with the point 1.8e-4 beyond
+/// the occluder's plane (tests/fuzz_corpus/grid_trace/false_light_near_shared_vertex). A move
+/// along the normal turns the ray by at most d / |q| ~ kQueryRounding, below the edge tie.
+inline constexpr float kMaxAlongRay = 4.0f;
 
 /// The shadow ray's start: p moved off its plane (unit normal n, on the light's side) by at
 /// least `d`. The move is along the ray towards the light (unit `toLight`), so the ray keeps

@@ -158,7 +158,7 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
             // The kernel's up = fl(n . fl(P - v0)) errs by at most gamma(4) sum_i |n_i| |P_i -
             // v0_i| from the exact n . (P - v0), and |P_i - v0_i| <= |P_i - c_i| + |v0_i - c_i|
             // for the receivers' centre c: the first part is the query's share, in the shading
-            // point's offset (kTestRounding x the receivers' extent); the second is this
+            // point's offset (kQueryRounding x the receivers' extent); the second is this
             // triangle's, taken per component so that it scales with the actual products (an
             // occluder in a plane of constant y adds only its |n_y| |v0_y - c_y|, however wide
             // it is). The float plane through v0 with normal n is within plane.tilt of the

@@ -127,12 +127,13 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
             I trace = lane & 0, cell = lane & 0, early = lane & 0;
             F qx = S::splat(0.0f), qy = qx, qz = qx;
             if (S::any(open)) {
-                // hitOffset(pointError, maxAbs(point), maxAbs(q0)), then shadowRayStart.
+                // hitOffset(pointError, maxAbs(point), maxAbs(q0)) with the query's share of the
+                // test rounding only (kQueryRounding), then shadowRayStart.
                 const F pointScale = S::max(S::abs(px), S::max(S::abs(py), S::abs(pz)));
                 const F testScale = S::max(S::abs(qx0), S::max(S::abs(qy0), S::abs(qz0)));
                 const F d =
                     (S::load(s.pointError.data() + p) + (4.0f * kUnitRoundoff) * pointScale) +
-                    kTestRounding * testScale;
+                    kQueryRounding * testScale;
                 const F len = S::sqrt(len2);
                 const F tx = -qx0 / len, ty = -qy0 / len, tz = -qz0 / len;
                 const F cosine = (nx * tx + ny * ty) + nz * tz;

@@ -107,11 +107,12 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
             I trace = lane & 0, cell = lane & 0, early = lane & 0;
             F x = S::splat(0.0f), yy = x, z = x, pu = x, pv = x;
             if (S::any(open)) {
-                // hitOffset(pointError, maxAbs(point), testScale), then shadowRayStart to -w.
+                // hitOffset(pointError, maxAbs(point), testScale) with the query's share of the
+                // test rounding only (kQueryRounding), then shadowRayStart to -w.
                 const F pointScale = S::max(S::abs(px), S::max(S::abs(py), S::abs(pz)));
                 const F d =
                     (S::load(s.pointError.data() + p) + (4.0f * kUnitRoundoff) * pointScale) +
-                    kTestRounding * testScale;
+                    kQueryRounding * testScale;
                 const float tx = -w.x, ty = -w.y, tz = -w.z;
                 const F cosine = (nx * tx + ny * ty) + nz * tz;
                 const F along = S::min(d / cosine, kMaxAlongRay * d);
