@@ -49,15 +49,18 @@ inline float hitOffset(float pointError, float pointScale, float testScale) {
     return pointError + 4.0f * kUnitRoundoff * pointScale + kTestRounding * testScale;
 }
 
-/// Along the ray, at most this many offset distances: beyond that (light within ~14.5 degrees
+/// Along the ray, at most this many offset distances: beyond that (light within ~7.2 degrees
 /// of the surface's plane) the rest of the clearance is taken along the normal. The move along
 /// the ray skips whatever crosses it there, so it must stay within the reference's end tie
-/// (tests/shadows/tie_policy.h, kEndTie = 1e-5 of the segment): 4 x the query's share
-/// (kQueryRounding x |q|) is 3.8e-6 of it. At 16 (with twice the offset) a grazing ray skipped
-/// an occluder crossing it 2e-5 of the segment from the point, with the point 1.8e-4 beyond
-/// the occluder's plane (tests/fuzz_corpus/grid_trace/false_light_near_shared_vertex). A move
-/// along the normal turns the ray by at most d / |q| ~ kQueryRounding, below the edge tie.
-inline constexpr float kMaxAlongRay = 4.0f;
+/// (tests/shadows/tie_policy.h, kEndTie = 1e-5 of the segment, or of the scene for a sun):
+/// 8 x the query's share (kQueryRounding x |q|, or x the receivers' extent) is 7.6e-6 of it.
+/// At 16 (with twice the offset) a grazing ray skipped an occluder crossing it 2e-5 of the
+/// segment from the point, with the point 1.8e-4 beyond the occluder's plane
+/// (tests/fuzz_corpus/grid_trace/false_light_near_shared_vertex). The move along the normal
+/// shifts the ray sideways instead, by up to the offset, which for a sun (offset relative to
+/// the receivers' extent) can exceed the reference's edge tie: at 4 the fuzzer found such
+/// false shadows under suns 7-14 degrees above a surface, at 8 none in the same inputs.
+inline constexpr float kMaxAlongRay = 8.0f;
 
 /// The shadow ray's start: p moved off its plane (unit normal n, on the light's side) by at
 /// least `d`. The move is along the ray towards the light (unit `toLight`), so the ray keeps
