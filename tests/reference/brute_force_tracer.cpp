@@ -6,6 +6,7 @@
 #include <functional>
 #include <thread>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 namespace gnomon::reference {
@@ -189,11 +190,26 @@ glm::dvec3 OriginView::barycentric(std::size_t tri, const glm::dvec3& d) const {
 }
 
 double OriginView::crossingCondition(std::size_t tri) const {
-    const double plane = std::abs(entries_[tri].planeDistance);
+    const Entry& e = entries_[tri];
+    const double plane = std::abs(e.planeDistance);
+    if (!(plane > 0.0)) return kInf;
+    // A float normal rounded once per component is off by ~eps |n_i| in each, plus ~eps^2 of
+    // the products it is the difference of (m_i / |N|, large only for slivers whose normal
+    // component cancels), so the plane's distance from the origin is known to
+    // ~eps x sum_i |v_i| (|n_i| + 2^-26 m_i / |N|) at a vertex v, not to eps x |v|: an occluder
+    // in a plane of constant y is placed to ~eps of its own height however wide it is.
+    const glm::dvec3 v0 = triangles_->vertex(tri, 0);
+    const glm::dvec3 e1 = glm::abs(triangles_->vertex(tri, 1) - v0);
+    const glm::dvec3 e2 = glm::abs(triangles_->vertex(tri, 2) - v0);
+    const glm::dvec3 m(e1.y * e2.z + e1.z * e2.y, e1.z * e2.x + e1.x * e2.z,
+                       e1.x * e2.y + e1.y * e2.x);
+    const double length =
+        glm::length(glm::cross(triangles_->vertex(tri, 1) - v0, triangles_->vertex(tri, 2) - v0));
+    const glm::dvec3 weight = glm::abs(e.normal) + (0x1p-26 / length) * m;
     double extent = 0.0;
     for (int k = 0; k < 3; ++k)
-        extent = std::max(extent, glm::length(triangles_->vertex(tri, k) - origin_));
-    return plane > 0.0 ? std::max(1.0, extent / plane) : kInf;
+        extent = std::max(extent, glm::dot(glm::abs(triangles_->vertex(tri, k) - origin_), weight));
+    return std::max(1.0, extent / plane);
 }
 
 ParallelView::ParallelView(const Triangles& triangles, const glm::dvec3& travel, double scale)

@@ -100,9 +100,11 @@ public:
     /// Barycentric weights (v0, v1, v2) of the line's crossing of the triangle's plane.
     glm::dvec3 barycentric(std::size_t tri, const glm::dvec3& d) const;
     /// How much rounding moves the crossing of the triangle's plane along a ray from the
-    /// origin, relative to the crossing's distance: the farthest vertex's distance from the
-    /// origin over the plane's (>= 1; t = plane distance / (d . normal), and the plane distance
-    /// is known to ~eps x the vertices' distance). Large when the plane passes near the origin.
+    /// origin, relative to the crossing's distance: the largest sum_i |v_i| |n_i| over the
+    /// vertices v (relative to the origin; n the unit normal, plus a sliver term: see the
+    /// definition) over the plane's distance (>= 1; t = plane distance / (d . normal), and with
+    /// a normal rounded per component the plane distance is known to ~eps x that sum). Large
+    /// when the plane passes near the origin and is tilted away from the axes.
     double crossingCondition(std::size_t tri) const;
     const glm::dvec3& origin() const { return origin_; }
     std::size_t size() const { return entries_.size(); }

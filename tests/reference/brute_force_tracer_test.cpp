@@ -308,22 +308,21 @@ TEST(TraceShadow, OccluderCloseToThePointIsAnEndTie) {
     const ShadowHit sh = traceShadow(fromLight, s.tris, light, s.eye, s.hit);
     EXPECT_TRUE(sh.occluded);
     EXPECT_EQ(sh.occluder, 2u);
-    // 1e-4 of the segment, over the occluder's crossing condition: its farthest vertex from
-    // the light over the light's height above its plane y = 1e-3, ~14.14 / 10 = 1.414.
-    double extent = 0.0;
-    for (const glm::dvec3& o : occluder)
-        extent = std::max(extent, glm::length(o - l));
-    EXPECT_NEAR(extent / (10.0 - 1e-3), std::sqrt(2.0), 1e-4);
-    EXPECT_NEAR(sh.endMargin, 1e-4 / (extent / (10.0 - 1e-3)), 1e-9);
+    // 1e-4 of the segment, over the occluder's crossing condition: a horizontal plane, whose
+    // normal (0, 1, 0) rounds exactly, so sum_i |v_i - l_i| |n_i| at its vertices is the light's
+    // height above it and the condition is 1 (times 1 + 2^-26, the sliver term with m_y = |N|).
+    EXPECT_NEAR(fromLight.crossingCondition(2), 1.0 + 0x1p-26, 1e-12);
+    EXPECT_NEAR(sh.endMargin, 1e-4 / (1.0 + 0x1p-26), 1e-9);
 }
 
-TEST(TraceShadow, OccluderMuchWiderThanItsDistanceFromTheLightIsAnEndTie) {
+TEST(TraceShadow, WideOccluderInAnAxisPlaneIsPlacedToItsOwnHeight) {
     // The segment from the light (1, 10, 0.5) straight down to P = (1, 0, 0.5) crosses a
     // horizontal triangle 2000 wide at y = 1e-3, i.e. at t = 0.9999, 1e-4 of the segment from P.
-    // The crossing t = plane distance / (d . n) is only as good as the plane distance, known to
-    // ~eps x the vertices' distance ~1415 from the light, against 9.999: float places it to
-    // ~eps x 141.5 of the segment, so the end margin is 1e-4 / 141.5 ~ 7e-7 (a fixed threshold
-    // on the raw 1e-4 would call it decided), while the segment is far from every edge.
+    // The crossing t = plane distance / (d . n) is as good as the plane distance. Its normal
+    // (0, 1, 0) is exact in float, so that distance is known to ~eps of the light's height
+    // above it, not of the vertices' distance ~1415 (it once was, when the module's normal and
+    // plane rounded by eps of the occluder's size): the condition is 1 (plus the sliver term
+    // 2^-26 m_y / |N| = 2^-26, as m_y = |N| = 4e6 here) and the margin is the raw 1e-4.
     const std::vector<glm::dvec3> occluder = {
         {-1000, 1e-3, -1000}, {1000, 1e-3, -1000}, {0, 1e-3, 1000}};
     std::vector<glm::dvec3> v = groundQuad();
@@ -331,16 +330,25 @@ TEST(TraceShadow, OccluderMuchWiderThanItsDistanceFromTheLightIsAnEndTie) {
     const Triangles tris = makeTriangles(v, std::vector<std::uint8_t>(v.size() / 3, 0));
     Light light;
     light.position = {1, 10, 0.5};
-    const glm::dvec3 l(light.position);
-    const OriginView fromLight(tris, l);
+    const OriginView fromLight(tris, glm::dvec3(light.position));
     const ShadowHit sh = traceShadow(fromLight, tris, light, {0, 5, 5}, groundHit(kP));
     EXPECT_TRUE(sh.occluded);
     EXPECT_EQ(sh.occluder, 2u);
-    const double extent = glm::length(glm::dvec3(-1000, 1e-3, -1000) - l);  // the farthest
-    EXPECT_NEAR(fromLight.crossingCondition(2), extent / (10.0 - 1e-3), 1e-9);
-    EXPECT_NEAR(sh.endMargin, 1e-4 / (extent / (10.0 - 1e-3)), 1e-12);
-    EXPECT_LT(sh.endMargin, 7.1e-7);
+    EXPECT_NEAR(fromLight.crossingCondition(2), 1.0 + 0x1p-26, 1e-12);
+    EXPECT_NEAR(sh.endMargin, 1e-4 / (1.0 + 0x1p-26), 1e-12);
     EXPECT_EQ(sh.edgeMargin, kMarginCap);
+}
+
+TEST(OriginView, CrossingConditionOfATiltedPlaneNearTheOrigin) {
+    // The plane x + y = 1, 1/sqrt(2) from the origin, through (1000, -999, 0), (-999, 1000, 0)
+    // and (0.5, 0.5, 1000): unit normal (1, 1, 0) / sqrt(2), so the first two vertices give
+    // sum_i |v_i| |n_i| = 1999 / sqrt(2), and the condition is 1999. The sliver term adds
+    // 2^-26 x (|v_x| m_x + |v_y| m_y) / |N| with m_x = m_y = 1.999e6, |N| = 1.999e6 sqrt(2), i.e.
+    // 2^-26 x 1999 / sqrt(2) relative to the plane distance: 1999 x 2^-26 in all.
+    const std::vector<glm::dvec3> v = {{1000, -999, 0}, {-999, 1000, 0}, {0.5, 0.5, 1000}};
+    const Triangles tris = makeTriangles(v, {0});
+    const OriginView fromOrigin(tris, glm::dvec3(0.0));
+    EXPECT_NEAR(fromOrigin.crossingCondition(0), 1999.0 * (1.0 + 0x1p-26), 1e-9);
 }
 
 TEST(TraceShadow, EdgeMarginSeenFromTheLight) {
@@ -400,10 +408,9 @@ TEST(TraceShadow, ClosedSolidCountsByTheFaceItShowsItsBack) {
     const OriginView fromLight(tris, glm::dvec3(light.position));
     const ShadowHit sh = traceShadow(fromLight, tris, light, {0, 5, 5}, groundHit(kP));
     EXPECT_TRUE(sh.occluded);
-    // 5e-5 of the segment over the exit triangle's condition: its farthest vertex
-    // (1.5, 5e-4, 1.3) from the light over the light's height 10 - 5e-4 above it.
-    const double condition = glm::length(glm::dvec3(0.5, 5e-4 - 10, 0.8)) / (10 - 5e-4);
-    EXPECT_NEAR(sh.endMargin, 5e-5 / condition, 1e-12);
+    // 5e-5 of the segment over the exit triangle's condition: horizontal, so 1 + 2^-26 (see
+    // OccluderCloseToThePointIsAnEndTie).
+    EXPECT_NEAR(sh.endMargin, 5e-5 / (1.0 + 0x1p-26), 1e-12);
     EXPECT_EQ(sh.edgeMargin, kMarginCap);
     // Open, the same box is occluding robustly through its top.
     const Triangles open = makeTriangles(v, std::vector<std::uint8_t>(v.size() / 3, 0));

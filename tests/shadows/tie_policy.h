@@ -29,14 +29,14 @@ inline constexpr double kShadowTie = 2e-6;
 /// Occluders within this fraction of the segment from P (or from the light): the module
 /// starts the ray at P moved off its surface by P's error bound and the query's rounding
 /// (shadows/src/geometry/hit_offset.h: 16 ulps of the light-relative coordinates, ~1e-6), and
-/// at grazing light up to kMaxAlongRay = 4 such distances along the ray (~3.8e-6 of the
-/// segment), so an occluder that near P is a tie; 1e-5 leaves a factor 2.6 for the point's own
+/// at grazing light up to kMaxAlongRay = 8 such distances along the ray (~7.6e-6 of the
+/// segment), so an occluder that near P is a tie; 1e-5 leaves a factor 1.3 for the point's own
 /// error. (With the move allowed 16 distances of a twice larger offset, ~3e-5, a grazing ray
 /// skipped a real occluder 2e-5 of the segment from P: fuzz_grid_trace's
 /// false_light_near_shared_vertex, now a seed and a test in shadows/exactness_test.cpp.) The
-/// reference divides ShadowHit::endMargin by the crossing's condition (an occluder much wider
-/// than its plane's distance from the light is placed only to ~eps x that ratio; measured by
-/// fuzz_grid_trace: within 64 eps x ratio), so this one constant serves every occluder.
+/// reference divides ShadowHit::endMargin by the crossing's condition (a tilted occluder much
+/// wider than its plane's distance from the light is placed only to ~eps x that ratio:
+/// OriginView::crossingCondition), so this one constant serves every occluder.
 inline constexpr double kEndTie = 1e-5;
 /// Alpha tests within this many texels of a texel boundary: the module interpolates texture
 /// coordinates in float (~1e-7 relative, i.e. 1e-4 texel on a 1024 texture), the reference in
