@@ -179,6 +179,16 @@ TEST(Exactness, OccluderPlaneNearTheLightShadowsEverythingBeyondIt) {
         EXPECT_GT(decided, n / 2) << "light " << l;
         EXPECT_EQ(leaks, 0u) << "light " << l << " of " << decided << " wall pixels";
     }
+    // The reference agrees for the point light, and now sees this case: its crossing condition
+    // for the occluder is 1 (a plane of constant y), not its width over 2^-10, which made every
+    // crossing an end tie. (Under the sun every pixel is still an end tie to it: a parallel
+    // view measures the crossing's distance from P in units of the scene's size, ~2900 here.)
+    const reference::Frame ref =
+        reference::renderFrame(reference::toDouble(s.input()), cam, lights, 1);
+    const Tally t = compareMask(ref, m, 0, lights[0]);
+    std::printf("[near-light plane] point light: %s\n", t.summary().c_str());
+    EXPECT_EQ(t.beyondTies, 0u) << t.summary();
+    EXPECT_LE(t.tieFraction(), kMaxTieFraction) << t.summary();
 }
 
 // A grazing shadow ray and an occluder just above the surface (fuzz_grid_trace found it:
