@@ -4,7 +4,10 @@
 // brute-force reference (many lights with ranges, a light budget, culled lights), and a
 // counterfactual (alpha holes show what is behind them).
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -120,6 +123,127 @@ TEST(Exactness, FlatSurfaceNeverShadowsItself) {
             EXPECT_EQ(shadowed, 0u) << "light " << l << " at offset " << offset;
         }
     }
+}
+
+// An occluder whose plane passes 2^-10 from a point light (docs/robustness.md, "Occluders whose
+// plane passes near a point light"): the light at the origin, a right triangle with 2048-unit
+// legs in the plane y = h = 2^-10, and a wall in the plane x = -1 standing on it, facing the
+// light, seen from just above the occluder's plane. Every coordinate and every product of the plane
+// test is exact in float here. By hand: the segment from a wall point P (|P.z| <= 1/2) to the
+// light crosses the occluder's plane at t = h / P.y, at (-t, h, t P.z), inside the triangle
+// (x + z = t (P.z - 1) <= 0) whenever P.y > h: every wall point above the plane is shadowed.
+// The same for a sun low over +x, whose ray from P runs down to the plane at x ~ -1. The module
+// may leave lit only the band of its shading points' own rounding (~2^-19 of their ~1 unit
+// distance from the light or of the receivers' extent, plus their depth error); an allowance
+// scaled with the occluder's size (2^-19 x 1024 = 2^-9 beyond the plane) left the rows up to
+// P.y = 3 h lit.
+TEST(Exactness, OccluderPlaneNearTheLightShadowsEverythingBeyondIt) {
+    const float h = 0x1p-10f;
+    TestScene s;
+    s.positions = {{-1024.0f, h, -1024.0f}, {1024.0f, h, -1024.0f}, {-1024.0f, h, 1024.0f}};
+    s.flags = {0};
+    s.add(grid({-1.0f, h, -0.5f}, {0.0f, 0.0f, 1.0f}, {0.0f, 0x1p-6f - h, 0.0f}, 4, 1), false);
+    const std::vector<Light> lights = {pointLight({0.0f, 0.0f, 0.0f}),
+                                       sunLight({-0.5f, 1.0f, 0.0f})};
+    // Pitched up by 0.6 degrees, so that the view frustum (whose contents bound a sun's
+    // receivers, and so its offset) holds the wall and not the far reaches of the occluder.
+    Camera cam = view({-0.5f, 0.001f, 0.0f}, {-1.0f, 0.001f + 0.0052360f, 0.0f}, 1.0f);
+    cam.width = 24;
+    cam.height = 96;
+    SerialScheduler serial;
+    const ModuleFrame m = renderWithModule(s.input(), cam, lights, Options{}, serial);
+    ASSERT_TRUE(m.result.ok()) << m.result.message;
+    const std::optional<reference::PixelCamera> pc = reference::makePixelCamera(cam);
+    ASSERT_TRUE(pc);
+    // Well beyond the module's own rounding (~1e-6 here), well inside the old band (2^-9).
+    const double band = 0x1p-16;
+    const std::size_t n = std::size_t(cam.width) * cam.height;
+    for (std::size_t l = 0; l < lights.size(); ++l) {
+        std::size_t decided = 0, inOldBand = 0, leaks = 0;
+        for (std::uint32_t y = 0; y < cam.height; ++y)
+            for (std::uint32_t x = 0; x < cam.width; ++x) {
+                const std::size_t i = std::size_t(y) * cam.width + x;
+                if (m.ids[i] == 0 || m.ids[i] == kNoTriangle) continue;  // not the wall
+                const glm::dvec3 d = pc->direction(x, y);
+                const glm::dvec3 p = pc->eye + ((-1.0 - pc->eye.x) / d.x) * d;  // on x = -1
+                if (!(p.y > double(h) + band) || std::abs(p.z) > 0.5) continue;
+                ++decided;
+                inOldBand += p.y < 3.0 * double(h);
+                if (m.masks[l * n + i] != kShadowed && ++leaks <= 5) {
+                    ADD_FAILURE() << "light " << l << ": pixel (" << x << ", " << y
+                                  << ") sees the wall " << p.y - double(h)
+                                  << " beyond the occluder's plane and is not shadowed";
+                }
+            }
+        EXPECT_GT(inOldBand, 100u) << "light " << l << ": the view misses the band it tests";
+        EXPECT_GT(decided, n / 2) << "light " << l;
+        EXPECT_EQ(leaks, 0u) << "light " << l << " of " << decided << " wall pixels";
+    }
+    // The reference agrees for the point light, and now sees this case: its crossing condition
+    // for the occluder is 1 (a plane of constant y), not its width over 2^-10, which made every
+    // crossing an end tie. (Under the sun every pixel is still an end tie to it: a parallel
+    // view measures the crossing's distance from P in units of the scene's size, ~2900 here.)
+    const reference::Frame ref =
+        reference::renderFrame(reference::toDouble(s.input()), cam, lights, 1);
+    const Tally t = compareMask(ref, m, 0, lights[0]);
+    std::printf("[near-light plane] point light: %s\n", t.summary().c_str());
+    EXPECT_EQ(t.beyondTies, 0u) << t.summary();
+    EXPECT_LE(t.tieFraction(), kMaxTieFraction) << t.summary();
+}
+
+// A grazing shadow ray and an occluder just above the surface (fuzz_grid_trace found it:
+// tests/fuzz_corpus/grid_trace/false_light_near_shared_vertex). Pixel (2, 5) sees triangle 1
+// at P ~ (-0.1136, -0.1135, -0.1248), 0.016 from the vertex (-1/8, -1/8, -1/8) it shares with
+// triangle 2; the light is 1.5 degrees above triangle 1's plane (cos 0.027). By hand (the
+// numbers below are recomputed in double): the segment from P to the light crosses triangle 2
+// at 2.05e-5 of its length (2.2e-4 from P), well inside it (barycentrics
+// 0.088, 0.910, 0.0017), and P lies 1.8e-4 beyond triangle 2's plane, ten times the shading
+// point's offset, so float decides it: shadowed. The module used to move the ray's start 16
+// offset distances (2.9e-4) along the ray at grazing light, past that crossing, and said lit.
+TEST(Exactness, GrazingShadowRayFindsAnOccluderJustAboveItsSurface) {
+    TestScene s;
+    s.positions = {{0.125f, 0.0f, 0.0f},  {0.0f, -8.0f, 8.0f},         {0.0f, 14.25f, -9.0f},
+                   {3.75f, 6.625f, 0.0f}, {11.125f, -0.125f, -0.125f}, {-0.125f, -0.125f, -0.125f},
+                   {0.0f, 0.0f, -0.125f}, {-0.125f, -0.125f, -0.125f}, {0.125f, 0.0f, 0.0f},
+                   {0.0f, -8.0f, 8.0f},   {0.0f, 0.0f, 7.875f},        {2.0f, -1.0f, 0.0f}};
+    s.flags = {0, 0, 0, 0};
+    const std::vector<Light> lights = {pointLight({5.75f, -9.375f, 0.0f})};
+    Camera cam = view({-0.125f, -0.125f, 0.0f}, {0.0f, -0.125f, -0.125f}, 110.0f);
+    cam.width = cam.height = 12;
+    Options o;
+    o.eyeTileSize = 4;
+    o.cubeFaceResolution = 12;
+
+    // The expectation, from the pixel ray (CONTRACT.md) and the two triangles only.
+    const std::optional<reference::PixelCamera> pc = reference::makePixelCamera(cam);
+    ASSERT_TRUE(pc);
+    auto vertex = [&](int tri, int k) { return glm::dvec3(s.positions[3 * tri + k]); };
+    auto plane = [&](int tri) {
+        return glm::cross(vertex(tri, 1) - vertex(tri, 0), vertex(tri, 2) - vertex(tri, 0));
+    };
+    const glm::dvec3 d = pc->direction(2, 5), n1 = plane(1), n2 = glm::normalize(plane(2));
+    const glm::dvec3 p =
+        pc->eye + (glm::dot(vertex(1, 0) - pc->eye, n1) / glm::dot(d, n1)) * d;  // on triangle 1
+    const glm::dvec3 toLight = glm::dvec3(lights[0].position) - p;
+    const double along = glm::dot(vertex(2, 0) - p, n2) / glm::dot(toLight, n2);
+    const glm::dvec3 x = p + along * toLight;  // where the segment crosses triangle 2's plane
+    const glm::dvec3 a = vertex(2, 0), b = vertex(2, 1), c = vertex(2, 2);
+    const double area = glm::dot(glm::cross(b - a, c - a), n2);
+    const glm::dvec3 w(glm::dot(glm::cross(b - x, c - x), n2) / area,
+                       glm::dot(glm::cross(c - x, a - x), n2) / area,
+                       glm::dot(glm::cross(a - x, b - x), n2) / area);
+    EXPECT_GT(along, 1.5e-5);                            // between P and the light,
+    EXPECT_LT(along, 1.0);                               // beyond kEndTie from P,
+    EXPECT_GT(std::min(w.x, std::min(w.y, w.z)), 1e-3);  // inside triangle 2,
+    EXPECT_GT(std::abs(glm::dot(p - a, n2)), 1e-4);      // and P far beyond its plane
+    EXPECT_LT(std::abs(glm::dot(glm::normalize(n1), glm::normalize(toLight))), 0.03);  // grazing
+
+    SerialScheduler serial;
+    const ModuleFrame m = renderWithModule(s.input(), cam, lights, o, serial);
+    ASSERT_TRUE(m.result.ok()) << m.result.message;
+    const std::size_t i = 5 * cam.width + 2;
+    ASSERT_EQ(m.ids[i], 1u);
+    EXPECT_EQ(m.masks[i], kShadowed);
 }
 
 // Many lights at once, each with its own grid: ranged point lights (some reaching nothing
