@@ -59,15 +59,14 @@ std::size_t gridBound(const GridShape& g, std::size_t eyeRefs, std::size_t light
         return r;
     };
     for (std::size_t cells : g.lightCells) {
-        // Setup, face rectangles, reference count, the packed distance bound and the byte
-        // saying which faces are listed by rows.
+        // Setup, face rectangles, reference count and the packed distance bound.
         const std::size_t perTriangle = sizeof(detail::LightTriangle) +
-                                        detail::LightGrid::kMaxFaces * sizeof(detail::FaceRect) + 9;
+                                        detail::LightGrid::kMaxFaces * sizeof(detail::FaceRect) + 8;
         bytes += g.triangles * perTriangle + 4 * cells + binSortBound(cells, chargeRefs());
     }
     for (std::size_t cells : g.sunCells) {
         // Setup, reference count and a 4-entry cell rectangle per triangle.
-        const std::size_t perTriangle = sizeof(detail::SunTriangle) + 4 + 16 + 1;
+        const std::size_t perTriangle = sizeof(detail::SunTriangle) + 4 + 16;
         bytes += g.triangles * perTriangle + 4 * cells + binSortBound(cells, chargeRefs());
     }
     return bytes;

@@ -75,8 +75,8 @@ TEST_P(DirectionalGridInvariant, ListsCoverRaysAndBoundDepths) {
             };
             for (int k = 0; k < 4000; ++k)
                 check(box.min + glm::vec3(unit(rng), unit(rng), unit(rng)) * (box.max - box.min));
-            // Points downstream of spots 1e-4 inside every triangle edge, where a large
-            // triangle's rows of cells end (DirectionalGrid::rowSpans).
+            // Points downstream of spots 1e-4 inside every triangle edge, where the cells a
+            // triangle must be listed in end.
             const glm::vec3 along = glm::normalize(light.direction);
             for (std::size_t i = 0; i < tris.size(); ++i)
                 for (int e = 0; e < 3; ++e) {

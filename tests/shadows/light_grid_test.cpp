@@ -160,8 +160,7 @@ Counts checkGrid(const TestScene& scene, std::size_t lightIndex, std::uint32_t r
     }
     // Rays aimed at points of every triangle the grid must hold: random interior points, the
     // corners (a corner ray touches its own triangle only at the boundary: an edge tie), and
-    // points 1e-4 inside each edge, where a large triangle's rows of cells end
-    // (grid/light_face_rect.h lightFaceSpans).
+    // points 1e-4 inside each edge, where the cells a triangle must be listed in end.
     for (std::size_t i = 0; i < tris.size(); ++i) {
         const glm::dvec3 a = tris.vertex(i, 0), b = tris.vertex(i, 1), c = tris.vertex(i, 2);
         for (int k = 0; k < 12; ++k) {

@@ -11,7 +11,6 @@
 #include "geometry/min_num.h"
 #include "geometry/plane_rounding.h"
 #include "geometry/triangle_setup.h"
-#include "grid/light_face_rect.h"
 
 namespace gnomon::detail {
 namespace {
@@ -33,51 +32,6 @@ std::uint32_t cellCoord(float x, float lo, float scale, std::uint32_t res) {
 }
 
 }  // namespace
-
-// A large triangle covers about half of its rectangle of cells; listing it only where each
-// row's band of v meets it saves the other half (the courtyard's sun: most references were the
-// ground's and walls'). Why no cell is left out that the rectangle rule would list for a
-// crossing ray: the shadow test runs on the same rounded light-plane coordinates, a ray passes
-// it only within a few ulps of the projected triangle, and both the row's band and the span
-// found in it grow by kBoundsGrowth of the coordinates' magnitude, far above that.
-template <class Row>
-void DirectionalGrid::rowSpans(const float (&pu)[3], const float (&pv)[3], const std::uint32_t* r,
-                               Row&& row) const {
-    float reachU = std::fabs(minU_) + float(resolution_) / scaleU_;
-    float reachV = std::fabs(minV_) + float(resolution_) / scaleV_;
-    for (int k = 0; k < 3; ++k) {
-        reachU = maxNum(reachU, std::fabs(pu[k]));
-        reachV = maxNum(reachV, std::fabs(pv[k]));
-    }
-    const float growU = kBoundsGrowth * reachU, growV = kBoundsGrowth * reachV;
-    for (std::uint32_t y = r[1]; y <= r[3]; ++y) {
-        const float lo = (minV_ + float(y) / scaleV_) - growV;
-        const float hi = (minV_ + float(y + 1) / scaleV_) + growV;
-        float minX = INFINITY, maxX = -INFINITY;
-        for (int k = 0; k < 3; ++k) {
-            if (pv[k] >= lo && pv[k] <= hi) {
-                minX = minNum(minX, pu[k]);
-                maxX = maxNum(maxX, pu[k]);
-            }
-            const int j = k == 2 ? 0 : k + 1;
-            if (pv[k] == pv[j]) continue;
-            for (const float cut : {lo, hi}) {
-                if ((pv[k] < cut) == (pv[j] < cut)) continue;  // the edge does not cross it
-                const float t = (cut - pv[k]) / (pv[j] - pv[k]);
-                const float x = std::clamp(pu[k] + t * (pu[j] - pu[k]), std::fmin(pu[k], pu[j]),
-                                           std::fmax(pu[k], pu[j]));
-                minX = minNum(minX, x);
-                maxX = maxNum(maxX, x);
-            }
-        }
-        if (!(minX <= maxX)) continue;
-        const std::uint32_t x0 =
-            std::max(r[0], cellCoord(minX - growU, minU_, scaleU_, resolution_));
-        const std::uint32_t x1 =
-            std::min(r[2], cellCoord(maxX + growU, minU_, scaleU_, resolution_));
-        if (x0 <= x1) row(y, x0, x1);
-    }
-}
 
 float DirectionalGrid::projectU(const glm::vec3& p) const {
     return glm::dot(u_, p);
@@ -127,7 +81,6 @@ bool DirectionalGrid::build(const TriangleInput& input, const Light& light, cons
     setup_.resize(n);
     refCount_.resize(n);
     rect_.resize(4 * n);
-    rowListed_.resize(n);
     // Over the budget, the grid is rebuilt at half the resolution (as LightGrid::build).
     for (resolution_ = requested_;; resolution_ /= 2) {
         if (!empty_) {
@@ -217,13 +170,6 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
             r[2] = cellCoord(hiU, minU_, scaleU_, res);
             r[3] = cellCoord(hiV, minV_, scaleV_, res);
             refCount_[i] = (r[2] - r[0] + 1) * (r[3] - r[1] + 1);
-            rowListed_[i] = r[3] > r[1] && refCount_[i] >= kSpanCells;
-            if (rowListed_[i]) {
-                refCount_[i] = 0;
-                rowSpans(pu, pv, r, [&](std::uint32_t, std::uint32_t x0, std::uint32_t x1) {
-                    refCount_[i] += x1 - x0 + 1;
-                });
-            }
         }
     });
 
@@ -232,16 +178,6 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
         refCount_, cellCount(), maxReferences, scheduler,
         [&](std::size_t i, auto&& sink) {
             const std::uint32_t* r = rect_.data() + 4 * i;
-            if (rowListed_[i]) {
-                // The coordinates exactly as the setup had them, so the rows are those counted.
-                const glm::vec3* v = input.positions + 3 * i;
-                const float pu[3] = {projectU(v[0]), projectU(v[1]), projectU(v[2])};
-                const float pv[3] = {projectV(v[0]), projectV(v[1]), projectV(v[2])};
-                rowSpans(pu, pv, r, [&](std::uint32_t y, std::uint32_t x0, std::uint32_t x1) {
-                    sink(y * res + x0, x1 - x0 + 1);
-                });
-                return;
-            }
             for (std::uint32_t y = r[1]; y <= r[3]; ++y)
                 sink(y * res + r[0], r[2] - r[0] + 1);
         },
@@ -259,7 +195,7 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
 std::size_t DirectionalGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(SunTriangle) +
            (refCount_.capacity() + rect_.capacity()) * sizeof(std::uint32_t) +
-           rowListed_.capacity() + cellMin_.capacity() * sizeof(float) + bins_.memoryBytes();
+           cellMin_.capacity() * sizeof(float) + bins_.memoryBytes();
 }
 
 }  // namespace gnomon::detail

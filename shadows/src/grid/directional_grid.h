@@ -92,11 +92,6 @@ private:
     bool setupAndBin(const TriangleInput& triangles, const glm::vec3& centre, float maxU,
                      float maxV, float maxDepth, std::uint64_t maxReferences,
                      TaskScheduler& scheduler);
-    // row(y, x0, x1) for each row of rectangle r (x0, y0, x1, y1) with the cells its projected
-    // triangle (pu, pv) may reach.
-    template <class Row>
-    void rowSpans(const float (&pu)[3], const float (&pv)[3], const std::uint32_t* r,
-                  Row&& row) const;
 
     std::uint32_t resolution_ = 0, requested_ = 0;
     bool empty_ = true;
@@ -105,8 +100,6 @@ private:
     std::vector<SunTriangle> setup_;
     std::vector<std::uint32_t> refCount_;
     std::vector<std::uint32_t> rect_;  // 4 per triangle: x0, y0, x1, y1
-    // 1 when the triangle is listed by rows of its projection (rowSpans), not as its rectangle.
-    std::vector<std::uint8_t> rowListed_;
     std::vector<float> cellMin_;
     BinSort bins_;
 };

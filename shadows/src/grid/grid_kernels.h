@@ -26,7 +26,6 @@ struct LightRectJob {
     float extent = 1.0f;
     std::uint32_t resolution = 1;
     FaceRect* rects = nullptr;          // LightGrid::kMaxFaces per triangle
-    std::uint8_t* spanFaces = nullptr;  // per triangle: bit f when face f is listed by rows
     std::uint32_t* refCount = nullptr;  // per triangle; 0 when it is not inserted
 };
 

@@ -63,13 +63,12 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
     setup_.resize(n);
     minDistance_.resize(n);
     rects_.resize(n * kMaxFaces);
-    spanFaces_.resize(n);
     refCount_.resize(n);
     // Over the budget, the grid is rebuilt at half the resolution: references of triangles
     // larger than a cell fall with the square of it, and a coarser grid is still exact.
     for (resolution_ = requested_;; resolution_ /= 2) {
         setupTriangles(input, cube, scheduler, setupKernels);
-        if (binTriangles(input, cube, maxReferences, scheduler)) break;
+        if (binTriangles(maxReferences, scheduler)) break;
         if (resolution_ == 1) return false;
     }
 
@@ -86,7 +85,6 @@ void LightGrid::setupTriangles(const TriangleInput& input, bool cube, TaskSchedu
     job.extent = extent_;
     job.resolution = resolution_;
     job.rects = rects_.data();
-    job.spanFaces = spanFaces_.data();
     job.refCount = refCount_.data();
     scheduler.parallelFor(
         input.count, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t) {
@@ -147,8 +145,7 @@ void LightGrid::setupTriangles(const TriangleInput& input, bool cube, TaskSchedu
         });
 }
 
-bool LightGrid::binTriangles(const TriangleInput& input, bool cube, std::uint64_t maxReferences,
-                             TaskScheduler& scheduler) {
+bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler) {
     const std::uint32_t res = resolution_, perFace = cellsPerFace(), faces = faceCount_;
     cellMin_.resize(std::size_t(faces) * perFace);
     const float* dist = minDistance_.data();
@@ -159,22 +156,6 @@ bool LightGrid::binTriangles(const TriangleInput& input, bool cube, std::uint64_
             for (std::uint32_t f = 0; f < faces; ++f) {
                 const FaceRect& r = rects[f];
                 if (r.x0 > r.x1) continue;
-                if (spanFaces_[i] >> f & 1u) {
-                    // The face coordinates and near plane exactly as the setup kernel had them,
-                    // so the rows are the ones it counted.
-                    const glm::vec3* v = input.positions + 3 * i;
-                    const glm::vec3 rel[3] = {v[0] - position_, v[1] - position_, v[2] - position_};
-                    const glm::vec3 fc[3] = {toFace(faces_[f], cube, f, rel[0]),
-                                             toFace(faces_[f], cube, f, rel[1]),
-                                             toFace(faces_[f], cube, f, rel[2])};
-                    const float scale =
-                        maxNum(maxAbs(rel[0]), maxNum(maxAbs(rel[1]), maxAbs(rel[2])));
-                    lightFaceSpans(fc, kLightRelativeNear * scale, extent_, res, r,
-                                   [&](std::uint32_t y, std::uint32_t x0, std::uint32_t x1) {
-                                       sink(f * perFace + y * res + x0, x1 - x0 + 1u);
-                                   });
-                    continue;
-                }
                 for (std::uint32_t y = r.y0; y <= r.y1; ++y)
                     sink(f * perFace + y * res + r.x0, r.x1 - r.x0 + 1u);
             }
@@ -217,7 +198,7 @@ glm::vec3 LightGrid::cellDirection(std::uint32_t face, float fx, float fy) const
 
 std::size_t LightGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(LightTriangle) + rects_.capacity() * sizeof(FaceRect) +
-           spanFaces_.capacity() + refCount_.capacity() * sizeof(std::uint32_t) +
+           refCount_.capacity() * sizeof(std::uint32_t) +
            (minDistance_.capacity() + cellMin_.capacity()) * sizeof(float) + bins_.memoryBytes();
 }
 

@@ -96,8 +96,7 @@ private:
     // Setup, face rectangles and reference counts of every triangle at resolution_.
     void setupTriangles(const TriangleInput& triangles, bool cube, TaskScheduler& scheduler,
                         const GridKernels& kernels);
-    bool binTriangles(const TriangleInput& triangles, bool cube, std::uint64_t maxReferences,
-                      TaskScheduler& scheduler);
+    bool binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler);
 
     std::uint32_t faceCount_ = 0, resolution_ = 0, requested_ = 0;
     float extent_ = 1.0f;  // tan of the half-angle a face covers
@@ -106,9 +105,6 @@ private:
     LightFace faces_[kMaxFaces]{};
     std::vector<LightTriangle> setup_;  // indexed by source triangle id
     std::vector<FaceRect> rects_;       // kMaxFaces per source triangle
-    // Bit f: face f of the triangle is listed by rows of its polygon (lightFaceSpans), not as
-    // its rectangle.
-    std::vector<std::uint8_t> spanFaces_;
     std::vector<std::uint32_t> refCount_;
     // setup_[i].minDistance again, packed: the per-cell minimum reads it once per reference,
     // in cell order, where the 56-byte setups missed the cache.

@@ -84,8 +84,6 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
         }
 
         std::uint32_t refs[N] = {};
-        for (int i = 0; i < count; ++i)
-            job.spanFaces[first + std::size_t(i)] = 0;
         std::int32_t keepLane[N];
         std::memcpy(keepLane, &keep, sizeof keep);
         if (S::any(keep)) {
@@ -129,16 +127,15 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
                 std::memcpy(ry1, &y1, sizeof ry1);
                 std::memcpy(cross, &partial, sizeof cross);
                 float lanes[3][3][N];
-                if (S::any(partial | touched)) std::memcpy(lanes, fc, sizeof lanes);
+                if (S::any(partial)) std::memcpy(lanes, fc, sizeof lanes);
                 for (int i = 0; i < count; ++i) {
                     if (!keepLane[i]) continue;
-                    const std::size_t triangle = first + std::size_t(i);
-                    FaceRect& r = job.rects[triangle * LightGrid::kMaxFaces + f];
+                    FaceRect& r = job.rects[(first + std::size_t(i)) * LightGrid::kMaxFaces + f];
                     r = {1, 1, 0, 0};
-                    const glm::vec3 p[3] = {{lanes[0][0][i], lanes[0][1][i], lanes[0][2][i]},
-                                            {lanes[1][0][i], lanes[1][1][i], lanes[1][2][i]},
-                                            {lanes[2][0][i], lanes[2][1][i], lanes[2][2][i]}};
                     if (cross[i]) {
+                        const glm::vec3 p[3] = {{lanes[0][0][i], lanes[0][1][i], lanes[0][2][i]},
+                                                {lanes[1][0][i], lanes[1][1][i], lanes[1][2][i]},
+                                                {lanes[2][0][i], lanes[2][1][i], lanes[2][2][i]}};
                         if (!lightFaceRect(p, nearLane[i], extent, res, r)) continue;
                     } else if (t[i]) {
                         r = {std::uint16_t(rx0[i]), std::uint16_t(ry0[i]), std::uint16_t(rx1[i]),
@@ -146,16 +143,7 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
                     } else {
                         continue;
                     }
-                    std::uint32_t cells = (r.x1 - r.x0 + 1u) * (r.y1 - r.y0 + 1u);
-                    if (r.y1 > r.y0 && cells >= kSpanCells) {  // listed by rows of the polygon
-                        cells = 0;
-                        lightFaceSpans(p, nearLane[i], extent, res, r,
-                                       [&](std::uint32_t, std::uint32_t x0, std::uint32_t x1) {
-                                           cells += x1 - x0 + 1;
-                                       });
-                        job.spanFaces[triangle] |= std::uint8_t(1u << f);
-                    }
-                    refs[i] += cells;
+                    refs[i] += (r.x1 - r.x0 + 1u) * (r.y1 - r.y0 + 1u);
                 }
             };
 
