@@ -18,7 +18,7 @@ struct Settings {
     int softSamples = 8;        ///< soft-shadow rays per pixel and area light, 1..64
     bool softDenoise = false;   ///< Options::softDenoise
     bool softTemporal = false;  ///< Options::softTemporal
-    int cubeResolution = 200;   ///< cells per cube-face edge of point lights
+    int cubeResolution = 150;   ///< cells per cube-face edge of point lights (Options default)
     int spotResolution = 200;   ///< cells per edge of spot grids
     int tileSize = 64;          ///< eye tile edge, pixels
     DebugView view = DebugView::kColor;

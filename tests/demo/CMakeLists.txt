@@ -31,7 +31,8 @@ target_compile_definitions(gnomon_render_cli_test PRIVATE
   GNOMON_RENDER_EXE="$<TARGET_FILE:gnomon-render>"
   GNOMON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(gnomon_render_cli_test PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB
-                                                     GTest::gtest_main gnomon_warnings)
+                                                     gnomon::shadows GTest::gtest_main
+                                                     gnomon_warnings)
 # The tests run the binary, so it must be built first.
 add_dependencies(gnomon_render_cli_test gnomon-render)
 gtest_discover_tests(gnomon_render_cli_test)

@@ -18,6 +18,7 @@
 #include <stb/stb_image.h>
 #include <nlohmann/json.hpp>
 
+#include "gnomon/options.h"
 #include "run_process.h"
 
 namespace gnomon::demo::test {
@@ -255,9 +256,9 @@ TEST_F(GnomonRenderCli, JsonLastLineHasEveryRequiredKey) {
     EXPECT_EQ(j["shadows"], "hard");
     EXPECT_EQ(j["eye_rays"], 64 * 48);
     EXPECT_EQ(j["skipped_triangles"], 0);
-    // The default point light's cube at the default 200 cells per face: 14 triangles are far
-    // inside the reference budget, so nothing is halved.
-    EXPECT_EQ(j["light_resolutions"], nlohmann::json::array({200}));
+    // The default point light's cube at the default cells per face: 14 triangles are far inside
+    // the reference budget, so nothing is halved.
+    EXPECT_EQ(j["light_resolutions"], nlohmann::json::array({Options{}.cubeFaceResolution}));
     for (const char* key : {"build_ms", "eye_ms", "shadow_ms", "shade_ms", "frame_ms"}) {
         EXPECT_GE(j[key].get<double>(), 0.0) << key;
     }
@@ -270,8 +271,8 @@ TEST_F(GnomonRenderCli, JsonLastLineHasEveryRequiredKey) {
 // the default): 64 copies of a 2000-unit triangle stacked under a 90-degree spot 1 above them
 // (tests/robust/grid_budget_test.cpp's case) each cover the spot's whole footprint, so its grid
 // holds 64 x res^2 references. Asked for 4096, it is halved while that exceeds 2^25: 4096
-// (2^30), 2048 (2^28), 1024 (2^26), then 512 (2^24) fits. A point light beside it keeps its 200:
-// even all six faces full would be 64 x 6 x 200^2 = 15.4M references.
+// (2^30), 2048 (2^28), 1024 (2^26), then 512 (2^24) fits. A point light beside it keeps its
+// default (150): even all six faces full would be 64 x 6 x 150^2 = 8.6M references.
 TEST_F(GnomonRenderCli, JsonGivesEachLightsGridResolutionAfterTheBudgetHalvedIt) {
     std::ofstream obj(dir_ / "stack.obj");
     for (int i = 0; i < 64; ++i) {
@@ -292,7 +293,7 @@ TEST_F(GnomonRenderCli, JsonGivesEachLightsGridResolutionAfterTheBudgetHalvedIt)
         << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.outLines().back());
     EXPECT_EQ(j["spot_grid_resolution"], 4096);  // what was asked
-    EXPECT_EQ(j["light_resolutions"], nlohmann::json::array({512, 200}));
+    EXPECT_EQ(j["light_resolutions"], nlohmann::json::array({512u, Options{}.cubeFaceResolution}));
 }
 
 TEST_F(GnomonRenderCli, MalformedValuesExitOneWithOneLineNamingTheFlag) {

@@ -26,14 +26,21 @@ enum class SimdPath {
 /// reported once through RenderResult::message.
 struct Options {
     ShadowMode shadows = ShadowMode::kHard;
+    // The grid defaults are measured (`gnomon-bench --sweep-defaults`, 1920x1200, 1 and 2
+    // threads, the courtyard, Sponza and the bunny at 69k, 16k and 1k triangles; README
+    // Performance): 64-pixel tiles were fastest or within 3% everywhere; 150 cells per cube face
+    // beat the paper's 200 by 3-4% on the courtyard and 10-11% on Sponza (fewer references to
+    // build) and lost 2-6% on the 16k-69k bunnies (more rays reach the any-hit test), the best
+    // geometric mean of the tried 100-400; a directional grid of 256 cells beat 512 by 3-11% on
+    // every scene.
     /// Eye grid tile edge in pixels (paper 5.1: ~100 so a tile's hit buffers stay in L2).
     std::uint32_t eyeTileSize = 64;
     /// Cells per edge of each face of a point light's cube (paper 5.2: 200x200).
-    std::uint32_t cubeFaceResolution = 200;
-    /// Cells per edge of a spot light's grid.
+    std::uint32_t cubeFaceResolution = 150;
+    /// Cells per edge of a spot light's grid (not swept; the paper's 200).
     std::uint32_t spotResolution = 200;
     /// Cells per edge of a directional light's grid, which spans what the eye sees this frame.
-    std::uint32_t directionalResolution = 512;
+    std::uint32_t directionalResolution = 256;
     /// At most this many lights cast shadows per frame, the brightest first (largest colour
     /// component; ties in light order); the others light the scene without shadows. 0: all.
     /// For engines that need a bounded frame time with many lights.
