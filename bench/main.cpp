@@ -39,14 +39,21 @@ int fail(const std::string& line) {
     return 1;
 }
 
-// --sweep-defaults: Gnomon alone, so no llvmpipe children and no Embree.
-int runSweepMode(const BenchOptions& options) {
-    const SceneSet scenes =
-        loadBenchScenes(options.scenes, GNOMON_SOURCE_DIR, options.width, options.height);
-    if (!scenes.error.empty()) return fail(scenes.error);
+// The scenes of the run, skipped ones reported on stderr; false (reported too) when one failed
+// to load or none is left.
+bool loadScenes(const BenchOptions& options, SceneSet& scenes) {
+    scenes = loadBenchScenes(options.scenes, GNOMON_SOURCE_DIR, options.width, options.height);
+    if (!scenes.error.empty()) return fail(scenes.error), false;
     for (const std::string& line : scenes.skipped)
         std::cerr << kPrefix << line << '\n';
-    if (scenes.scenes.empty()) return fail("no scene left to run (every one was skipped)");
+    if (scenes.scenes.empty()) return fail("no scene left to run (every one was skipped)"), false;
+    return true;
+}
+
+// --sweep-defaults: Gnomon alone, so no llvmpipe children and no Embree.
+int runSweepMode(const BenchOptions& options) {
+    SceneSet scenes;
+    if (!loadScenes(options, scenes)) return 1;
 
     const SweepResults results = runSweep(options, scenes, std::cerr);
     const std::filesystem::path jsonPath = options.outDir / "bench.json";
@@ -92,12 +99,8 @@ int run(int argc, char** argv) {
         llvmpipe.emplace(threads, std::move(process));
     }
 
-    const SceneSet scenes =
-        loadBenchScenes(options.scenes, GNOMON_SOURCE_DIR, options.width, options.height);
-    if (!scenes.error.empty()) return fail(scenes.error);
-    for (const std::string& line : scenes.skipped)
-        std::cerr << kPrefix << line << '\n';
-    if (scenes.scenes.empty()) return fail("no scene left to run (every one was skipped)");
+    SceneSet scenes;
+    if (!loadScenes(options, scenes)) return 1;
 
     const BenchResults results = runBench(options, scenes, llvmpipe, std::cerr);
     for (auto& [threads, process] : llvmpipe)
