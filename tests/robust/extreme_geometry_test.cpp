@@ -28,7 +28,8 @@ Camera sized(Camera c, std::uint32_t w, std::uint32_t h) {
 // `count` tiny triangles in the centre eye tile of a 3 x 3 tile image (tile 64); the reference
 // checks the pixels `sampled` picks in that tile.
 template <class Sampled>
-void tinyTrianglesInOneTile(std::size_t count, const char* what, Sampled&& sampled) {
+void tinyTrianglesInOneTile(std::size_t count, const char* what, double maxTieFraction,
+                            Sampled&& sampled) {
     constexpr float kSize = 0.004f;
     // The eye looks at the cloud from 8 away with a 20-degree field of view: one pixel is
     // ~0.014 across there, the cloud (0.5 wide) covers ~36 pixels in the middle of the centre
@@ -39,9 +40,19 @@ void tinyTrianglesInOneTile(std::size_t count, const char* what, Sampled&& sampl
     std::mt19937 rng(12345);
     std::uniform_real_distribution<float> pos(-0.25f, 0.25f), dir(-1.0f, 1.0f);
     s.positions.reserve(3 * count + 64);
+    // One draw per statement: the order of evaluation of a constructor's arguments is the
+    // compiler's (GCC and clang differ), and the scene must be the same under both.
+    auto draw = [&](std::uniform_real_distribution<float>& d) {
+        glm::vec3 v;
+        v.x = d(rng);
+        v.y = d(rng);
+        v.z = d(rng);
+        return v;
+    };
     for (std::size_t i = 0; i < count; ++i) {
-        const glm::vec3 c(pos(rng), pos(rng), pos(rng));
-        const glm::vec3 a(dir(rng), dir(rng), dir(rng)), b(dir(rng), dir(rng), dir(rng));
+        const glm::vec3 c = draw(pos);
+        const glm::vec3 a = draw(dir);
+        const glm::vec3 b = draw(dir);
         s.positions.insert(s.positions.end(), {c, c + kSize * a, c + kSize * b});
         s.flags.push_back(0);
     }
@@ -70,13 +81,14 @@ void tinyTrianglesInOneTile(std::size_t count, const char* what, Sampled&& sampl
             if (sampled(x, y)) pixels.push_back(y * 192 + x);
     // Dozens of triangles behind each pixel put an edge within the tie distance of many rays:
     // ties are intrinsic to the density here (200k: measured 15% of eye rays, 5% of shadow rays).
-    expectPixelsMatchReference(what, s.input(), cam, lights, m, pixels, {.maxTieFraction = 0.3});
+    expectPixelsMatchReference(what, s.input(), cam, lights, m, pixels,
+                               {.maxTieFraction = maxTieFraction});
 }
 
 TEST(ExtremeGeometry, TwoHundredThousandTinyTrianglesInOneTile) {
     // Every pixel of the cloud's row and column through the tile's centre and a grid of every
     // 4th pixel of the tile (~1100 rays of 200k triangles each).
-    tinyTrianglesInOneTile(200000, "200k tiny triangles in one tile",
+    tinyTrianglesInOneTile(200000, "200k tiny triangles in one tile", 0.3,
                            [](std::uint32_t x, std::uint32_t y) {
                                return (x % 4 == 0 && y % 4 == 0) || x == 96 || y == 96;
                            });
@@ -85,9 +97,12 @@ TEST(ExtremeGeometry, TwoHundredThousandTinyTrianglesInOneTile) {
 TEST(ExtremeGeometry, OneMillionTinyTrianglesInOneTile) {
     // ~250 triangles behind each pixel of the cloud. The reference is O(rays x triangles), so
     // it checks fewer rays: every 8th pixel of the cloud's rows and columns through the centre
-    // and a grid of every 16th pixel of the tile (~40 rays of a million triangles each).
+    // and a grid of every 16th pixel of the tile (20 rays of a million triangles each). With
+    // five times the density of the 200k cloud, up to a third of the eye rays pass within the
+    // tie distance of some edge (3 and 7 of the 20 in two clouds drawn): the tie fraction
+    // allowed is wider, and there must still be no mismatch beyond ties.
     tinyTrianglesInOneTile(
-        1000000, "1M tiny triangles in one tile", [](std::uint32_t x, std::uint32_t y) {
+        1000000, "1M tiny triangles in one tile", 0.5, [](std::uint32_t x, std::uint32_t y) {
             const bool cloud = x >= 78 && x < 114 && y >= 78 && y < 114;
             return (x % 16 == 0 && y % 16 == 0) ||
                    (cloud && ((x == 96 && y % 8 == 0) || (y == 96 && x % 8 == 0)));
