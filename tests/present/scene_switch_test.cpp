@@ -17,9 +17,8 @@
 
 #include "brute_force_tracer.h"
 #include "gltf_test_writer.h"
-#include "gnomon/engine/presenter.h"
 #include "gnomon/engine/scene_loader.h"
-#include "walkthrough.h"
+#include "headless_walkthrough.h"
 
 namespace gnomon::walkthrough {
 namespace {
@@ -27,8 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 using engine::testing::GltfBuilder;
 using nlohmann::json;
-
-constexpr std::uint32_t kWidth = 96, kHeight = 54;
 
 /// A 20 m floor at y = 0 (node 0) and a 1 m box (node 1) that animation "slide" moves from
 /// x = -3 to x = 3 over 2 s; with `lines`, node 2 is a mesh of one LINES primitive (skipped).
@@ -102,46 +99,25 @@ GltfBuilder wallOfCopies(std::size_t copies) {
     return b;
 }
 
-class SceneSwitch : public ::testing::Test {
+class SceneSwitch : public HeadlessWalkthrough {
 protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ = engine::testing::makeTestDir("scene_switch", info->name());
-        engine::LoadResult loaded = engine::loadScene(GNOMON_COURTYARD_ASSET);
-        ASSERT_TRUE(loaded.ok) << loaded.error;
-        scene_ = std::move(loaded.scene);
-        engine::PresenterOptions options;
-        options.width = kWidth;
-        options.height = kHeight;
-        engine::PresenterResult made = engine::createHeadlessPresenter(options);
-        if (!made.presenter) GTEST_SKIP() << "no OSMesa context: " << made.message;
-        presenter_ = std::move(made.presenter);
+        HeadlessWalkthrough::SetUp();
     }
     void TearDown() override { fs::remove_all(dir_); }
 
     void start(DebugView view, bool paused, int tileSize = 64) {
-        WalkthroughConfig config;
-        config.settings.threads = 2;
-        config.settings.paused = paused;  // paused: every frame at the same time, the same image
-        config.settings.view = view;
-        config.settings.tileSize = tileSize;
-        config.startSeconds = 3.0;
-        config.sceneName = "courtyard.glb";
-        walk_ = std::make_unique<Walkthrough>(scene_, config);
-    }
-
-    // One frame; the traced image (what the presenter was given).
-    std::vector<std::uint8_t> frame() {
-        const gnomon::RenderResult result = walk_->frame(*presenter_);
-        EXPECT_TRUE(result.ok()) << result.message;
-        const std::uint8_t* image = walk_->session().image();
-        return {image, image + std::size_t(kWidth) * kHeight * 4};
+        Settings settings;
+        settings.threads = 2;
+        settings.paused = paused;  // paused: every frame at the same time, the same image
+        settings.view = view;
+        settings.tileSize = tileSize;
+        HeadlessWalkthrough::start(settings);
     }
 
     fs::path dir_;
-    engine::Scene scene_;
-    std::unique_ptr<engine::Presenter> presenter_;
-    std::unique_ptr<Walkthrough> walk_;
 };
 
 TEST_F(SceneSwitch, AFailedLoadChangesNothingThatIsRendered) {

@@ -10,47 +10,23 @@
 #include <memory>
 #include <vector>
 
-#include "gnomon/engine/presenter.h"
-#include "gnomon/engine/scene_loader.h"
-#include "walkthrough.h"
+#include "headless_walkthrough.h"
 
 namespace gnomon::walkthrough {
 namespace {
 
-constexpr std::uint32_t kWidth = 96, kHeight = 54;
 constexpr std::size_t kTorch = 0, kLamp = 2;
 
-class WalkthroughLights : public ::testing::Test {
+class WalkthroughLights : public HeadlessWalkthrough {
 protected:
     void SetUp() override {
-        engine::LoadResult loaded = engine::loadScene(GNOMON_COURTYARD_ASSET);
-        ASSERT_TRUE(loaded.ok) << loaded.error;
-        scene_ = std::move(loaded.scene);
-        engine::PresenterOptions options;
-        options.width = kWidth;
-        options.height = kHeight;
-        engine::PresenterResult made = engine::createHeadlessPresenter(options);
-        if (!made.presenter) GTEST_SKIP() << "no OSMesa context: " << made.message;
-        presenter_ = std::move(made.presenter);
-        WalkthroughConfig config;
-        config.settings.threads = 1;
-        config.settings.paused = true;  // every frame at the same time: the same image
-        config.startSeconds = 3.0;
-        config.sceneName = "courtyard.glb";
-        walk_ = std::make_unique<Walkthrough>(scene_, config);
+        HeadlessWalkthrough::SetUp();
+        if (IsSkipped() || HasFatalFailure()) return;
+        Settings settings;
+        settings.threads = 1;
+        settings.paused = true;  // every frame at the same time: the same image
+        start(settings);
     }
-
-    // One frame; the traced image (what the presenter was given).
-    std::vector<std::uint8_t> frame() {
-        const gnomon::RenderResult result = walk_->frame(*presenter_);
-        EXPECT_TRUE(result.ok()) << result.message;
-        const std::uint8_t* image = walk_->session().image();
-        return {image, image + std::size_t(kWidth) * kHeight * 4};
-    }
-
-    engine::Scene scene_;
-    std::unique_ptr<engine::Presenter> presenter_;
-    std::unique_ptr<Walkthrough> walk_;
 };
 
 TEST_F(WalkthroughLights, ARejectedLightKeepsItsLastGoodValue) {
