@@ -41,7 +41,7 @@ std::string describeEye(const reference::EyeHit& h) {
 
 ModuleFrame renderWithModule(const TriangleInput& triangles, const Camera& camera,
                              std::span<const Light> lights, const Options& options,
-                             TaskScheduler& scheduler) {
+                             TaskScheduler& scheduler, ModuleOutputs outputs) {
     ModuleFrame f;
     const std::size_t n = std::size_t(camera.width) * camera.height;
     f.ids.assign(n, 0xdeadbeefu);
@@ -56,8 +56,10 @@ ModuleFrame renderWithModule(const TriangleInput& triangles, const Camera& camer
     FrameOutput out;
     out.triangleIds = f.ids.data();
     out.depth = f.depth.data();
-    out.masks = f.masks.data();
-    out.color = f.color.data();
+    if (outputs == ModuleOutputs::kAll) {
+        out.masks = f.masks.data();
+        out.color = f.color.data();
+    }
     f.result = system.renderFrame(input, scheduler, out, &f.stats);
     return f;
 }
@@ -222,6 +224,14 @@ void expectMatches(const TestScene& scene, std::uint32_t width, std::uint32_t he
             if (!shadows) {
                 tallies.push_back(compareEye(ref, m));
                 tallies.back().label = "[eye] " + where;
+                // The same visibility from a frame given the scene's lights but only depth and
+                // ids to write: it skips every shadow query and the shading.
+                const ModuleFrame vis = renderWithModule(scene.input(), cam, lights, o.options,
+                                                         serial, ModuleOutputs::kVisibility);
+                ASSERT_TRUE(vis.result.ok()) << scene.name << ": " << vis.result.message;
+                EXPECT_EQ(vis.stats.shadowQueries, 0u) << where;
+                tallies.push_back(compareEye(ref, vis));
+                tallies.back().label = "[eye, visibility frame] " + where;
             } else {
                 for (std::size_t l = 0; l < lights.size(); ++l) {
                     tallies.push_back(compareMask(ref, m, l, lights[l]));

@@ -24,9 +24,12 @@ struct ModuleFrame {
     std::vector<std::uint8_t> masks;  ///< lightCount * width * height
     std::vector<std::uint8_t> color;  ///< width * height * 4
 };
+/// Which buffers the frame is given: all of them, or depth and ids only (a visibility frame:
+/// the module then runs no shadow query and shades nothing, TileFrame::shadows).
+enum class ModuleOutputs { kAll, kVisibility };
 ModuleFrame renderWithModule(const TriangleInput& triangles, const Camera& camera,
                              std::span<const Light> lights, const Options& options,
-                             TaskScheduler& scheduler);
+                             TaskScheduler& scheduler, ModuleOutputs outputs = ModuleOutputs::kAll);
 
 /// Counts of one comparison: mismatches are split into those at reference ties (allowed) and
 /// those beyond (failures, each described in `beyond`).

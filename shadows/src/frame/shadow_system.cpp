@@ -229,8 +229,10 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     const TileKernels scalarKernels = tileKernelsFor(KernelIsa::kScalar);
     frame.kernels = triangles.count <= kMaxGatherTriangles ? &kernels_ : &scalarKernels;
     frame.soft = soft_.tileInputs();
+    frame.shade = output.color != nullptr;
+    frame.shadows = frame.shade || output.masks || output.shadowQueryKinds || output.lightCellRefs;
     // With the soft denoise or temporal pass, tiles keep their shadows and are shaded after it.
-    const bool softPost = soft_.postProcessing();
+    const bool softPost = frame.shadows && soft_.postProcessing();
     if (history.valid) {
         frame.range = history;
     } else {
@@ -250,11 +252,11 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
                                   const Clock::time_point t0 = Clock::now();
                                   traceEyeTile(frame, rect, s);
                                   const Clock::time_point t1 = Clock::now();
-                                  traceShadowTile(frame, rect, s);
+                                  if (frame.shadows) traceShadowTile(frame, rect, s);
                                   const Clock::time_point t2 = Clock::now();
                                   if (softPost)
                                       soft_.capture(frame, rect, s);
-                                  else
+                                  else if (frame.shade)
                                       shadeTile(frame, rect, s);
                                   const Clock::time_point t3 = Clock::now();
                                   s.eyeSeconds += seconds(t0, t1);

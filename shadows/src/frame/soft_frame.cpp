@@ -236,22 +236,24 @@ void SoftFrame::finish(const TileFrame& frame, TaskScheduler& scheduler,
 
     // Shading needs the tile's hits again: the eye pass is cheap enough to repeat (paper 5.2:
     // re-casting primary rays is particularly inexpensive with the perspective grid).
-    scheduler.parallelFor(tileCount, 1, [&](std::size_t b, std::size_t e, std::uint32_t worker) {
-        TileScratch& s = scratch[worker];
-        const std::size_t tilePixels = std::size_t(s.stride) * frame.eyeGrid->tileSize();
-        for (std::size_t tile = b; tile < e; ++tile) {
-            const TileRect rect = tileRect(frame, std::uint32_t(tile));
-            traceEyeTile(frame, rect, s);
-            const std::uint32_t w = rect.x1 - rect.x0;
-            for (std::uint32_t y = 0; y < rect.y1 - rect.y0; ++y) {
-                const std::size_t row = std::size_t(rect.y0 + y) * width_ + rect.x0;
-                for (std::size_t l = 0; l < frame.lights.size(); ++l)
-                    std::copy_n(lit_.data() + l * pixels + row, w,
-                                s.lit.data() + l * tilePixels + std::size_t(y) * s.stride);
-            }
-            shadeTile(frame, rect, s);
-        }
-    });
+    if (frame.shade)
+        scheduler.parallelFor(
+            tileCount, 1, [&](std::size_t b, std::size_t e, std::uint32_t worker) {
+                TileScratch& s = scratch[worker];
+                const std::size_t tilePixels = std::size_t(s.stride) * frame.eyeGrid->tileSize();
+                for (std::size_t tile = b; tile < e; ++tile) {
+                    const TileRect rect = tileRect(frame, std::uint32_t(tile));
+                    traceEyeTile(frame, rect, s);
+                    const std::uint32_t w = rect.x1 - rect.x0;
+                    for (std::uint32_t y = 0; y < rect.y1 - rect.y0; ++y) {
+                        const std::size_t row = std::size_t(rect.y0 + y) * width_ + rect.x0;
+                        for (std::size_t l = 0; l < frame.lights.size(); ++l)
+                            std::copy_n(lit_.data() + l * pixels + row, w,
+                                        s.lit.data() + l * tilePixels + std::size_t(y) * s.stride);
+                    }
+                    shadeTile(frame, rect, s);
+                }
+            });
     filterMs_ = msSince(t0);
 }
 

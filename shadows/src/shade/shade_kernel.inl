@@ -3,8 +3,8 @@
 // (ambient + sum over lights of colour * visible * max(0, N.L)), then tone mapping with the
 // previous frame's range and sRGB encoding through the widened table (shade/tone_map.h), so the
 // whole pixel is one gather and one store. Barycentrics come from the 3D hit, so interpolation
-// is perspective-correct. Every lane runs the scalar expression's operations in order
-// (glm::normalize is v * (1 / sqrt(v . v))), so all widths agree bit for bit.
+// is perspective-correct. Every lane runs the scalar expression's operations in order, so all
+// widths agree bit for bit.
 
 template <int N>
 void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
@@ -54,17 +54,12 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                         std::memcpy(o + 4 * i, &kBackground, 4);
                 continue;
             }
-            // Lanes without a surface read triangle 0's data and are never used. When the N
-            // pixels share a triangle (the common case, as in the resolve step), its corner
-            // attributes are loaded once instead of gathered per lane: 18 gathers fewer, the
-            // same values, so the same bits.
-            const I id = surface ? I(ids) : I{};
-            const std::uint32_t first = S::lane(U(id), 0);
-            const bool shared = S::all(id == I{} + std::int32_t(first));
-            const I vertex = id * 9;
+            // Lanes without a surface read another lane's data and are never used. The corner
+            // attributes are loaded once per distinct triangle of the N pixels, as in the
+            // resolve step (simd/lane_groups.inl): the same values, so the same bits.
+            const LaneGroups<N> tris(ids, surface);
             auto corner = [&](const float* attribute, int k) {
-                return shared ? S::splat(attribute[std::size_t(first) * 9 + std::size_t(k)])
-                              : S::gather(attribute + k, vertex);
+                return tris.field(attribute, 9, k);
             };
             const F b1 = S::load(s.bary1.data() + p), b2 = S::load(s.bary2.data() + p);
             const F b0 = (1.0f - b1) - b2;
@@ -86,8 +81,12 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                 // The shading normal is flipped to the side the eye sees, like the geometric one.
                 const I flip = ((sn[0] * n[0] + sn[1] * n[1]) + sn[2] * n[2]) < 0.0f;
                 const I use = len > 0.0f;
+                // One division for the three components (the selects evaluate both sides, so
+                // -sn / len and sn / len were six).
+                const F inv = 1.0f / len;
+                const F signedInv = flip ? -inv : inv;
                 for (int c = 0; c < 3; ++c)
-                    n[c] = use ? (flip ? -sn[c] / len : sn[c] / len) : n[c];
+                    n[c] = use ? sn[c] * signedInv : n[c];
             }
             F irradiance[3] = {S::splat(ambient), S::splat(ambient), S::splat(ambient)};
             const F px = S::load(s.pointX.data() + p), py = S::load(s.pointY.data() + p),
@@ -117,7 +116,8 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                 }
                 // Hard shadows are 0 or 255; a soft light's value is its visible fraction,
                 // which scales its intensity (1 exactly for 255, so hard shading is unchanged).
-                const F visible = lit == 255u ? S::splat(1.0f) : S::toFloat(I(lit)) / 255.0f;
+                const F visible =
+                    lit == 255u ? S::splat(1.0f) : S::toFloat(I(lit)) * (1.0f / 255.0f);
                 const F cosine = (n[0] * toLight[0] + n[1] * toLight[1]) + n[2] * toLight[2];
                 const F weight = visible * (cosine > 0.0f ? cosine : S::splat(0.0f));
                 for (int c = 0; c < 3; ++c)

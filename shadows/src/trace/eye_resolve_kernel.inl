@@ -3,10 +3,11 @@
 // edge functions (over the plane function: the accurate denominator, geometry/triangle_setup.h),
 // the world point from barycentrics (it stays on its triangle's plane far better than
 // eye + t * d would), the eye-facing normal, the point's error bound (geometry/hit_offset.h),
-// and the depth and triangle-id outputs. N pixels of a row at a time; a pixel's triangle data
-// is gathered per lane, or loaded once when the N pixels share a triangle, which is the common
-// case (a visible triangle of the courtyard at 1920x1200 covers ~80 pixels). Every lane runs
-// the scalar expression's IEEE operations in the same order, so all widths agree bit for bit.
+// and the depth and triangle-id outputs (only those in a visibility frame, TileFrame::shadows
+// false). N pixels of a row at a time; a pixel's triangle data is loaded once per distinct
+// triangle of the N pixels (simd/lane_groups.inl): one in the common case, as a visible
+// triangle of the courtyard at 1920x1200 covers ~80 pixels. Every lane runs the scalar expression's
+// IEEE operations in the same order, so all widths agree bit for bit.
 
 template <int N>
 void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
@@ -48,21 +49,30 @@ void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                 }
                 continue;
             }
-            // Lanes without a hit read triangle 0's data and are never used.
-            const I id = hit ? I(ids) : I{};
-            const std::uint32_t first = S::lane(U(id), 0);
-            const bool shared = S::all(id == I{} + std::int32_t(first));
-            const I setupIndex = id * kSetupFloats, vertexIndex = id * 9;
-            const float* firstSetup = setup + std::size_t(first) * kSetupFloats;
-            const float* firstVertex = positions + std::size_t(first) * 9;
-            auto setupField = [&](int k) {
-                return shared ? S::splat(firstSetup[k]) : S::gather(setup + k, setupIndex);
-            };
-            auto vertexField = [&](int k) {
-                return shared ? S::splat(firstVertex[k]) : S::gather(positions + k, vertexIndex);
-            };
-
             const F px = (S::splat(float(int(rect.x0) + lx)) + laneF) + 0.5f;
+            if (out.depth) {
+                // |direction(px, py)| of EyeView, component by component.
+                const F right = (px - view.halfWidth) * view.pixelSize;
+                F d2 = S::splat(0.0f);
+                for (int c = 0; c < 3; ++c) {
+                    const F dc = (view.forward[c] + right * view.right[c]) - rowUp * view.up[c];
+                    d2 = c == 0 ? dc * dc : d2 + dc * dc;
+                }
+                const F depth = hit ? S::load(s.t.data() + p) * S::sqrt(d2) : inf;
+                float lanes[N];
+                S::store(lanes, depth);
+                std::memcpy(out.depth + o, lanes, std::size_t(count) * sizeof(float));
+            }
+            if (out.triangleIds)
+                std::memcpy(out.triangleIds + o, s.tri.data() + p,
+                            std::size_t(count) * sizeof(std::uint32_t));
+            if (!frame.shadows) continue;  // a visibility frame: no query or shading reads more
+
+            // Lanes without a hit read another lane's triangle and are never used.
+            const LaneGroups<N> tris(ids, hit);  // simd/lane_groups.inl
+            auto setupField = [&](int k) { return tris.field(setup, kSetupFloats, k); };
+            auto vertexField = [&](int k) { return tris.field(positions, 9, k); };
+
             F e[4];
             for (int i = 0; i < 4; ++i)
                 e[i] = (setupField(kC0 + i) + py * setupField(kCy + i)) + px * setupField(kCx + i);
@@ -86,23 +96,6 @@ void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
             S::store(s.bary1.data() + p, b1);
             S::store(s.bary2.data() + p, b2);
             S::store(s.pointError.data() + p, error);
-
-            if (out.depth) {
-                // |direction(px, py)| of EyeView, component by component.
-                const F right = (px - view.halfWidth) * view.pixelSize;
-                F d2 = S::splat(0.0f);
-                for (int c = 0; c < 3; ++c) {
-                    const F dc = (view.forward[c] + right * view.right[c]) - rowUp * view.up[c];
-                    d2 = c == 0 ? dc * dc : d2 + dc * dc;
-                }
-                const F depth = hit ? S::load(s.t.data() + p) * S::sqrt(d2) : inf;
-                float lanes[N];
-                S::store(lanes, depth);
-                std::memcpy(out.depth + o, lanes, std::size_t(count) * sizeof(float));
-            }
-            if (out.triangleIds)
-                std::memcpy(out.triangleIds + o, s.tri.data() + p,
-                            std::size_t(count) * sizeof(std::uint32_t));
         }
     }
 }

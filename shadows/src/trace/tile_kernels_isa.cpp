@@ -19,6 +19,8 @@
 
 namespace gnomon::detail::GNOMON_ISA {
 
+#include "simd/lane_groups.inl"
+// The kernels, after the helpers they use.
 #include "shade/shade_kernel.inl"
 #include "trace/alpha_lanes.inl"
 #include "trace/eye_raster_kernel.inl"

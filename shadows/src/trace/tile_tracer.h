@@ -108,6 +108,12 @@ struct TileFrame {
     const FrameOutput* output = nullptr;
     const TileKernels* kernels = nullptr;  ///< for this CPU, chosen once per ShadowSystem
     const SoftTileInputs* soft = nullptr;  ///< the soft lights (trace/soft_tile.h), or null
+    // Only what an output reads is computed (FrameOutput: any buffer may be null). Without a
+    // colour buffer nothing is shaded; without colour, masks or a debug view of the queries no
+    // shadow query runs, and the resolve writes depth and ids only: a visibility frame, the
+    // work of a depth-buffered pass (gnomon-bench's eye-only frames).
+    bool shade = true;    ///< the colour output is written
+    bool shadows = true;  ///< every pixel's shadow queries run (lit values, masks)
 };
 
 TileRect tileRect(const TileFrame& frame, std::uint32_t tile);

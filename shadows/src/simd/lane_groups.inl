@@ -1,0 +1,66 @@
+// Included inside an ISA namespace by the kernel translation units; no includes of its own.
+// Per-lane fields of the triangle (or cell) each lane of a vector holds, loaded as a few
+// broadcasts instead of a gather when the lanes hold few distinct ones. A row of N pixels crosses
+// one triangle in the common case and two or three at its edges; the 16-lane gathers were the
+// resolve and shade kernels' cost on the courtyard (the instruction after each gather took
+// 6-8% of the shade kernel's samples, perf at 1 thread). Every lane gets the same value as the
+// gather would give it, so results are bit for bit the same.
+
+template <int N>
+class LaneGroups {
+    using S = Simd<N>;
+    using F = typename S::F;
+    using I = typename S::I;
+    using U = typename S::U;
+
+public:
+    /// Up to this many distinct triangles are broadcast; more are gathered.
+    static constexpr int kMaxGroups = 4;
+
+    /// `ids` of the lanes in `active`; the other lanes take the first active lane's id (0 when
+    /// none is active), so they cost nothing and read valid data.
+    LaneGroups(U ids, I active) {
+        std::uint32_t lanes[N];
+        std::memcpy(lanes, &ids, sizeof ids);
+        const std::uint32_t activeBits = S::bits(active);
+        const std::uint32_t first = activeBits ? lanes[__builtin_ctz(activeBits)] : 0u;
+        ids_ = active ? I(ids) : I{} + std::int32_t(first);
+        // After the first group only active lanes are left, whose ids are as given.
+        I rest = ids_ == ids_;
+        while (groups_ < kMaxGroups) {
+            const std::uint32_t id = groups_ == 0 ? first : lanes[__builtin_ctz(S::bits(rest))];
+            const I match = ids_ == I{} + std::int32_t(id);
+            id_[groups_] = id;
+            match_[groups_] = match;
+            ++groups_;
+            rest = S::andNot(match, rest);
+            if (!S::any(rest)) return;
+        }
+        gather_ = true;
+    }
+
+    /// The triangle of every lane (inactive lanes: the first active lane's).
+    I ids() const { return ids_; }
+    /// True when every lane holds the same triangle.
+    bool shared() const { return groups_ == 1 && !gather_; }
+    /// The first group's triangle.
+    std::uint32_t first() const { return id_[0]; }
+
+    /// Lane i = base[ids[i] * stride + k].
+    F field(const float* base, int stride, int k) const {
+        if (gather_) return S::gather(base + k, ids_ * stride);
+        F v = S::splat(base[std::size_t(id_[0]) * std::size_t(stride) + std::size_t(k)]);
+        for (int g = 1; g < groups_; ++g)
+            v = match_[g]
+                    ? S::splat(base[std::size_t(id_[g]) * std::size_t(stride) + std::size_t(k)])
+                    : v;
+        return v;
+    }
+
+private:
+    I ids_{};
+    I match_[kMaxGroups]{};
+    std::uint32_t id_[kMaxGroups]{};
+    int groups_ = 0;
+    bool gather_ = false;
+};
