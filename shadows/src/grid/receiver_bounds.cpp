@@ -46,7 +46,19 @@ void ReceiverBounds::build(const TriangleInput& input, const EyeGrid& eyeGrid, c
             }
             // The eye grid bins only what lies beyond 1e-6 of the triangle's own size; hits
             // nearer than that are not traced either.
-            const FrustumPolygon poly = clipToFrustum(cam, tanX, tanY, 1e-6f * scale);
+            const float near = 1e-6f * scale;
+            bool inside = true;
+            for (int k = 0; k < 3; ++k)
+                inside = inside && std::fabs(cam[k].x) <= tanX * cam[k].z &&
+                         std::fabs(cam[k].y) <= tanY * cam[k].z && cam[k].z >= near;
+            if (inside) {
+                // No plane cuts it (clipToFrustum would return it unchanged): its corners, as
+                // given, bound it. Most listed triangles of a frame are such.
+                for (int k = 0; k < 3; ++k)
+                    box.extend(v[k]);
+                continue;
+            }
+            const FrustumPolygon poly = clipToFrustum(cam, tanX, tanY, near);
             for (std::uint32_t k = 0; k < poly.count; ++k) {
                 const glm::vec3& c = poly.v[k];
                 box.extend(view.eye + c.x * view.right + c.y * view.up + c.z * view.forward);
