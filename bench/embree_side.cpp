@@ -208,13 +208,14 @@ void EmbreeSide::Impl::traceTile(std::uint32_t tile, std::uint32_t worker, Mode 
                     s.tri[p] = gnomon::kNoTriangle;
                     continue;
                 }
+                s.tri[p] = rh.hit.primID[i];
+                s.t[p] = rh.ray.tfar[i];
+                if (mode == Mode::kEye) continue;  // visibility only (frame_images.h)
                 const glm::vec3 d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
                 glm::vec3 n(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]);
                 const float len = glm::length(n);
                 n = len > 0.0f ? n / len : n;
                 if (glm::dot(n, d) > 0.0f) n = -n;  // the side the eye sees, as Gnomon does
-                s.tri[p] = rh.hit.primID[i];
-                s.t[p] = rh.ray.tfar[i];
                 s.bary[p] = glm::vec2(rh.hit.u[i], rh.hit.v[i]);
                 s.normal[p] = n;
                 s.point[p] = view.eye + rh.ray.tfar[i] * d;
@@ -222,6 +223,22 @@ void EmbreeSide::Impl::traceTile(std::uint32_t tile, std::uint32_t worker, Mode 
         }
     }
     const Clock::time_point t1 = Clock::now();
+
+    // An eye-only frame is eye visibility: depth and triangle ids, like llvmpipe's depth pass.
+    if (mode == Mode::kEye) {
+        for (std::uint32_t y = y0; y < y1; ++y) {
+            for (std::uint32_t x = x0; x < x1; ++x) {
+                const std::uint32_t p = (y - y0) * kTile + (x - x0);
+                const std::size_t o = std::size_t(y) * width + x;
+                images.triangleIds[o] = s.tri[p];
+                images.depth[o] = s.tri[p] == gnomon::kNoTriangle
+                                      ? std::numeric_limits<float>::infinity()
+                                      : s.t[p];
+            }
+        }
+        s.eyeS += std::chrono::duration<double>(Clock::now() - t0).count();
+        return;
+    }
 
     // Shadow rays from the hit points towards the light, with Gnomon's facing-away early-out.
     for (std::uint32_t by = y0; by < y1; by += kPacket) {
@@ -245,7 +262,6 @@ void EmbreeSide::Impl::traceTile(std::uint32_t tile, std::uint32_t worker, Mode 
                     continue;
                 }
                 s.lit[p] = kLit;
-                if (mode == Mode::kEye) continue;
                 const float length = glm::length(toLight);
                 const float offset = epsilon / std::max(length, 1e-30f);
                 valid[i] = -1;

@@ -21,4 +21,11 @@ gnomon::FrameOutput FrameImages::output() {
     return out;
 }
 
+gnomon::FrameOutput FrameImages::visibilityOutput() {
+    gnomon::FrameOutput out;
+    out.depth = depth.data();
+    out.triangleIds = triangleIds.data();
+    return out;
+}
+
 }  // namespace gnomon::bench

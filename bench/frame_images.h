@@ -1,6 +1,6 @@
 #pragma once
 // The outputs every ray-tracing side writes each frame, so both do the same work: colour,
-// depth, each light's shadow mask and the visible triangle's id.
+// depth, each light's shadow mask and the visible triangle's id (eye-only frames: depth and ids).
 
 #include <cstdint>
 #include <vector>
@@ -17,7 +17,11 @@ struct FrameImages {
     std::vector<std::uint32_t> triangleIds;  ///< gnomon::kNoTriangle on background
 
     void resize(std::uint32_t w, std::uint32_t h, std::uint32_t lights = 1);
+    /// Every buffer: the frames with shadows.
     gnomon::FrameOutput output();
+    /// Depth and triangle ids only: an eye-only frame is eye visibility, the answer of
+    /// llvmpipe's depth-buffered pass (which writes depth alone), so no side shades it.
+    gnomon::FrameOutput visibilityOutput();
 };
 
 }  // namespace gnomon::bench

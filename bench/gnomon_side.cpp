@@ -4,7 +4,7 @@ namespace gnomon::bench {
 namespace {
 
 gnomon::Options withMode(gnomon::Options o, gnomon::ShadowMode mode) {
-    o.shadows = mode;  // by default the module's: 64-pixel tiles, 200x200 cube faces (paper 5.2)
+    o.shadows = mode;  // by default the module's (gnomon/options.h, chosen by --sweep-defaults)
     return o;
 }
 
@@ -27,7 +27,9 @@ bool GnomonSide::renderFrame(Mode mode, PhaseTimes& times, std::string& error) {
     input.lights = lights_;
     stats_ = {};
     gnomon::ShadowSystem& system = mode == Mode::kEye ? eyeOnly_ : hard_;
-    const gnomon::RenderResult result = system.renderFrame(input, jobs_, images_.output(), &stats_);
+    const gnomon::FrameOutput output =
+        mode == Mode::kEye ? images_.visibilityOutput() : images_.output();
+    const gnomon::RenderResult result = system.renderFrame(input, jobs_, output, &stats_);
     if (!result.ok()) {
         error = "gnomon: " + result.message;
         return false;
@@ -38,7 +40,7 @@ bool GnomonSide::renderFrame(Mode mode, PhaseTimes& times, std::string& error) {
     times.shadeMs = stats_.shadeMs;
     times.frameMs = stats_.totalMs;
     times.eyeRays = stats_.eyeRays;
-    // With shadows off the module still classifies facing per pixel; only hard mode traces.
+    // Eye-only frames are visibility frames: no shadow query, no shading (frame_images.h).
     times.shadowRays = mode == Mode::kHard ? stats_.shadowQueries : 0;
     return true;
 }
