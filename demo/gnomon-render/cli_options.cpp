@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli_parse.h"
+#include "gnomon/options.h"
 #include "number_parse.h"
 
 namespace gnomon::demo {
@@ -174,15 +175,25 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
     app.add_option("--time", raw.time,
                    "seconds >= 0: pose the scene's glTF animations at this time, each looped on "
                    "its own duration (default: the nodes as stored, no animation played)");
-    app.add_option("--tile-size", raw.tileSize, "eye grid tile edge in pixels, 4..512");
+    // Defaults as the module states them (gnomon/options.h), so the help cannot fall behind.
+    const gnomon::Options defaults;
+    auto withDefault = [](const char* what, std::uint32_t value) {
+        return std::string(what) + " (default " + std::to_string(value) + ")";
+    };
+    app.add_option("--tile-size", raw.tileSize,
+                   withDefault("eye grid tile edge in pixels, 4..512", defaults.eyeTileSize));
     app.add_option("--light-res", raw.cubeResolution,
-                   "cells per cube-face edge of point-light grids, 1..4096 (default 200)");
-    app.add_option("--spot-res", raw.spotResolution,
-                   "cells per edge of spot-light grids, 1..4096 (default 200)");
+                   withDefault("cells per cube-face edge of point-light grids, 1..4096",
+                               defaults.cubeFaceResolution));
+    app.add_option(
+        "--spot-res", raw.spotResolution,
+        withDefault("cells per edge of spot-light grids, 1..4096", defaults.spotResolution));
     app.add_option("--soft-res", raw.softResolution,
-                   "cells per face edge of area-light soft-shadow grids, 1..4096 (default 200)");
+                   withDefault("cells per face edge of area-light soft-shadow grids, 1..4096",
+                               defaults.softGridResolution));
     app.add_option("--soft-slices", raw.softSlices,
-                   "depth slices of area-light soft-shadow grids, 1..64 (default 4)");
+                   withDefault("depth slices of area-light soft-shadow grids, 1..64",
+                               defaults.softGridSlices));
     app.add_option("--soft-seed", raw.softSeed, "soft-shadow sample scramble seed (default 0)");
     app.add_flag("--denoise", raw.denoise,
                  "edge-aware filter of the soft-shadow visibility (depth and normal guided)");
