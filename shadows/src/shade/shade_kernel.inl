@@ -134,9 +134,7 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                 const I rgba = encode((c[0] - lo) * scale) | encode((c[1] - lo) * scale) << 8 |
                                encode((c[2] - lo) * scale) << 16 | std::int32_t(255u << 24);
                 const I pixel = surface ? rgba : I{} + std::int32_t(kBackground);
-                std::int32_t lanes[N];
-                std::memcpy(lanes, &pixel, sizeof pixel);
-                std::memcpy(o, lanes, 4 * std::size_t(count));
+                S::storeFirst(o, pixel, count);
             }
         }
     }

@@ -91,6 +91,20 @@ struct Simd {
             p[i] = std::uint8_t(lane(v, i));
     }
 
+    /// The first `count` lanes of v to p (count in [1, N]). A full vector is one store; the
+    /// variable-length copy compiled to `rep movsq`, whose start-up cost showed in the resolve
+    /// and shade kernels' profiles at every row.
+    template <class V>
+    static void storeFirst(void* p, V v, int count) {
+        if (count == N) {
+            std::memcpy(p, &v, sizeof v);
+        } else {
+            unsigned char lanes[sizeof v];
+            std::memcpy(lanes, &v, sizeof v);
+            std::memcpy(p, lanes, std::size_t(count) * (sizeof v / N));
+        }
+    }
+
     static std::uint32_t lane(U v, int i) {
         if constexpr (N == 1) {
             (void)i;

@@ -59,13 +59,9 @@ void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                     d2 = c == 0 ? dc * dc : d2 + dc * dc;
                 }
                 const F depth = hit ? S::load(s.t.data() + p) * S::sqrt(d2) : inf;
-                float lanes[N];
-                S::store(lanes, depth);
-                std::memcpy(out.depth + o, lanes, std::size_t(count) * sizeof(float));
+                S::storeFirst(out.depth + o, depth, count);
             }
-            if (out.triangleIds)
-                std::memcpy(out.triangleIds + o, s.tri.data() + p,
-                            std::size_t(count) * sizeof(std::uint32_t));
+            if (out.triangleIds) S::storeFirst(out.triangleIds + o, ids, count);
             if (!frame.shadows) continue;  // a visibility frame: no query or shading reads more
 
             // Lanes without a hit read another lane's triangle and are never used.
