@@ -105,6 +105,26 @@ struct Simd {
         }
     }
 
+    /// The lanes of v whose bit is set in `laneBits`, in lane order, to p, p + 1, ...: a
+    /// compress and a masked store where the translation unit has them, else one store each.
+    template <class T, class V>
+    static void compressStore(T* p, V v, std::uint32_t laneBits) {
+        static_assert(sizeof(T) == 4 && sizeof(V) == 4 * N, "32-bit lanes");
+#if defined(__AVX512F__)
+        if constexpr (N == 16) {
+            const __mmask16 k = __mmask16(laneBits);
+            const __mmask16 first = __mmask16((1u << __builtin_popcount(laneBits)) - 1u);
+            const __m512i packed = _mm512_maskz_compress_epi32(k, __m512i(v));
+            _mm512_mask_storeu_epi32(p, first, packed);
+            return;
+        }
+#endif
+        T lanes[N];
+        std::memcpy(lanes, &v, sizeof v);
+        for (std::uint32_t m = laneBits; m != 0; m &= m - 1)
+            *p++ = lanes[__builtin_ctz(m)];
+    }
+
     static std::uint32_t lane(U v, int i) {
         if constexpr (N == 1) {
             (void)i;

@@ -53,34 +53,43 @@ struct ShadowBatches {
     }
 
     /// The traced lanes (`lanes`) of N consecutive pixels from `pixel` join their cells'
-    /// batches in lane order. A run of lanes in one cell searches the slots once: a light cell
-    /// spans several pixels, so that is the common case (the search per lane was ~10% of the
-    /// shadow kernel). Batches fill and are tested exactly as with one search per lane.
+    /// batches: all lanes of one cell at once, one slot search and one compressed store per
+    /// array (a light cell spans several pixels, so one cell per vector is the common case; the
+    /// search and the copies per lane were ~5% of a frame). Lanes join in lane order within
+    /// their cell; the answers do not depend on the order (each is a boolean OR).
     template <class Test>
     void addLanes(typename Simd<N>::I lanes, typename Simd<N>::U cells,
                   const typename Simd<N>::F (&rays)[kFloats], typename Simd<N>::U excluded,
                   std::uint32_t pixel, Test&& test) {
-        std::uint32_t cell[N], exclude[N];
-        float ray[kFloats][N];
+        using S = Simd<N>;
+        const typename S::U pixels = typename S::U(S::laneIndex()) + pixel;
+        std::uint32_t cell[N];
         std::memcpy(cell, &cells, sizeof cell);
-        std::memcpy(exclude, &excluded, sizeof exclude);
-        std::memcpy(ray, rays, sizeof ray);
-        int open = -1;
-        std::uint32_t openCell = kEmpty;
-        for (std::uint32_t m = Simd<N>::bits(lanes); m != 0; m &= m - 1) {
-            const int i = __builtin_ctz(m);
-            if (cell[i] != openCell || open < 0) {
-                open = this->open(cell[i], test);
-                openCell = cell[i];
-            }
-            Slot& b = slot[open];
-            for (int k = 0; k < kFloats; ++k)
-                b.ray[k][b.count] = ray[k][i];
-            b.exclude[b.count] = exclude[i], b.pixel[b.count] = pixel + std::uint32_t(i);
-            if (++b.count == std::uint32_t(N)) {
-                test(b);
-                keys[open] = kEmpty;
-                open = -1;
+        for (std::uint32_t m = S::bits(lanes); m != 0;) {
+            const std::uint32_t c = cell[__builtin_ctz(m)];
+            std::uint32_t run = m & S::bits(typename S::I(cells == c));
+            m &= ~run;
+            while (run != 0) {
+                const int open = this->open(c, test);
+                Slot& b = slot[open];
+                // As many lanes as the batch has room for, lowest first.
+                std::uint32_t take = run;
+                const std::uint32_t room = std::uint32_t(N) - b.count;
+                if (std::uint32_t(__builtin_popcount(run)) > room) {
+                    take = 0;
+                    for (std::uint32_t r = run, k = 0; k < room; ++k, r &= r - 1)
+                        take |= r & (0u - r);
+                }
+                for (int k = 0; k < kFloats; ++k)
+                    S::compressStore(b.ray[k] + b.count, rays[k], take);
+                S::compressStore(b.exclude + b.count, excluded, take);
+                S::compressStore(b.pixel + b.count, pixels, take);
+                b.count += std::uint32_t(__builtin_popcount(take));
+                run &= ~take;
+                if (b.count == std::uint32_t(N)) {
+                    test(b);
+                    keys[open] = kEmpty;
+                }
             }
         }
     }
