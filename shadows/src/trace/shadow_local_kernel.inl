@@ -80,9 +80,11 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
     const QueryRecorder rec(frame, rect, stride, l);  // debug outputs (trace/shadow_query_kind.h)
     auto test = [&](auto& b) { testLocalBatch<N>(grid, in, b, lit, rec); };
 
-    // A cell coordinate as LightGrid's cellCoord: (x / extent + 1) / 2 * res, clamped.
+    // A cell coordinate as LightGrid's cellCoord: (x / extent + 1) / 2 * res, clamped. A cube
+    // face's extent is 1, and x / 1 is x: no division there.
+    const bool unitExtent = extent == 1.0f;
     auto cellCoord = [&](F x) {
-        F c = ((x / extent + 1.0f) * 0.5f) * resF;
+        F c = (((unitExtent ? x : x / extent) + 1.0f) * 0.5f) * resF;
         c = c > 0.0f ? c : 0.0f;  // also NaN
         c = c >= resF ? resF - 1.0f : c;
         return S::toInt(c);
