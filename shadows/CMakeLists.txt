@@ -21,7 +21,6 @@ add_library(gnomon_shadows
   src/frame/soft_frame.cpp
   src/shade/soft_denoise.cpp
   src/shade/shade_tile.cpp
-  src/shade/tone_map.cpp
   src/simd/kernel_isa.cpp
   src/mesh_closure.cpp
 )

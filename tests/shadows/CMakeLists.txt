@@ -18,7 +18,7 @@ endif()
 
 set(_gnomon_shadow_tests eye_visibility hard_shadow eye_grid light_grid light_grid_locate
                          directional_grid exactness mesh_input kernel_paths
-                         mesh_closure async_scheduler)
+                         mesh_closure async_scheduler tone_map)
 if(TARGET gnomon::engine)
   list(APPEND _gnomon_shadow_tests determinism steady_state_alloc)
 endif()

@@ -111,7 +111,6 @@ RenderResult ShadowSystemImpl::renderShadowMasks(const HybridInput& input, TaskS
     frame.lightGrids = lightGrids_.data();
     frame.sunGrids = sunGrids_.data();
     frame.options = &options;
-    frame.srgb = &srgb_;
     frame.output = &noOutput;
     const TileKernels scalarKernels = tileKernelsFor(KernelIsa::kScalar);
     frame.kernels = triangles.count <= kMaxGatherTriangles ? &kernels_ : &scalarKernels;

@@ -224,7 +224,6 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     frame.lightGrids = lightGrids_.data();
     frame.sunGrids = sunGrids_.data();
     frame.options = &options;
-    frame.srgb = &srgb_;
     frame.output = &output;
     const TileKernels scalarKernels = tileKernelsFor(KernelIsa::kScalar);
     frame.kernels = triangles.count <= kMaxGatherTriangles ? &kernels_ : &scalarKernels;

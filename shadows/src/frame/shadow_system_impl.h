@@ -63,7 +63,6 @@ private:
     KernelIsa isa_ = KernelIsa::kScalar;  // chosen when the options are set
     TileKernels kernels_;                 // isa_'s tile kernels
     GridKernels gridKernels_{};           // and its grid-build kernels
-    SrgbEncoder srgb_;
     EyeView view_;
     EyeGrid eyeGrid_;
     MeshGather gather_;

@@ -1,10 +1,9 @@
 // Included inside an ISA namespace by trace/tile_kernels_isa.cpp; no includes of its own.
 // Diffuse shading of one tile, N pixels of a row at a time: interpolated vertex colour times
 // (ambient + sum over lights of colour * visible * max(0, N.L)), then tone mapping with the
-// previous frame's range and sRGB encoding through the widened table (shade/tone_map.h), so the
-// whole pixel is one gather and one store. Barycentrics come from the 3D hit, so interpolation
-// is perspective-correct. Every lane runs the scalar expression's operations in order, so all
-// widths agree bit for bit.
+// previous frame's range and sRGB encoding (shade/tone_map.h), one store per N pixels.
+// Barycentrics come from the 3D hit, so interpolation is perspective-correct. Every lane runs the
+// scalar expression's operations in order, so all widths agree bit for bit.
 
 template <int N>
 void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
@@ -24,18 +23,15 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
     const float ambient = frame.options->ambient;
     const float lo = frame.range.min;
     const float scale = 1.0f / std::max(frame.range.max - frame.range.min, 1e-12f);
-    const std::int32_t* srgb = frame.srgb->wideTable();
-    const float steps = float(SrgbEncoder::kSteps);
     std::uint8_t* color = frame.output->color;
     const std::size_t lightCount = frame.lights.size();
     const I lane = S::laneIndex();
     F minIntensity = S::splat(s.minIntensity), maxIntensity = S::splat(s.maxIntensity);
 
-    // SrgbEncoder::encode, as a table index.
+    // Linear [0, 1] (clamped; NaN to 0) to its 8-bit sRGB level (shade/tone_map.h).
     auto encode = [&](F linear) {
-        const F c = linear * steps;
-        const F clamped = c > 0.0f ? (c < steps ? c + 0.5f : S::splat(steps)) : S::splat(0.0f);
-        return S::gatherInt(srgb, S::toInt(clamped));
+        const F x = linear > 0.0f ? (linear < 1.0f ? linear : S::splat(1.0f)) : S::splat(0.0f);
+        return S::toInt(srgbLevelPlusHalf(x, S::sqrt(x)));
     };
 
     for (int y = 0; y < h; ++y) {

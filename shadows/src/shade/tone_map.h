@@ -2,9 +2,6 @@
 // Tone mapping from the previous frame's range (paper 5.1): each tile converts its float
 // colours to 8 bits as soon as it is shaded, so the range must be known before the frame.
 
-#include <array>
-#include <cstdint>
-
 namespace gnomon::detail {
 
 /// Linear intensity range mapped to [0, 1].
@@ -14,23 +11,28 @@ struct ToneRange {
     bool valid = false;  ///< false before the first frame
 };
 
-/// Linear [0, 1] to 8-bit sRGB through a table (4096 steps: finer than 8-bit sRGB needs near 0).
-class SrgbEncoder {
-public:
-    static constexpr int kSteps = 4096;
+/// The 8-bit sRGB curve without a table, for the shade kernel's lanes: below its linear toe
+/// x * 12.92, above it a degree-5 polynomial in sqrt(x) fitted to 255 (1.055 x^(1 / 2.4) -
+/// 0.055) (tools/srgb_fit.py: within 0.09 of a level, so the rounded level is the exact
+/// curve's or next to it, and it is monotone). It replaced a 4097-entry table whose three
+/// gathers per pixel were a quarter of the shade kernel's time (perf, courtyard, 1 thread).
+namespace srgb {
+inline constexpr float kToe = 0.0031308f;
+inline constexpr float kToeSlope = 12.92f * 255.0f;
+inline constexpr float kCurve[6] = {-10.22407348644264f, 387.00381591453606f, -357.27152109055f,
+                                    517.0483563738792f,  -413.0158768932663f, 131.54272681652367f};
+}  // namespace srgb
 
-    SrgbEncoder();
-    std::uint8_t encode(float linear) const {
-        const float c = linear * float(kSteps);
-        const int i = c > 0.0f ? (c < float(kSteps) ? int(c + 0.5f) : kSteps) : 0;
-        return table_[std::size_t(i)];
-    }
-    /// The same table as int32, which a SIMD kernel gathers (shade/shade_kernel.inl).
-    const std::int32_t* wideTable() const { return wide_.data(); }
-
-private:
-    std::array<std::uint8_t, kSteps + 1> table_;
-    std::array<std::int32_t, kSteps + 1> wide_;
-};
+/// The sRGB level of x in [0, 1] plus one half, so that truncation rounds it, given
+/// t = sqrt(x). F is float or a SIMD lane type (simd/simd_width.h); every operation is
+/// IEEE, so all widths agree.
+template <class F>
+F srgbLevelPlusHalf(F x, F t) {
+    using srgb::kCurve;
+    const F curve =
+        ((((kCurve[5] * t + kCurve[4]) * t + kCurve[3]) * t + kCurve[2]) * t + kCurve[1]) * t +
+        kCurve[0];
+    return (x <= srgb::kToe ? x * srgb::kToeSlope : curve) + 0.5f;
+}
 
 }  // namespace gnomon::detail

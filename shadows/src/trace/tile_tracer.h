@@ -104,7 +104,6 @@ struct TileFrame {
     const DirectionalGrid* sunGrids = nullptr;  ///< directional lights, by LightPlan::grid
     const Options* options = nullptr;
     ToneRange range;
-    const SrgbEncoder* srgb = nullptr;
     const FrameOutput* output = nullptr;
     const TileKernels* kernels = nullptr;  ///< for this CPU, chosen once per ShadowSystem
     const SoftTileInputs* soft = nullptr;  ///< the soft lights (trace/soft_tile.h), or null
