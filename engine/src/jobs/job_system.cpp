@@ -9,6 +9,10 @@
 #include <utility>
 #include <vector>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
 // One mutex-guarded intrusive deque holds all published work. A parallelFor publishes a job
 // that lives on the caller's stack (so the frame path never allocates); every thread that
 // takes it claims chunks with one fetch_add each, and the mutex is taken only to enter and to
@@ -83,6 +87,30 @@ struct JobSystemState {
     std::uint32_t idleWorkers = 0;
     std::uint32_t sleepingWaiters = 0;
     bool stopping = false;
+    // Bumped, under the mutex, whenever something a sleeper waits for may have happened: work
+    // queued, a thread leaving a job, a group task done. A thread about to sleep first spins
+    // on it for a while without the lock (spinUntilEvent): a frame is a chain of short
+    // parallelFors, and waking a sleeping thread through the kernel (and, on a VM, the
+    // hypervisor) cost more than some of the jobs it woke it for.
+    std::atomic<std::uint64_t> events{0};
+
+    void bump() noexcept { events.fetch_add(1, std::memory_order_release); }
+
+    // Releases the lock and spins until `events` moves past `seen` or the spin budget is spent
+    // (about 30 us at the pause's latency here); relocks either way. The caller re-checks its
+    // condition and sleeps as before if nothing changed.
+    void spinUntilEvent(std::unique_lock<std::mutex>& lock, std::uint64_t seen) {
+        constexpr int kSpins = 4000;
+        lock.unlock();
+        for (int i = 0; i < kSpins && events.load(std::memory_order_acquire) == seen; ++i) {
+#if defined(__x86_64__) || defined(__i386__)
+            _mm_pause();
+#else
+            std::this_thread::yield();
+#endif
+        }
+        lock.lock();
+    }
 
     std::uint32_t indexOfCaller() const noexcept {
         return tIdentity.pool == this ? tIdentity.index : 0;
@@ -101,6 +129,7 @@ struct JobSystemState {
         (tail ? tail->next : head) = &node;
         tail = &node;
         node.queued = true;
+        bump();
     }
 
     void remove(WorkNode& node) noexcept {
@@ -151,6 +180,7 @@ struct JobSystemState {
             auto& job = static_cast<RangeJob&>(node);
             if (job.nextChunk.load(std::memory_order_relaxed) >= job.chunkCount) {
                 remove(job);
+                bump();
                 if (job.engaged == 0 && sleepingWaiters > 0) doneCv.notify_all();
                 return;
             }
@@ -159,6 +189,7 @@ struct JobSystemState {
             runChunks(job, worker);
             lock.lock();
             if (job.queued) remove(job);  // our last claim failed: nothing is left to claim
+            bump();
             if (--job.engaged == 0 && sleepingWaiters > 0) doneCv.notify_all();
             // The caller may return (ending the job's life) as soon as the lock is released.
             return;
@@ -176,6 +207,7 @@ struct JobSystemState {
         delete task;  // captures are destroyed outside the lock
         lock.lock();
         if (error && !group->error) group->error = std::move(error);
+        bump();
         if (--group->pending == 0 && sleepingWaiters > 0) doneCv.notify_all();
     }
 
@@ -185,11 +217,19 @@ struct JobSystemState {
     template <class Done>
     void waitUntil(std::unique_lock<std::mutex>& lock, Done done, std::uint32_t worker,
                    bool mayRun) {
+        bool spun = false;
         while (!done()) {
             if (mayRun && tail) {
                 runOne(lock, worker, /*newest=*/true);
+                spun = false;
                 continue;
             }
+            if (!spun) {
+                spun = true;
+                spinUntilEvent(lock, events.load(std::memory_order_relaxed));
+                continue;
+            }
+            spun = false;
             ++sleepingWaiters;
             doneCv.wait(lock);
             --sleepingWaiters;
@@ -199,12 +239,20 @@ struct JobSystemState {
     void workerMain(std::uint32_t index) {
         tIdentity = {this, index};
         std::unique_lock lock(mutex);
+        bool spun = false;
         for (;;) {
             if (head) {
                 runOne(lock, index, /*newest=*/false);
+                spun = false;
                 continue;
             }
             if (stopping) return;
+            if (!spun) {
+                spun = true;
+                spinUntilEvent(lock, events.load(std::memory_order_relaxed));
+                continue;
+            }
+            spun = false;
             ++idleWorkers;
             workCv.wait(lock);
             --idleWorkers;
@@ -215,6 +263,7 @@ struct JobSystemState {
         {
             std::lock_guard lock(mutex);
             stopping = true;
+            bump();
         }
         workCv.notify_all();
         for (std::thread& t : threads)
