@@ -113,8 +113,9 @@ void writeSideBySide(std::ostream& out, const BenchResults& r, std::uint32_t thr
     out << "\nPhases: Gnomon builds its eye grid and light cube, Embree rebuilds its BVH "
            "(rtcCommitScene), llvmpipe uploads the vertices (build); eye rays vs the depth-only "
            "pass (eye); shadow rays vs the six cube-face depth passes (shadow); shading vs the "
-           "shadow-map lookup pass (shade). llvmpipe's eye-only frame is upload plus depth pass, "
-           "with no shading.\n\n";
+           "shadow-map lookup pass (shade). An eye-only frame is eye visibility: llvmpipe's is "
+           "upload plus depth pass, Gnomon's and Embree's write depth and triangle ids, with no "
+           "shading.\n\n";
 }
 
 void writeThreadScaling(std::ostream& out, const BenchResults& r) {

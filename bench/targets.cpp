@@ -76,7 +76,7 @@ std::vector<TargetResult> evaluateTargets(const BenchResults& r) {
                        frameRatio));
     out.push_back(make("courtyard_eye_fps_2t", "Courtyard, eye only, 2 threads", ">= 120 fps",
                        value("courtyard", 2, Mode::kEye, fps), "fps", true, 120.0,
-                       "Gnomon frame with shadows off"));
+                       "Gnomon visibility frame: shadows off, depth and triangle ids only"));
     out.push_back(make("courtyard_eye_vs_llvmpipe_2t",
                        "Courtyard, eye only, 2 threads, vs llvmpipe's depth pass", ">= 2x llvmpipe",
                        ratioAt(r, "courtyard", 2, 1, Mode::kEye, Phase::kFrame), "x", true, 2.0,
