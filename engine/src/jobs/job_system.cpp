@@ -93,6 +93,9 @@ struct JobSystemState {
     // parallelFors, and waking a sleeping thread through the kernel (and, on a VM, the
     // hypervisor) cost more than some of the jobs it woke it for.
     std::atomic<std::uint64_t> events{0};
+    // Only while every thread has a core of its own: with more threads than cores a spinner
+    // takes the core from a thread with work (8 workers on 2 cores lost 10-20% of a frame).
+    bool spin = false;
 
     void bump() noexcept { events.fetch_add(1, std::memory_order_release); }
 
@@ -224,7 +227,7 @@ struct JobSystemState {
                 spun = false;
                 continue;
             }
-            if (!spun) {
+            if (spin && !spun) {
                 spun = true;
                 spinUntilEvent(lock, events.load(std::memory_order_relaxed));
                 continue;
@@ -247,7 +250,7 @@ struct JobSystemState {
                 continue;
             }
             if (stopping) return;
-            if (!spun) {
+            if (spin && !spun) {
                 spun = true;
                 spinUntilEvent(lock, events.load(std::memory_order_relaxed));
                 continue;
@@ -279,6 +282,7 @@ JobSystem::JobSystem(std::uint32_t threadCount)
     if (threadCount == 0) threadCount = std::max(1u, std::thread::hardware_concurrency());
     detail::JobSystemState& s = *state_;
     s.workerCount = threadCount;
+    s.spin = threadCount <= std::max(1u, std::thread::hardware_concurrency());
     s.owner = std::this_thread::get_id();
     s.threads.reserve(threadCount - 1);
     try {
