@@ -10,16 +10,32 @@
 // integers exactly in double. Other sizes, and coordinates beyond 2^23 texels, take the scalar
 // test.
 
+// What the test of one triangle reads, gathered once per triangle: the eye raster tests the
+// same triangle for every vector of its rectangle, and reloading the mask, the uvs and the
+// power-of-two check per vector (through pointers its stores might alias) was measurable.
+struct AlphaTriangle {
+    const AlphaMask* mask;
+    const glm::vec2* uv;
+    bool powerOfTwo;
+
+    AlphaTriangle(const TriangleInput& in, std::uint32_t id)
+        : mask(&in.alphaMasks[in.alphaMask[id]]), uv(in.uvs + 3 * std::size_t(id)) {
+        const std::uint32_t width = mask->width, height = mask->height;
+        powerOfTwo = width != 0 && height != 0 && (width & (width - 1)) == 0 &&
+                     (height & (height - 1)) == 0 && width <= (1u << 15) && height <= (1u << 15);
+    }
+};
+
 template <int N>
-typename Simd<N>::I alphaSolidLanes(const TriangleInput& in, std::uint32_t id,
-                                    typename Simd<N>::F w0, typename Simd<N>::F w1,
-                                    typename Simd<N>::F w2, typename Simd<N>::I test) {
+__attribute__((always_inline)) inline typename Simd<N>::I alphaSolidLanes(
+    const TriangleInput& in, std::uint32_t id, const AlphaTriangle& tri, typename Simd<N>::F w0,
+    typename Simd<N>::F w1, typename Simd<N>::F w2, typename Simd<N>::I test) {
     using S = Simd<N>;
     using F = typename S::F;
     using I = typename S::I;
     constexpr std::int32_t kTrue = N == 1 ? 1 : -1;  // a comparison's lane value
-    const AlphaMask& mask = in.alphaMasks[in.alphaMask[id]];
-    const glm::vec2* uv = in.uvs + 3 * std::size_t(id);
+    const AlphaMask& mask = *tri.mask;
+    const glm::vec2 uv[3] = {tri.uv[0], tri.uv[1], tri.uv[2]};
 
     // alphaSolidAt's operations in its order: s = (w0 + w1) + w2, then (w0 / s) * uv[0] + ...
     const F s = (w0 + w1) + w2;
@@ -32,11 +48,8 @@ typename Simd<N>::I alphaSolidLanes(const TriangleInput& in, std::uint32_t id,
     if (!S::any(lookup)) return solid;
 
     const std::uint32_t width = mask.width, height = mask.height;
-    const bool powerOfTwo = width != 0 && height != 0 && (width & (width - 1)) == 0 &&
-                            (height & (height - 1)) == 0 && width <= (1u << 15) &&
-                            height <= (1u << 15);
     I fast = lookup & 0;
-    if (powerOfTwo) {
+    if (tri.powerOfTwo) {
         const F x = u * float(width), y = v * float(height);
         const F limit = S::splat(8388608.0f);  // 2^23
         fast = lookup & (S::abs(x) < limit) & (S::abs(y) < limit);
@@ -74,4 +87,13 @@ typename Simd<N>::I alphaSolidLanes(const TriangleInput& in, std::uint32_t id,
     }
     std::memcpy(&solid, result, sizeof solid);
     return solid;
+}
+
+/// The same for a triangle tested once (a shadow batch): its setup made here. Not inlined:
+/// inside the any-hit loop the test's code slowed the loop around it (3%, 1 thread).
+template <int N>
+__attribute__((noinline)) typename Simd<N>::I alphaSolidLanes(
+    const TriangleInput& in, std::uint32_t id, typename Simd<N>::F w0, typename Simd<N>::F w1,
+    typename Simd<N>::F w2, typename Simd<N>::I test) {
+    return alphaSolidLanes<N>(in, id, AlphaTriangle(in, id), w0, w1, w2, test);
 }

@@ -24,6 +24,15 @@ void rasterizeRows(const EyeTriangle& et, std::uint32_t id, const TileRect& rect
     const I lane = S::laneIndex();
     const F laneF = S::toFloat(lane);
     const typename S::U idv = S::splat(id);
+    // The mask, uvs and size class of an alpha-tested triangle, once for all its vectors.
+    struct NoAlpha {};
+    using Alpha = std::conditional_t<kAlpha, AlphaTriangle, NoAlpha>;
+    const Alpha alphaTri = [&] {
+        if constexpr (kAlpha)
+            return AlphaTriangle(*alpha, id);
+        else
+            return NoAlpha{};
+    }();
     for (int y = y0; y <= y1; ++y) {
         const float py = float(y) + 0.5f;
         const float r0 = et.c0[0] + py * et.cy[0];
@@ -47,7 +56,7 @@ void rasterizeRows(const EyeTriangle& et, std::uint32_t id, const TileRect& rect
             if constexpr (kAlpha) {
                 if (!S::any(hit)) continue;
                 *lookups += S::count(hit);
-                hit = alphaSolidLanes<N>(*alpha, id, e0, e1, e2, hit);  // trace/alpha_lanes.inl
+                hit = alphaSolidLanes<N>(*alpha, id, alphaTri, e0, e1, e2, hit);  // alpha_lanes.inl
             }
             S::store(tRow + lx, hit ? tt : old);
             const typename S::U oldId = S::load(idRow + lx);
