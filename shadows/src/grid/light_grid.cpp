@@ -161,11 +161,18 @@ bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& schedul
             }
         },
         // The per-cell lower bound of paper 5.2, as each band of lists is finished.
+        // The distances are never NaN (setupTriangles: fmax with 0), so a plain minimum is
+        // minNum's, and a list is walked between its two offsets without building a span.
         [&](const BinSort::BandLists& lists) {
+            const std::uint32_t* items = lists.items;
+            std::uint32_t at = lists.start[lists.first];
             for (std::uint32_t c = lists.first; c < lists.end; ++c) {
+                const std::uint32_t end = c + 1 < lists.end ? lists.start[c + 1] : lists.stop;
                 float m = std::numeric_limits<float>::infinity();
-                for (std::uint32_t id : lists.cell(c))
-                    m = minNum(m, dist[id]);
+                for (; at < end; ++at) {
+                    const float d = dist[items[at]];
+                    m = d < m ? d : m;
+                }
                 cellMin_[c] = m;
             }
         });
