@@ -39,13 +39,6 @@ public:
         gather_ = true;
     }
 
-    /// The triangle of every lane (inactive lanes: the first active lane's).
-    I ids() const { return ids_; }
-    /// True when every lane holds the same triangle.
-    bool shared() const { return groups_ == 1 && !gather_; }
-    /// The first group's triangle.
-    std::uint32_t first() const { return id_[0]; }
-
     /// Lane i = base[ids[i] * stride + k].
     F field(const float* base, int stride, int k) const {
         if (gather_) return S::gather(base + k, ids_ * stride);
