@@ -230,6 +230,8 @@ void expectMatches(const TestScene& scene, std::uint32_t width, std::uint32_t he
                                                          serial, ModuleOutputs::kVisibility);
                 ASSERT_TRUE(vis.result.ok()) << scene.name << ": " << vis.result.message;
                 EXPECT_EQ(vis.stats.shadowQueries, 0u) << where;
+                EXPECT_EQ(vis.stats.lightsTraced, 0u) << where << ": no light grid is needed";
+                EXPECT_EQ(vis.stats.lightTriangleRefs, 0u) << where;
                 tallies.push_back(compareEye(ref, vis));
                 tallies.back().label = "[eye, visibility frame] " + where;
             } else {

@@ -182,7 +182,13 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     result.message = std::move(pendingNote_);
     pendingNote_.clear();
 
-    const bool hard = options.shadows != ShadowMode::kOff;  // soft mode traces hard lights too
+    // Only what an output reads is computed: without colour nothing is shaded, and without
+    // colour, masks or their debug views no light's shadows are, so no light grid is built.
+    const bool shade = output.color != nullptr;
+    const bool shadowsRead =
+        shade || output.masks || output.shadowQueryKinds || output.lightCellRefs;
+    // Soft mode traces hard lights too.
+    const bool hard = options.shadows != ShadowMode::kOff && shadowsRead;
     const std::size_t lightCount = input.lights.size();
 
     // Build: the eye grid, where its triangles can be seen (the receivers), which lights
@@ -228,10 +234,11 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     const TileKernels scalarKernels = tileKernelsFor(KernelIsa::kScalar);
     frame.kernels = triangles.count <= kMaxGatherTriangles ? &kernels_ : &scalarKernels;
     frame.soft = soft_.tileInputs();
-    frame.shade = output.color != nullptr;
-    frame.shadows = frame.shade || output.masks || output.shadowQueryKinds || output.lightCellRefs;
-    // With the soft denoise or temporal pass, tiles keep their shadows and are shaded after it.
-    const bool softPost = frame.shadows && soft_.postProcessing();
+    frame.shade = shade;
+    frame.shadows = shadowsRead;
+    // With the soft denoise or temporal pass, tiles keep their shadows and are shaded after it
+    // (never in a frame whose outputs read no shadows: its lights were planned unshadowed).
+    const bool softPost = soft_.postProcessing();
     if (history.valid) {
         frame.range = history;
     } else {
