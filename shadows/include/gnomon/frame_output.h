@@ -1,8 +1,8 @@
 #pragma once
 // What a frame produces. Buffers are owned by the caller; any may be null to skip it, and with
 // it the work only it needs: without `color` nothing is shaded; without `color`, `masks` and the
-// two debug views no shadow query runs either, and the frame is eye visibility alone (depth and
-// triangle ids, the work of a depth-buffered pass).
+// two debug views no light grid is built and no shadow query runs either: the frame is eye
+// visibility alone (depth and triangle ids, the work of a depth-buffered pass).
 
 #include <cstddef>
 #include <cstdint>
