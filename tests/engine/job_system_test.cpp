@@ -147,6 +147,47 @@ TEST_P(JobSystemTest, AllThreadsRunConcurrently) {
     });
 }
 
+// Locality: the chunks are cut into one contiguous block per thread and each thread starts at
+// the front of its own, so passes over the same array give a thread the same part of it. The
+// barrier in each thread's first chunk keeps every block unspent until all threads claimed.
+TEST_P(JobSystemTest, EachThreadStartsAtTheFrontOfItsOwnBlock) {
+    if (threads() > 16) GTEST_SKIP() << "beyond 16 threads blocks are shared";
+    withWatchdog([&] {
+        JobSystem jobs(threads());
+        const std::uint32_t n = jobs.workerCount();
+        constexpr std::size_t kPerThread = 4;
+        std::atomic<std::uint32_t> arrived{0};
+        std::vector<std::size_t> first(n, std::numeric_limits<std::size_t>::max());
+        jobs.parallelFor(n * kPerThread, 1, [&](std::size_t b, std::size_t, std::uint32_t w) {
+            if (first[w] != std::numeric_limits<std::size_t>::max()) return;
+            first[w] = b;
+            arrived.fetch_add(1);
+            while (arrived.load() < n)
+                std::this_thread::yield();
+        });
+        for (std::uint32_t w = 0; w < n; ++w)
+            EXPECT_EQ(first[w], w * kPerThread) << "worker " << w;
+    });
+}
+
+// A thread stuck in one chunk of its block does not strand the rest of the block: the others
+// take it over (the chunk at index 0 waits until every other chunk has run).
+TEST_P(JobSystemTest, OtherThreadsTakeOverTheBlockOfAThreadThatIsBusy) {
+    if (threads() < 2) GTEST_SKIP() << "one thread runs the chunks in order";
+    withWatchdog([&] {
+        JobSystem jobs(threads());
+        constexpr std::size_t kChunks = 1000;
+        std::atomic<std::size_t> done{0};
+        jobs.parallelFor(kChunks, 1, [&](std::size_t b, std::size_t, std::uint32_t) {
+            if (b == 0)
+                while (done.load() < kChunks - 1)
+                    std::this_thread::yield();
+            done.fetch_add(1);
+        });
+        EXPECT_EQ(done.load(), kChunks);
+    });
+}
+
 TEST_P(JobSystemTest, ParallelSumOfTenMillionIndicesMatchesClosedForm) {
     withWatchdog([&] {
         JobSystem jobs(threads());

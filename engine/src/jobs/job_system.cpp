@@ -1,6 +1,7 @@
 #include "gnomon/engine/job_system.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <condition_variable>
 #include <exception>
@@ -32,16 +33,55 @@ struct WorkNode {
     WorkNode* next = nullptr;
 };
 
-// One parallelFor call. It stays queued while unclaimed chunks remain; whoever first finds it
-// exhausted unqueues it, and it is finished once unqueued with no thread still inside it.
+// One parallelFor call. Its chunks are split into one contiguous block per thread, claimed
+// from the block's front; a thread whose block is spent takes chunks from the others' blocks.
+// Blocks follow the index range, not the grain, so the passes of a frame over the same
+// triangles (flatten, eye setup, light setup, binning) hand each thread the same part of the
+// arrays whenever the load allows: at 2 threads the grid build ran each setup chunk at half
+// speed when the data it read or overwrote had last been in the other core's cache (measured:
+// eye setup 0.68 ms at 2 threads against 0.86 at 1; 0.48 once both caches held their half).
+// It stays queued while unclaimed chunks remain; whoever first finds it exhausted unqueues
+// it, and it is finished once unqueued with no thread still inside it.
 struct RangeJob final : WorkNode {
-    RangeJob(std::size_t n, std::size_t g, std::size_t chunks, gnomon::RangeTask t) noexcept
-        : WorkNode(Kind::kRange), count(n), grain(g), chunkCount(chunks), task(t) {}
+    // Threads beyond this share blocks (by index modulo), which only costs locality.
+    static constexpr std::uint32_t kMaxBlocks = 16;
+    struct alignas(64) Block {
+        std::atomic<std::size_t> next{0};
+        std::size_t end = 0;
+    };
+    RangeJob(std::size_t n, std::size_t g, std::size_t chunks, std::uint32_t threads,
+             gnomon::RangeTask t) noexcept
+        : WorkNode(Kind::kRange),
+          count(n),
+          grain(g),
+          blockCount(std::uint32_t(std::min<std::size_t>({threads, kMaxBlocks, chunks}))),
+          task(t) {
+        for (std::uint32_t b = 0; b < blockCount; ++b) {
+            blocks[b].next.store(chunks * b / blockCount, std::memory_order_relaxed);
+            blocks[b].end = chunks * (b + 1) / blockCount;
+        }
+    }
+    // Claims a chunk, the thread's own block first; false once every block is spent.
+    bool claim(std::uint32_t worker, std::size_t& chunk) noexcept {
+        const std::uint32_t home = worker % blockCount;
+        for (std::uint32_t k = 0; k < blockCount; ++k) {
+            Block& b = blocks[(home + k) % blockCount];
+            if (b.next.load(std::memory_order_relaxed) >= b.end) continue;
+            chunk = b.next.fetch_add(1, std::memory_order_relaxed);
+            if (chunk < b.end) return true;
+        }
+        return false;
+    }
+    bool exhausted() const noexcept {
+        for (std::uint32_t b = 0; b < blockCount; ++b)
+            if (blocks[b].next.load(std::memory_order_relaxed) < blocks[b].end) return false;
+        return true;
+    }
     const std::size_t count;
     const std::size_t grain;
-    const std::size_t chunkCount;
+    const std::uint32_t blockCount;
     const gnomon::RangeTask task;
-    std::atomic<std::size_t> nextChunk{0};
+    std::array<Block, kMaxBlocks> blocks;
     std::atomic<bool> failed{false};  // once set, unclaimed chunks are skipped
     std::exception_ptr error;         // written only by the thread that set `failed`
     std::uint32_t engaged = 0;        // threads other than the caller inside runChunks; guarded
@@ -159,9 +199,8 @@ struct JobSystemState {
     }
 
     static void runChunks(RangeJob& job, std::uint32_t worker) noexcept {
-        for (;;) {
-            const std::size_t chunk = job.nextChunk.fetch_add(1, std::memory_order_relaxed);
-            if (chunk >= job.chunkCount) return;
+        std::size_t chunk;
+        while (job.claim(worker, chunk)) {
             if (job.failed.load(std::memory_order_relaxed)) continue;
             const std::size_t begin = chunk * job.grain;
             const std::size_t end = begin + std::min(job.grain, job.count - begin);
@@ -181,7 +220,7 @@ struct JobSystemState {
         WorkNode& node = newest ? *tail : *head;
         if (node.kind == WorkNode::Kind::kRange) {
             auto& job = static_cast<RangeJob&>(node);
-            if (job.nextChunk.load(std::memory_order_relaxed) >= job.chunkCount) {
+            if (job.exhausted()) {
                 remove(job);
                 bump();
                 if (job.engaged == 0 && sleepingWaiters > 0) doneCv.notify_all();
@@ -320,7 +359,7 @@ void JobSystem::parallelFor(std::size_t count, std::size_t grain, gnomon::RangeT
         return;
     }
 
-    detail::RangeJob job(count, grain, chunks, task);
+    detail::RangeJob job(count, grain, chunks, s.workerCount, task);
     const bool mayRun = s.callerMayRunWork();
     std::unique_lock lock(s.mutex);
     s.pushBack(job);
