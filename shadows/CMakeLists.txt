@@ -46,7 +46,10 @@ function(gnomon_add_kernels isa lanes)
     ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(gnomon_kernels_${isa} PRIVATE glm::glm gnomon_warnings)
   target_compile_definitions(gnomon_kernels_${isa} PRIVATE GNOMON_ISA=${isa} GNOMON_ISA_LANES=${lanes})
-  target_compile_options(gnomon_kernels_${isa} PRIVATE -ffp-contract=off ${ARGN})
+  # -Wno-psabi: simd/simd_width.h's double lanes are twice the ISA's vector width, and GCC
+  # notes that passing such vectors by value changes the ABI; they never cross a call
+  # boundary (every helper is inlined into the kernels of its translation unit).
+  target_compile_options(gnomon_kernels_${isa} PRIVATE -ffp-contract=off -Wno-psabi ${ARGN})
   set_target_properties(gnomon_kernels_${isa} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_sources(gnomon_shadows PRIVATE $<TARGET_OBJECTS:gnomon_kernels_${isa}>)
 endfunction()

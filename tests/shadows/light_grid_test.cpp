@@ -206,10 +206,11 @@ TEST_P(LightGridInvariant, ListsCoverRaysAndBoundDistances) {
     }
 }
 
-// The SIMD setup (grid/light_rect_kernel.inl) against its one-lane instance, which runs the
-// scalar build's operations: the same cells, lists and setups, bit for bit. The scenes put
-// lights in planes, on edges and inside rooms, so triangles crossing a face's near plane (the
-// lanes the kernel hands to the scalar clip) and directions on cube edges both occur.
+// The SIMD setup (grid/light_rect_kernel.inl, grid/light_setup_kernel.inl) against its one-lane
+// instance, which runs the scalar build's operations: the same cells, lists and setups, bit for
+// bit. The scenes put lights in planes, on edges and inside rooms, so triangles crossing a face's
+// near plane (the lanes the kernel hands to the scalar clip) and directions on cube edges both
+// occur.
 TEST_P(LightGridInvariant, EveryKernelWidthListsTheSameCells) {
     const TestScene scene = generatedScene(GetParam());
     const detail::KernelIsa widest = detail::detectKernelIsa();

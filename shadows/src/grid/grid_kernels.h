@@ -16,8 +16,9 @@
 
 namespace gnomon::detail {
 
-/// One light grid's first setup step: which triangles it keeps (usable, not culled) and the
-/// cell rectangle each covers on each face (grid/light_rect_kernel.inl).
+/// One light grid's setup step: which triangles it keeps (usable, not culled), the cell
+/// rectangle each covers on each face (grid/light_rect_kernel.inl), and the any-hit setup of
+/// those that cover some cell (grid/light_setup_kernel.inl).
 struct LightRectJob {
     const TriangleInput* input = nullptr;
     glm::vec3 light{0.0f};
@@ -27,6 +28,8 @@ struct LightRectJob {
     std::uint32_t resolution = 1;
     FaceRect* rects = nullptr;          // LightGrid::kMaxFaces per triangle
     std::uint32_t* refCount = nullptr;  // per triangle; 0 when it is not inserted
+    LightTriangle* setup = nullptr;     // per triangle; written for inserted ones
+    float* minDistance = nullptr;       // per triangle; written for inserted ones
 };
 
 /// The eye grid's setup step (grid/eye_setup_kernel.inl).
@@ -39,7 +42,8 @@ struct EyeSetupJob {
 };
 
 struct GridKernels {
-    /// Triangles [begin, end) of the job: refCount and, for kept triangles, rects.
+    /// Triangles [begin, end) of the job: refCount, for kept triangles rects, and for the
+    /// inserted ones (refCount > 0) setup and minDistance.
     void (*lightRects)(const LightRectJob& job, std::size_t begin, std::size_t end);
     /// Triangles [begin, end): refCount and setups; returns how many were unusable
     /// (non-finite or zero area).

@@ -1,5 +1,6 @@
 // Compiled once per ISA, as trace/tile_kernels_isa.cpp is (shadows/CMakeLists.txt).
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -7,6 +8,7 @@
 
 #include "geometry/alpha_sample.h"
 #include "geometry/min_num.h"
+#include "geometry/plane_rounding.h"
 #include "grid/eye_pixel_rect.h"
 #include "grid/grid_kernels.h"
 #include "simd/simd_width.h"
@@ -18,6 +20,9 @@
 namespace gnomon::detail::GNOMON_ISA {
 
 #include "grid/eye_setup_kernel.inl"
+// Before the rect step, which calls it.
+#include "grid/light_setup_kernel.inl"
+
 #include "grid/light_rect_kernel.inl"
 
 void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end) {

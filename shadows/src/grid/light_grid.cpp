@@ -6,11 +6,6 @@
 
 #include <glm/geometric.hpp>
 
-#include "geometry/hit_offset.h"
-#include "geometry/min_num.h"
-#include "geometry/plane_rounding.h"
-#include "geometry/point_triangle_distance.h"
-#include "geometry/triangle_setup.h"
 #include "grid/grid_kernels.h"
 #include "grid/spot_cone.h"
 
@@ -86,63 +81,12 @@ void LightGrid::setupTriangles(const TriangleInput& input, bool cube, TaskSchedu
     job.resolution = resolution_;
     job.rects = rects_.data();
     job.refCount = refCount_.data();
-    scheduler.parallelFor(
-        input.count, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t) {
-            // Which triangles are kept and their cell rectangles: the SIMD step
-            // (grid/light_rect_kernel.inl). Then the setup of the kept ones, which the any-hit
-            // test reads.
-            kernels.lightRects(job, b, e);
-            for (std::size_t i = b; i < e; ++i) {
-                if (refCount_[i] == 0) continue;
-                const glm::vec3* v = input.positions + 3 * i;
-                const glm::vec3 rel[3] = {v[0] - position_, v[1] - position_, v[2] - position_};
-                const EdgeSetup s = edgeSetup(rel[0], rel[1], rel[2]);
-                const float sign = s.det > 0.0f ? 1.0f : -1.0f;
-                const float scale = maxNum(maxAbs(rel[0]), maxNum(maxAbs(rel[1]), maxAbs(rel[2])));
-                // The plane of the "t < 1" test, oriented on its own (the edges keep the sign
-                // of s.det, as they always did). The kernel calls a ray q blocked when
-                // fl(q . n) > t.det. With A = v0 - light and N the exact normal, the exact test
-                // is q . N > A . N, and
-                //   q . n - A . n = (q - A) . N + (q - A) . (n - N).
-                // Near the plane (the only place rounding can decide) the crossing x = t q lies
-                // on the triangle, where |(x - A) . (n - N)| <= plane.tilt
-                // (geometry/plane_rounding.h); farther along the ray the rest is a relative
-                // change of (q - x) . N, which keeps its sign (an end tie otherwise). A and the
-                // dot product with the float n are evaluated in double: det is within
-                // kDoubleRounding x magnitude of A . n, and the sums and the rounding to float
-                // are rounded upwards. So t.det >= |A . n| + |(x - A) . (n - N)|: a ray the
-                // exact plane test calls lit by more than the shading point's own rounding
-                // (fl(q . n) against q . n, covered by its offset: geometry/hit_offset.h) is
-                // lit, and one beyond the plane by more than (t.det - |A . N|) / |N| plus that
-                // rounding is blocked. Every term scales with the operands' actual products, so
-                // a plane passing near the light no longer widens the band with the occluder's
-                // size (it did, by kTestRounding x the largest coordinate: docs/robustness.md).
-                const RoundedPlane plane = roundedPlane(v[0], v[1], v[2]);
-                const glm::dvec3 a = glm::dvec3(v[0]) - glm::dvec3(position_);
-                const glm::dvec3 n(plane.normal);
-                const double det = (a.x * n.x + a.y * n.y) + a.z * n.z;
-                const double magnitude =
-                    (std::fabs(a.x * n.x) + std::fabs(a.y * n.y)) + std::fabs(a.z * n.z);
-                const float planeDet =
-                    floatAtLeast((std::fabs(det) + kDoubleRounding * magnitude + plane.tilt) *
-                                 (1.0 + kDoubleRounding));
-                if (!std::isfinite(planeDet)) {  // a plane beyond float: the triangle is left out
-                    refCount_[i] = 0;
-                    continue;
-                }
-                LightTriangle& t = setup_[i];
-                for (int k = 0; k < 3; ++k)
-                    t.edge[k] = sign * s.n[k];
-                t.normal = det < 0.0 ? -plane.normal : plane.normal;
-                t.det = planeDet;
-                // Shrunk by a bound on its own rounding (relative to the coordinates' size, since
-                // the closest point is computed from them), so the stored value stays a lower
-                // bound.
-                const float d = originTriangleDistance(rel[0], rel[1], rel[2]);
-                t.minDistance = std::fmax(0.0f, d - 1e-5f * (d + scale));
-                minDistance_[i] = t.minDistance;
-            }
-        });
+    job.setup = setup_.data();
+    job.minDistance = minDistance_.data();
+    scheduler.parallelFor(input.count, kSetupGrain,
+                          [&](std::size_t b, std::size_t e, std::uint32_t) {
+                              kernels.lightRects(job, b, e);  // grid/light_rect_kernel.inl
+                          });
 }
 
 bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler) {

@@ -37,8 +37,24 @@ struct LightTriangle {
     glm::vec3 edge[3];
     glm::vec3 normal;
     /// |a . normal| with a relative to the light, plus a bound on the rounding of the plane
-    /// from the actual operands (LightGrid::setupTriangles): a crossing within it of the shading
-    /// point is ignored.
+    /// from the actual operands (grid/light_setup_kernel.inl): a crossing within it of the
+    /// shading point is ignored.
+    ///
+    /// The plane of the "t < 1" test is oriented on its own (the edges keep the sign of the
+    /// float det). The kernel calls a ray q blocked when fl(q . n) > det. With A = v0 - light
+    /// and N the exact normal, the exact test is q . N > A . N, and
+    ///   q . n - A . n = (q - A) . N + (q - A) . (n - N).
+    /// Near the plane (the only place rounding can decide) the crossing x = t q lies on the
+    /// triangle, where |(x - A) . (n - N)| <= plane.tilt (geometry/plane_rounding.h); farther
+    /// along the ray the rest is a relative change of (q - x) . N, which keeps its sign (an end
+    /// tie otherwise). A and the dot product with the float n are evaluated in double: det is
+    /// within kDoubleRounding x magnitude of A . n, and the sums and the rounding to float are
+    /// rounded upwards. So det >= |A . n| + |(x - A) . (n - N)|: a ray the exact plane test
+    /// calls lit by more than the shading point's own rounding (fl(q . n) against q . n, covered
+    /// by its offset: geometry/hit_offset.h) is lit, and one beyond the plane by more than
+    /// (det - |A . N|) / |N| plus that rounding is blocked. Every term scales with the operands'
+    /// actual products, so a plane passing near the light does not widen the band with the
+    /// occluder's size (it did, by kTestRounding x the largest coordinate: docs/robustness.md).
     float det;
     float minDistance;  ///< lower bound of the distance from the light to the triangle
 };

@@ -175,6 +175,15 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
                 }
                 face(0, fc);
             }
+            // The any-hit setup of the lanes that went into some cell
+            // (grid/light_setup_kernel.inl).
+            std::int32_t insertedLane[N];
+            for (int i = 0; i < N; ++i)
+                insertedLane[i] = keepLane[i] && refs[i] != 0 ? (N == 1 ? 1 : -1) : 0;
+            I inserted;
+            std::memcpy(&inserted, insertedLane, sizeof inserted);
+            if (S::any(inserted))
+                lightSetupLanes<N>(job, first, count, inserted, v, rel, det, scale, refs);
         }
         for (int i = 0; i < count; ++i)
             job.refCount[first + std::size_t(i)] = keepLane[i] ? refs[i] : 0u;

@@ -22,7 +22,8 @@ namespace gnomon::detail {
 // Lane types per width. Spelled out per N: GCC ignores vector_size with a dependent argument
 // inside a template. One lane is the plain scalar types, where comparisons give 0/1 instead
 // of 0/-1 masks; the kernels only combine masks with & and use them in ?:, so both behave
-// alike.
+// alike. D holds the same N lanes in double (twice the registers), for the few setup steps
+// whose rounding bounds need it; L is its comparison mask.
 template <int N>
 struct SimdTypes;
 template <>
@@ -30,6 +31,8 @@ struct SimdTypes<1> {
     using F = float;
     using I = std::int32_t;
     using U = std::uint32_t;
+    using D = double;
+    using L = std::int64_t;
 };
 #define GNOMON_SIMD_TYPES(n)                                           \
     template <>                                                        \
@@ -37,6 +40,8 @@ struct SimdTypes<1> {
         typedef float F __attribute__((vector_size(4 * (n))));         \
         typedef std::int32_t I __attribute__((vector_size(4 * (n))));  \
         typedef std::uint32_t U __attribute__((vector_size(4 * (n)))); \
+        typedef double D __attribute__((vector_size(8 * (n))));        \
+        typedef std::int64_t L __attribute__((vector_size(8 * (n))));  \
     };
 GNOMON_SIMD_TYPES(4)
 GNOMON_SIMD_TYPES(8)
@@ -49,6 +54,8 @@ struct Simd {
     using F = typename SimdTypes<N>::F;
     using I = typename SimdTypes<N>::I;
     using U = typename SimdTypes<N>::U;
+    using D = typename SimdTypes<N>::D;
+    using L = typename SimdTypes<N>::L;
 
     static F splat(float v) { return F{} + v; }
     static I splat(std::int32_t v) { return I{} + v; }
@@ -70,6 +77,39 @@ struct Simd {
             return float(v);
         } else {
             return __builtin_convertvector(v, F);
+        }
+    }
+
+    /// Exact widening to double, lane by lane.
+    static D toDouble(F v) {
+        if constexpr (N == 1) {
+            return double(v);
+        } else {
+            return __builtin_convertvector(v, D);
+        }
+    }
+    /// Double to float rounded to nearest, as float(x) does.
+    static F toFloat(D v) {
+        if constexpr (N == 1) {
+            return float(v);
+        } else {
+            return __builtin_convertvector(v, F);
+        }
+    }
+    /// A double comparison's mask as a float-lane mask.
+    static I mask(L m) {
+        if constexpr (N == 1) {
+            return std::int32_t(m != 0);
+        } else {
+            return __builtin_convertvector(m, I);
+        }
+    }
+    /// |v| in double: clears the sign bit, as std::fabs does.
+    static D abs(D v) {
+        if constexpr (N == 1) {
+            return std::fabs(v);
+        } else {
+            return D(L(v) & 0x7fffffffffffffff);
         }
     }
 
