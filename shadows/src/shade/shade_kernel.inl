@@ -59,27 +59,57 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
             };
             const F b1 = S::load(s.bary1.data() + p), b2 = S::load(s.bary2.data() + p);
             const F b0 = (1.0f - b1) - b2;
+            // A corner attribute at the pixel. A triangle whose three corners are equal (most
+            // of the courtyard's normals: flat-shaded boxes) takes corner 0 as it is: that is
+            // the interpolation's exact value, which the rounded one only approximates. Decided
+            // per lane, so all widths agree; when the N pixels hold one triangle, once, with no
+            // vector arithmetic (the interpolated normal was a fifth of this kernel's time).
+            auto attribute = [&](const float* a, F(&out)[3]) {
+                if (tris.single()) {
+                    const float* k = a + 9 * std::size_t(tris.first());
+                    if (k[0] == k[3] && k[1] == k[4] && k[2] == k[5] && k[0] == k[6] &&
+                        k[1] == k[7] && k[2] == k[8]) {
+                        for (int c = 0; c < 3; ++c)
+                            out[c] = S::splat(k[c]);
+                        return true;
+                    }
+                }
+                I flat = lane == lane;
+                F k0[3];
+                for (int c = 0; c < 3; ++c) {
+                    k0[c] = corner(a, c);
+                    const F k1 = corner(a, 3 + c), k2 = corner(a, 6 + c);
+                    flat &= I(k0[c] == k1) & I(k0[c] == k2);
+                    out[c] = (b0 * k0[c] + b1 * k1) + b2 * k2;
+                }
+                for (int c = 0; c < 3; ++c)
+                    out[c] = flat ? k0[c] : out[c];
+                return false;
+            };
             F albedo[3], n[3];
-            for (int c = 0; c < 3; ++c) {
-                albedo[c] = colors ? (b0 * corner(colors, c) + b1 * corner(colors, 3 + c)) +
-                                         b2 * corner(colors, 6 + c)
-                                   : S::splat(1.0f);
-            }
+            if (colors)
+                attribute(colors, albedo);
+            else
+                albedo[0] = albedo[1] = albedo[2] = S::splat(1.0f);
             n[0] = S::load(s.normalX.data() + p);
             n[1] = S::load(s.normalY.data() + p);
             n[2] = S::load(s.normalZ.data() + p);
             if (normals) {
                 F sn[3];
-                for (int c = 0; c < 3; ++c)
-                    sn[c] = (b0 * corner(normals, c) + b1 * corner(normals, 3 + c)) +
-                            b2 * corner(normals, 6 + c);
-                const F len = S::sqrt((sn[0] * sn[0] + sn[1] * sn[1]) + sn[2] * sn[2]);
+                const bool uniform = attribute(normals, sn);
+                F len;
+                if (uniform) {  // the same length in every lane: one scalar square root
+                    const float x = S::lane(sn[0], 0), y = S::lane(sn[1], 0), z = S::lane(sn[2], 0);
+                    len = S::splat(std::sqrt((x * x + y * y) + z * z));
+                } else {
+                    len = S::sqrt((sn[0] * sn[0] + sn[1] * sn[1]) + sn[2] * sn[2]);
+                }
                 // The shading normal is flipped to the side the eye sees, like the geometric one.
                 const I flip = ((sn[0] * n[0] + sn[1] * n[1]) + sn[2] * n[2]) < 0.0f;
                 const I use = len > 0.0f;
                 // One division for the three components (the selects evaluate both sides, so
                 // -sn / len and sn / len were six).
-                const F inv = 1.0f / len;
+                const F inv = uniform ? S::splat(1.0f / S::lane(len, 0)) : 1.0f / len;
                 const F signedInv = flip ? -inv : inv;
                 for (int c = 0; c < 3; ++c)
                     n[c] = use ? sn[c] * signedInv : n[c];

@@ -39,6 +39,11 @@ public:
         gather_ = true;
     }
 
+    /// True when every lane holds one triangle, first(); then field() is one broadcast, and a
+    /// kernel may as well do per-triangle work in scalar.
+    bool single() const { return groups_ == 1; }
+    std::uint32_t first() const { return id_[0]; }
+
     /// Lane i = base[ids[i] * stride + k].
     F field(const float* base, int stride, int k) const {
         if (gather_) return S::gather(base + k, ids_ * stride);

@@ -2,6 +2,7 @@
 // matching -m flags); each copy lives in its own namespace and instantiates its own lane count.
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
