@@ -15,6 +15,7 @@
 #include "grid/eye_grid.h"
 #include "grid/eye_view.h"
 #include "grid/grid_kernels.h"
+#include "grid/receiver_bounds.h"
 #include "simd/kernel_isa.h"
 #include "test_scenes.h"
 #include "tie_policy.h"
@@ -94,6 +95,57 @@ TEST_P(EyeGridInvariant, EveryCrossedTriangleIsListedInItsTile) {
     }
 }
 
+// The receiver box (gathered by the setup step, grown by ReceiverBounds) holds every visible
+// point: the brute-force tracer's nearest hit of each pixel ray, in double; and it lies within
+// the scene's own bounds (grown by the box's rounding margin).
+TEST_P(EyeGridInvariant, TheReceiverBoxHoldsEveryVisibleHit) {
+    const TestScene scene = generatedScene(GetParam());
+    const reference::Triangles tris = reference::toDouble(scene.input());
+    SerialScheduler serial;
+    constexpr std::uint32_t kW = 120, kH = 90;
+    for (std::size_t v = 0; v < scene.views.size(); ++v) {
+        Camera cam = scene.views[v];
+        cam.width = kW;
+        cam.height = kH;
+        detail::EyeView eyeView;
+        ASSERT_TRUE(detail::makeEyeView(cam, eyeView));
+        const auto pc = reference::makePixelCamera(cam);
+        ASSERT_TRUE(pc);
+        const reference::OriginView fromEye(tris, pc->eye);
+        detail::EyeGrid grid;
+        const detail::GridKernels kernels = detail::gridKernelsFor(detail::detectKernelIsa());
+        grid.build(scene.input(), eyeView, 16, serial, detail::BinSort::kMaxReferences, &kernels);
+        detail::ReceiverBounds receivers;
+        receivers.build(grid, eyeView);
+        const detail::Box& box = receivers.box();
+        std::size_t hits = 0;
+        for (std::uint32_t y = 0; y < kH; ++y)
+            for (std::uint32_t x = 0; x < kW; ++x) {
+                const reference::EyeHit h = reference::traceEye(fromEye, tris, pc->direction(x, y));
+                if (!h.hit()) continue;
+                ++hits;
+                for (int c = 0; c < 3; ++c)
+                    ASSERT_TRUE(h.point[c] >= box.min[c] && h.point[c] <= box.max[c])
+                        << scene.name << " view " << v << " pixel " << x << "," << y << " axis "
+                        << c << ": " << h.point[c] << " outside [" << box.min[c] << ", "
+                        << box.max[c] << "]";
+            }
+        if (hits == 0) continue;
+        ASSERT_FALSE(box.empty()) << scene.name << " view " << v;
+        glm::dvec3 lo(INFINITY), hi(-INFINITY);
+        for (const glm::vec3& p : scene.positions) {
+            lo = glm::min(lo, glm::dvec3(p));
+            hi = glm::max(hi, glm::dvec3(p));
+        }
+        const glm::dvec3 slack =
+            1e-3 * (hi - lo + glm::max(glm::abs(lo), glm::abs(hi)) + glm::abs(pc->eye));
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_GE(box.min[c], lo[c] - slack[c]) << scene.name << " view " << v << " axis " << c;
+            EXPECT_LE(box.max[c], hi[c] + slack[c]) << scene.name << " view " << v << " axis " << c;
+        }
+    }
+}
+
 // The SIMD setup (grid/eye_setup_kernel.inl) against its one-lane instance: the same tile
 // lists and setups, bit for bit, and the same count of unusable triangles. The views include
 // eyes close to surfaces, so triangles crossing the near plane (the lanes handed to the scalar
@@ -126,6 +178,12 @@ TEST_P(EyeGridInvariant, EveryKernelWidthBuildsTheSameGrid) {
             const std::string where = scene.name + " " + detail::kernelIsaName(isa);
             ASSERT_EQ(got.references(), ref.references()) << where;
             ASSERT_EQ(got.skippedTriangles(), ref.skippedTriangles()) << where;
+            ASSERT_EQ(got.listedBox().empty(), ref.listedBox().empty()) << where;
+            for (int c = 0; c < 3 && !ref.listedBox().empty(); ++c) {
+                // A minimum or maximum is one of the same candidate values in any order.
+                ASSERT_EQ(got.listedBox().min[c], ref.listedBox().min[c]) << where;
+                ASSERT_EQ(got.listedBox().max[c], ref.listedBox().max[c]) << where;
+            }
             for (std::uint32_t t = 0; t < ref.tileCount(); ++t) {
                 const auto a = ref.tileTriangles(t), b = got.tileTriangles(t);
                 ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()))

@@ -200,7 +200,7 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
                                           " triangle references, over options.maxGridReferences (" +
                                           std::to_string(options.maxGridReferences) +
                                           "); raise it or options.eyeTileSize"};
-    receivers_.build(triangles, eyeGrid_, view_, scheduler);
+    receivers_.build(eyeGrid_, view_);
     planLights(input.lights, receivers_.box(), hard, options.maxShadowedLights, plans_, planOrder_);
     soft_.plan(input.lights, plans_, options);  // area lights in soft mode: their own grids
     if (RenderResult r = buildLightGrids(triangles, input.lights, receivers_.box(), scheduler);

@@ -22,6 +22,7 @@ bool EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32
     setup_.resize(n);
     refCount_.resize(n);
     workerSkipped_.assign(scheduler.workerCount(), 0);
+    workerBoxes_.assign(scheduler.workerCount(), Box{});
 
     EyeSetupJob job;
     job.input = &input;
@@ -30,11 +31,15 @@ bool EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32
     job.setup = setup_.data();
     job.refCount = refCount_.data();
     scheduler.parallelFor(n, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t worker) {
-        workerSkipped_[worker] += setupKernels.eyeSetup(job, b, e);  // grid/eye_setup_kernel.inl
+        // grid/eye_setup_kernel.inl
+        workerSkipped_[worker] += setupKernels.eyeSetup(job, b, e, workerBoxes_[worker]);
     });
     skipped_ = 0;
     for (std::uint64_t s : workerSkipped_)
         skipped_ += s;
+    listedBox_ = Box{};
+    for (const Box& b : workerBoxes_)
+        listedBox_.extend(b);
 
     return bins_.build(refCount_, tilesX_ * tilesY_, maxReferences, scheduler,
                        [&](std::size_t i, auto&& sink) {
@@ -49,7 +54,8 @@ bool EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32
 
 std::size_t EyeGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(EyeTriangle) + refCount_.capacity() * sizeof(std::uint32_t) +
-           workerSkipped_.capacity() * sizeof(std::uint64_t) + bins_.memoryBytes();
+           workerSkipped_.capacity() * sizeof(std::uint64_t) +
+           workerBoxes_.capacity() * sizeof(Box) + bins_.memoryBytes();
 }
 
 }  // namespace gnomon::detail

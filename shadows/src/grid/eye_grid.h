@@ -10,6 +10,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "geometry/box.h"
 #include "gnomon/task_scheduler.h"
 #include "gnomon/triangle_input.h"
 #include "grid/bin_sort.h"
@@ -56,6 +57,9 @@ public:
     const EyeTriangle& triangle(std::uint32_t id) const { return setup_[id]; }
     /// The setups indexed by source triangle id, for kernels that gather them per pixel.
     const EyeTriangle* triangles() const { return setup_.data(); }
+    /// The box around the parts of the listed triangles inside the frustum of pixel centres,
+    /// with no rounding margin (grid/receiver_bounds.h adds it); empty when none is listed.
+    const Box& listedBox() const { return listedBox_; }
     /// Input triangles skipped as non-finite or degenerate this frame.
     std::uint64_t skippedTriangles() const { return skipped_; }
     std::uint64_t references() const { return bins_.references(); }
@@ -66,6 +70,8 @@ private:
     std::vector<EyeTriangle> setup_;       // indexed by source triangle id
     std::vector<std::uint32_t> refCount_;  // per source triangle: tiles it is listed in
     std::vector<std::uint64_t> workerSkipped_;
+    std::vector<Box> workerBoxes_;
+    Box listedBox_;
     BinSort bins_;
     std::uint64_t skipped_ = 0;
 };

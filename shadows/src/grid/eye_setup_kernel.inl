@@ -5,9 +5,14 @@
 // coordinates. Each lane runs the scalar operations in their order, so every width writes the
 // same setups; the one-lane instance is the scalar build. Triangles that cross the near plane
 // take the scalar eyePixelRect for their rectangle (the one step that needs clipping).
+// The receiver box (grid/receiver_bounds.h) is gathered here too, while the camera-space
+// vertices are in registers: the listed triangles inside the frustum of pixel centres add
+// their corners, the others their part inside it (the scalar clipToFrustum). It was a pass
+// of its own over every triangle, 0.6 ms of a 1-thread courtyard frame.
 
 template <int N>
-std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_t end) {
+std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_t end,
+                           Box& receivers) {
     using S = Simd<N>;
     using F = typename S::F;
     using I = typename S::I;
@@ -45,6 +50,11 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
     };
     auto maxI = [](I a, I b) { return a < b ? b : a; };
     auto minI = [](I a, I b) { return b < a ? b : a; };
+
+    // The frustum of pixel centres lies inside the image-plane rectangle.
+    const float tanX = view.halfWidth * view.pixelSize, tanY = view.halfHeight * view.pixelSize;
+    F boxMin[3] = {S::splat(INFINITY), S::splat(INFINITY), S::splat(INFINITY)};
+    F boxMax[3] = {S::splat(-INFINITY), S::splat(-INFINITY), S::splat(-INFINITY)};
 
     std::uint64_t skipped = 0;
     for (std::size_t first = begin; first < end; first += N) {
@@ -196,6 +206,57 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
             job.refCount[t] = (std::uint32_t(r.x1) / tile - std::uint32_t(r.x0) / tile + 1) *
                               (std::uint32_t(r.y1) / tile - std::uint32_t(r.y0) / tile + 1);
         }
+
+        // Receivers: ReceiverBounds' test of the listed lanes, whose hits are beyond
+        // kEyeRelativeNear of their own size (the eye grid bins nothing nearer).
+        std::int32_t listedLane[N] = {};
+        for (int i = 0; i < count; ++i)
+            listedLane[i] = job.refCount[first + std::size_t(i)] != 0 ? (N == 1 ? 1 : -1) : 0;
+        I listed;
+        std::memcpy(&listed, listedLane, sizeof listed);
+        if (!S::any(listed)) continue;
+        I inside = listed;
+        for (int j = 0; j < 3; ++j)
+            inside &= I(S::abs(cam[j].x) <= tanX * cam[j].z) &
+                      I(S::abs(cam[j].y) <= tanY * cam[j].z) & I(cam[j].z >= near);
+        // No plane cuts these (clipToFrustum would return them unchanged): their corners, as
+        // given, bound them. Most listed triangles of a frame are such.
+        for (int j = 0; j < 3; ++j) {
+            const F p[3] = {v[j].x, v[j].y, v[j].z};
+            for (int c = 0; c < 3; ++c) {
+                boxMin[c] = inside ? S::min(boxMin[c], p[c]) : boxMin[c];
+                boxMax[c] = inside ? S::max(boxMax[c], p[c]) : boxMax[c];
+            }
+        }
+        if (const std::uint32_t cut = S::bits(S::andNot(inside, listed))) {
+            float cx3[3][3][N], scaleLane[N];
+            for (int j = 0; j < 3; ++j) {
+                std::memcpy(cx3[j][0], &cam[j].x, sizeof cx3[j][0]);
+                std::memcpy(cx3[j][1], &cam[j].y, sizeof cx3[j][1]);
+                std::memcpy(cx3[j][2], &cam[j].z, sizeof cx3[j][2]);
+            }
+            std::memcpy(scaleLane, &scale, sizeof scaleLane);
+            for (std::uint32_t m = cut; m != 0; m &= m - 1) {
+                const int i = __builtin_ctz(m);
+                const glm::vec3 q[3] = {{cx3[0][0][i], cx3[0][1][i], cx3[0][2][i]},
+                                        {cx3[1][0][i], cx3[1][1][i], cx3[1][2][i]},
+                                        {cx3[2][0][i], cx3[2][1][i], cx3[2][2][i]}};
+                const FrustumPolygon poly =
+                    clipToFrustum(q, tanX, tanY, kEyeRelativeNear * scaleLane[i]);
+                for (std::uint32_t k = 0; k < poly.count; ++k) {
+                    const glm::vec3& c = poly.v[k];
+                    receivers.extend(view.eye + c.x * view.right + c.y * view.up +
+                                     c.z * view.forward);
+                }
+            }
+        }
+    }
+    for (int i = 0; i < N; ++i) {
+        const glm::vec3 lo(S::lane(boxMin[0], i), S::lane(boxMin[1], i), S::lane(boxMin[2], i));
+        const glm::vec3 hi(S::lane(boxMax[0], i), S::lane(boxMax[1], i), S::lane(boxMax[2], i));
+        if (!(lo.x <= hi.x)) continue;  // the lane added nothing
+        receivers.extend(lo);
+        receivers.extend(hi);
     }
     return skipped;
 }

@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "geometry/box.h"
 #include "gnomon/triangle_input.h"
 #include "grid/eye_grid.h"
 #include "grid/eye_view.h"
@@ -45,15 +46,18 @@ struct GridKernels {
     /// Triangles [begin, end) of the job: refCount, for kept triangles rects, and for the
     /// inserted ones (refCount > 0) setup and minDistance.
     void (*lightRects)(const LightRectJob& job, std::size_t begin, std::size_t end);
-    /// Triangles [begin, end): refCount and setups; returns how many were unusable
+    /// Triangles [begin, end): refCount and setups, and `receivers` extended by the parts of
+    /// the listed ones inside the frustum of pixel centres; returns how many were unusable
     /// (non-finite or zero area).
-    std::uint64_t (*eyeSetup)(const EyeSetupJob& job, std::size_t begin, std::size_t end);
+    std::uint64_t (*eyeSetup)(const EyeSetupJob& job, std::size_t begin, std::size_t end,
+                              Box& receivers);
 };
 
-#define GNOMON_DECLARE_GRID_KERNELS(isa)                                                \
-    namespace isa {                                                                     \
-    void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end);       \
-    std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end); \
+#define GNOMON_DECLARE_GRID_KERNELS(isa)                                               \
+    namespace isa {                                                                    \
+    void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end);      \
+    std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end, \
+                           Box& receivers);                                            \
     }
 GNOMON_DECLARE_GRID_KERNELS(scalar)
 GNOMON_DECLARE_GRID_KERNELS(sse2)

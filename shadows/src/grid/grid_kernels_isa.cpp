@@ -7,6 +7,8 @@
 #include <type_traits>
 
 #include "geometry/alpha_sample.h"
+#include "geometry/box.h"
+#include "geometry/frustum_clip.h"
 #include "geometry/min_num.h"
 #include "geometry/plane_rounding.h"
 #include "grid/eye_pixel_rect.h"
@@ -29,8 +31,8 @@ void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end) {
     lightRectRows<GNOMON_ISA_LANES>(job, begin, end);
 }
 
-std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end) {
-    return eyeSetupRows<GNOMON_ISA_LANES>(job, begin, end);
+std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end, Box& receivers) {
+    return eyeSetupRows<GNOMON_ISA_LANES>(job, begin, end, receivers);
 }
 
 }  // namespace gnomon::detail::GNOMON_ISA

@@ -4,36 +4,21 @@
 // rounding margin), which is what lets a directional light's grid cover exactly what the eye
 // sees (issue 4) and lets lights that reach none of it be skipped.
 
-#include <cstdint>
-#include <vector>
-
-#include <glm/vec3.hpp>
-
-#include "gnomon/task_scheduler.h"
-#include "gnomon/triangle_input.h"
+#include "geometry/box.h"
 #include "grid/eye_grid.h"
 #include "grid/eye_view.h"
 
 namespace gnomon::detail {
 
-struct Box {
-    glm::vec3 min{INFINITY};
-    glm::vec3 max{-INFINITY};
-    bool empty() const { return !(min.x <= max.x); }
-    void extend(const glm::vec3& p);
-    void extend(const Box& b);
-};
-
 class ReceiverBounds {
 public:
-    /// Recomputes the box from the triangles the eye grid lists this frame.
-    void build(const TriangleInput& triangles, const EyeGrid& eyeGrid, const EyeView& view,
-               TaskScheduler& scheduler);
+    /// The eye grid's box of this frame (gathered by its setup step, grid/eye_setup_kernel.inl)
+    /// grown by the margin below.
+    void build(const EyeGrid& eyeGrid, const EyeView& view);
     /// Empty when nothing is visible.
     const Box& box() const { return box_; }
 
 private:
-    std::vector<Box> perWorker_;
     Box box_;
 };
 
