@@ -12,6 +12,7 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
     using S = Simd<N>;
     using F = typename S::F;
     using I = typename S::I;
+    using U = typename S::U;
     const TriangleInput& in = *job.input;
     const float extent = job.extent;
     const std::uint32_t res = job.resolution;
@@ -84,6 +85,8 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
         }
 
         std::uint32_t refs[N] = {};
+        U refsV = S::splat(0u);
+        std::uint32_t partialRefs[N] = {};
         std::int32_t keepLane[N];
         std::memcpy(keepLane, &keep, sizeof keep);
         if (S::any(keep)) {
@@ -119,31 +122,34 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
                     x0 = cellCoord(minX), x1 = cellCoord(maxX);
                     y0 = cellCoord(minY), y1 = cellCoord(maxY);
                 }
-                std::int32_t t[N], rx0[N], rx1[N], ry0[N], ry1[N], cross[N];
-                std::memcpy(t, &touched, sizeof t);
-                std::memcpy(rx0, &x0, sizeof rx0);
-                std::memcpy(rx1, &x1, sizeof rx1);
-                std::memcpy(ry0, &y0, sizeof ry0);
-                std::memcpy(ry1, &y1, sizeof ry1);
-                std::memcpy(cross, &partial, sizeof cross);
-                float lanes[3][3][N];
-                if (S::any(partial)) std::memcpy(lanes, fc, sizeof lanes);
+                // Every lane's rectangle of this face, empty ({1, 1, 0, 0}) where it is not
+                // touched, as x0 | y0 << 16 and x1 | y1 << 16 (FaceRect's layout), stored
+                // without a branch per lane (a per-lane loop with three branches cost 8% of the
+                // light grid's setup, courtyard, one thread).
+                const U lo = touched ? U(x0) | U(y0) << 16 : S::splat(1u | 1u << 16);
+                const U hi = touched ? U(x1) | U(y1) << 16 : S::splat(0u);
+                refsV += touched ? U((x1 - x0 + 1) * (y1 - y0 + 1)) : S::splat(0u);
+                std::uint32_t loLane[N], hiLane[N];
+                std::memcpy(loLane, &lo, sizeof lo);
+                std::memcpy(hiLane, &hi, sizeof hi);
+                FaceRect* out = job.rects + first * LightGrid::kMaxFaces + f;
                 for (int i = 0; i < count; ++i) {
-                    if (!keepLane[i]) continue;
-                    FaceRect& r = job.rects[(first + std::size_t(i)) * LightGrid::kMaxFaces + f];
-                    r = {1, 1, 0, 0};
-                    if (cross[i]) {
-                        const glm::vec3 p[3] = {{lanes[0][0][i], lanes[0][1][i], lanes[0][2][i]},
-                                                {lanes[1][0][i], lanes[1][1][i], lanes[1][2][i]},
-                                                {lanes[2][0][i], lanes[2][1][i], lanes[2][2][i]}};
-                        if (!lightFaceRect(p, nearLane[i], extent, res, r)) continue;
-                    } else if (t[i]) {
-                        r = {std::uint16_t(rx0[i]), std::uint16_t(ry0[i]), std::uint16_t(rx1[i]),
-                             std::uint16_t(ry1[i])};
-                    } else {
-                        continue;
-                    }
-                    refs[i] += (r.x1 - r.x0 + 1u) * (r.y1 - r.y0 + 1u);
+                    const std::uint64_t packed = loLane[i] | std::uint64_t(hiLane[i]) << 32;
+                    std::memcpy(out + std::size_t(i) * LightGrid::kMaxFaces, &packed, 8);
+                }
+                // Lanes crossing the face's near plane: the scalar clip.
+                for (std::uint32_t m = S::bits(partial); m != 0; m &= m - 1) {
+                    const int i = __builtin_ctz(m);
+                    float lanes[3][3];
+                    for (int j = 0; j < 3; ++j)
+                        for (int c = 0; c < 3; ++c)
+                            lanes[j][c] = S::lane(fc[j][c], i);
+                    const glm::vec3 p[3] = {{lanes[0][0], lanes[0][1], lanes[0][2]},
+                                            {lanes[1][0], lanes[1][1], lanes[1][2]},
+                                            {lanes[2][0], lanes[2][1], lanes[2][2]}};
+                    FaceRect& r = out[std::size_t(i) * LightGrid::kMaxFaces];
+                    if (!lightFaceRect(p, nearLane[i], extent, res, r)) continue;
+                    partialRefs[i] += (r.x1 - r.x0 + 1u) * (r.y1 - r.y0 + 1u);
                 }
             };
 
@@ -175,6 +181,9 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
                 }
                 face(0, fc);
             }
+            std::memcpy(refs, &refsV, sizeof refs);
+            for (int i = 0; i < N; ++i)
+                refs[i] = keepLane[i] ? refs[i] + partialRefs[i] : 0u;
             // The any-hit setup of the lanes that went into some cell
             // (grid/light_setup_kernel.inl).
             std::int32_t insertedLane[N];
