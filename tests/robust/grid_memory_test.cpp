@@ -48,7 +48,7 @@ struct GridShape {
 /// The bound for one frame rendered by a fresh ShadowSystem, whose references total
 /// `eyeRefs` in the eye grid and `lightRefs` over all light grids.
 std::size_t gridBound(const GridShape& g, std::size_t eyeRefs, std::size_t lightRefs) {
-    std::size_t bytes = g.triangles * (sizeof(detail::EyeTriangle) + 4) +
+    std::size_t bytes = g.triangles * (sizeof(detail::EyeTriangle) + 4 + sizeof(detail::TileSpan)) +
                         (8 + sizeof(detail::Box)) * g.workers + binSortBound(g.tiles, eyeRefs);
     // Light references are summed over the grids; the per-reference cost is linear, so all of
     // them may be charged to the first grid's BinSort (the others get only their fixed part).

@@ -21,6 +21,7 @@ bool EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32
     const std::size_t n = input.count;
     setup_.resize(n);
     refCount_.resize(n);
+    tileSpans_.resize(n);
     workerSkipped_.assign(scheduler.workerCount(), 0);
     workerBoxes_.assign(scheduler.workerCount(), Box{});
 
@@ -30,6 +31,7 @@ bool EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32
     job.tileSize = tileSize_;
     job.setup = setup_.data();
     job.refCount = refCount_.data();
+    job.tileSpans = tileSpans_.data();
     scheduler.parallelFor(n, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t worker) {
         // grid/eye_setup_kernel.inl
         workerSkipped_[worker] += setupKernels.eyeSetup(job, b, e, workerBoxes_[worker]);
@@ -43,17 +45,15 @@ bool EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32
 
     return bins_.build(refCount_, tilesX_ * tilesY_, maxReferences, scheduler,
                        [&](std::size_t i, auto&& sink) {
-                           const EyeTriangle& t = setup_[i];
-                           const std::uint32_t tx0 = std::uint32_t(t.x0) / tileSize_;
-                           const std::uint32_t tx1 = std::uint32_t(t.x1) / tileSize_;
-                           for (std::uint32_t ty = std::uint32_t(t.y0) / tileSize_;
-                                ty <= std::uint32_t(t.y1) / tileSize_; ++ty)
-                               sink(ty * tilesX_ + tx0, tx1 - tx0 + 1);
+                           const TileSpan s = tileSpans_[i];
+                           for (std::uint32_t ty = s.y0; ty <= s.y1; ++ty)
+                               sink(ty * tilesX_ + s.x0, s.x1 - s.x0 + 1u);
                        });
 }
 
 std::size_t EyeGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(EyeTriangle) + refCount_.capacity() * sizeof(std::uint32_t) +
+           tileSpans_.capacity() * sizeof(TileSpan) +
            workerSkipped_.capacity() * sizeof(std::uint64_t) +
            workerBoxes_.capacity() * sizeof(Box) + bins_.memoryBytes();
 }

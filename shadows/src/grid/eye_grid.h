@@ -33,6 +33,13 @@ struct EyeTriangle {
     std::int32_t x0, y0, x1, y1;  ///< inclusive pixel rectangle that may be covered
 };
 
+/// The tiles a listed triangle's pixel rectangle touches, inclusive, in tile units: what the
+/// bin sort reads of it, twice, kept apart from the 80-byte setup (reading the rectangle from
+/// the setups cost two passes over 5 MB on the courtyard).
+struct TileSpan {
+    std::uint32_t x0, y0, x1, y1;
+};
+
 class EyeGrid {
 public:
     /// Rebuilds the grid for this frame. `tileSize` is the tile edge in pixels (>= 1).
@@ -69,6 +76,7 @@ private:
     std::uint32_t tileSize_ = 0, tilesX_ = 0, tilesY_ = 0;
     std::vector<EyeTriangle> setup_;       // indexed by source triangle id
     std::vector<std::uint32_t> refCount_;  // per source triangle: tiles it is listed in
+    std::vector<TileSpan> tileSpans_;      // per source triangle; valid where listed
     std::vector<std::uint64_t> workerSkipped_;
     std::vector<Box> workerBoxes_;
     Box listedBox_;

@@ -203,8 +203,10 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
             et.det = ldet[i];
             et.normal = {ln[0][i], ln[1][i], ln[2][i]};
             et.x0 = r.x0, et.y0 = r.y0, et.x1 = r.x1, et.y1 = r.y1;
-            job.refCount[t] = (std::uint32_t(r.x1) / tile - std::uint32_t(r.x0) / tile + 1) *
-                              (std::uint32_t(r.y1) / tile - std::uint32_t(r.y0) / tile + 1);
+            const TileSpan span{std::uint32_t(r.x0) / tile, std::uint32_t(r.y0) / tile,
+                                std::uint32_t(r.x1) / tile, std::uint32_t(r.y1) / tile};
+            job.tileSpans[t] = span;
+            job.refCount[t] = (span.x1 - span.x0 + 1u) * (span.y1 - span.y0 + 1u);
         }
 
         // Receivers: ReceiverBounds' test of the listed lanes, whose hits are beyond

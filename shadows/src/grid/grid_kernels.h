@@ -40,6 +40,7 @@ struct EyeSetupJob {
     std::uint32_t tileSize = 1;
     EyeTriangle* setup = nullptr;       // written for triangles that may be seen
     std::uint32_t* refCount = nullptr;  // tiles per triangle; 0 when it cannot be seen
+    TileSpan* tileSpans = nullptr;      // written for triangles listed in some tile
 };
 
 struct GridKernels {
