@@ -100,6 +100,7 @@ RunFacts facts(const Walkthrough& walk, const CourtyardOptions& options, const s
     f.animatedProps = walk.props().animatedCount();
     f.animations = walk.session().animationCount();
     f.skinnedMeshes = walk.session().skinnedCount();
+    f.lightResolutions = walk.lightResolutions();
     return f;
 }
 

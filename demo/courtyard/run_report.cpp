@@ -23,6 +23,7 @@ demo::RunReport traceReport(const RunFacts& facts, const std::vector<FrameRecord
     report.tileSize = facts.tileSize;
     report.lightGridResolution = facts.cubeResolution;
     report.spotGridResolution = facts.spotResolution;
+    report.lightResolutions = facts.lightResolutions;
     return report;
 }
 

@@ -25,6 +25,9 @@ struct RunFacts {
     std::size_t animatedProps = 0;
     std::size_t animations = 0;     ///< glTF animations the scene plays
     std::size_t skinnedMeshes = 0;  ///< skinned mesh instances deformed each frame
+    /// Each light's grid resolution in the last frame, as gnomon-render reports it (0 for a
+    /// light without a grid).
+    std::vector<std::uint32_t> lightResolutions;
 };
 
 nlohmann::ordered_json runJson(const RunFacts& facts, const std::vector<FrameRecord>& frames);

@@ -300,6 +300,9 @@ gnomon::RenderResult Walkthrough::frame(engine::Presenter& presenter,
     if (!trace) return result;  // nothing measured worth keeping
     // Kept records hold numbers only: the module's per-light and per-tile views point into a
     // ShadowSystem that the next frame rewrites (or a rebuild destroys).
+    lightResolutions_.clear();
+    for (const gnomon::LightStats& light : record.trace.module.lights)
+        lightResolutions_.push_back(light.resolution);
     record.trace.module.lights = {};
     record.trace.module.eyeTileTriangles = {};
     history_.push(record);

@@ -73,6 +73,9 @@ public:
     bool quitRequested() const { return quit_; }
     const FrameHistory& history() const { return history_; }
     const std::vector<FrameRecord>& records() const { return records_; }
+    /// Each light's grid resolution in the last traced frame (LightStats::resolution), copied
+    /// out of the module's stats, which records do not keep.
+    const std::vector<std::uint32_t>& lightResolutions() const { return lightResolutions_; }
     std::size_t triangleCount() const { return session_.triangleCount(); }
     const TraceSession& session() const { return session_; }
     const PropAnimator& props() const { return props_; }
@@ -136,6 +139,7 @@ private:
     double lastStep_ = 0.0;
     bool quit_ = false;
     FrameHistory history_;
+    std::vector<std::uint32_t> lightResolutions_;  // reused: no allocation per frame
     std::vector<FrameRecord> records_;
     std::string moduleMessage_;
     std::vector<std::optional<gnomon::Light>> lastGood_;  // per rig light, last accepted

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "demo_panel.h"
+#include "gnomon/options.h"
 #include "run_modes.h"
 #include "run_process.h"
 
@@ -96,6 +97,20 @@ TEST_F(CourtyardDemo, HeadlessWritesNumberedFramesOfTheRequestedSize) {
     EXPECT_EQ(j["mode"], "headless");
     EXPECT_EQ(j["frames_written"], 3);
     EXPECT_EQ(j["animated_props"], 7);
+    // One grid resolution per light, as gnomon-render reports them (it wrote [] before): far
+    // below the reference budget, each is its type's default option, or 0 without a grid.
+    ASSERT_TRUE(j["light_resolutions"].is_array());
+    EXPECT_EQ(j["light_resolutions"].size(), 4u);
+    const gnomon::Options defaults;
+    std::size_t gridded = 0;
+    for (const auto& r : j["light_resolutions"]) {
+        const std::uint32_t res = r.get<std::uint32_t>();
+        EXPECT_TRUE(res == 0 || res == defaults.cubeFaceResolution ||
+                    res == defaults.spotResolution || res == defaults.directionalResolution)
+            << j["light_resolutions"];
+        gridded += res > 0;
+    }
+    EXPECT_GT(gridded, 0u) << "the walkthrough's shadowed lights have grids";
     for (const char* key : {"build_ms", "eye_ms", "shadow_ms", "shade_ms", "frame_ms", "upload_ms",
                             "ui_ms", "flatten_ms", "update_ms", "fps"}) {
         EXPECT_TRUE(j.contains(key)) << key;
