@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,19 +26,32 @@ namespace {
 
 class EyeGridInvariant : public ::testing::TestWithParam<std::string> {};
 
+// A scene view at w x h as the module (EyeView) and the reference (PixelCamera) see it.
+struct TestView {
+    detail::EyeView eye;
+    reference::PixelCamera pixels;
+};
+std::optional<TestView> testView(Camera cam, std::uint32_t w, std::uint32_t h) {
+    cam.width = w;
+    cam.height = h;
+    TestView view;
+    if (!detail::makeEyeView(cam, view.eye)) return std::nullopt;
+    const auto pixels = reference::makePixelCamera(cam);
+    if (!pixels) return std::nullopt;
+    view.pixels = *pixels;
+    return view;
+}
+
 TEST_P(EyeGridInvariant, EveryCrossedTriangleIsListedInItsTile) {
     const TestScene scene = generatedScene(GetParam());
     const reference::Triangles tris = reference::toDouble(scene.input());
     SerialScheduler serial;
     constexpr std::uint32_t kW = 150, kH = 110;
     for (std::size_t v = 0; v < scene.views.size(); ++v) {
-        Camera cam = scene.views[v];
-        cam.width = kW;
-        cam.height = kH;
-        detail::EyeView eyeView;
-        ASSERT_TRUE(detail::makeEyeView(cam, eyeView));
-        const auto pc = reference::makePixelCamera(cam);
-        ASSERT_TRUE(pc);
+        const std::optional<TestView> view = testView(scene.views[v], kW, kH);
+        ASSERT_TRUE(view);
+        const detail::EyeView& eyeView = view->eye;
+        const reference::PixelCamera* pc = &view->pixels;
         const reference::OriginView fromEye(tris, pc->eye);
         std::vector<std::vector<reference::Crossing>> crossed(std::size_t(kW) * kH);
         std::size_t crossings = 0;
@@ -104,13 +118,10 @@ TEST_P(EyeGridInvariant, TheReceiverBoxHoldsEveryVisibleHit) {
     SerialScheduler serial;
     constexpr std::uint32_t kW = 120, kH = 90;
     for (std::size_t v = 0; v < scene.views.size(); ++v) {
-        Camera cam = scene.views[v];
-        cam.width = kW;
-        cam.height = kH;
-        detail::EyeView eyeView;
-        ASSERT_TRUE(detail::makeEyeView(cam, eyeView));
-        const auto pc = reference::makePixelCamera(cam);
-        ASSERT_TRUE(pc);
+        const std::optional<TestView> view = testView(scene.views[v], kW, kH);
+        ASSERT_TRUE(view);
+        const detail::EyeView& eyeView = view->eye;
+        const reference::PixelCamera* pc = &view->pixels;
         const reference::OriginView fromEye(tris, pc->eye);
         detail::EyeGrid grid;
         const detail::GridKernels kernels = detail::gridKernelsFor(detail::detectKernelIsa());

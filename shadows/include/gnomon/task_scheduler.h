@@ -20,7 +20,13 @@ using RangeTask = FunctionRef<void(std::size_t begin, std::size_t end, std::uint
 ///   that waits inside a task may run other subranges under its own index meanwhile, so a
 ///   task must not hold per-worker scratch across a nested parallelFor);
 /// - the calling thread may (and should) run subranges itself while it waits;
-/// - tasks passed by Gnomon never throw.
+/// - tasks passed by Gnomon never throw;
+/// - not required, but measured: a frame is a chain of parallelFors over the same triangle
+///   arrays with different grains, and a scheduler that gives each thread the same part of
+///   the index range in every call (a contiguous block per thread, stolen from only when its
+///   owner is done, as gnomon::engine::JobSystem does) keeps those arrays in that thread's
+///   cache: at 2 threads on the courtyard the grid build ran 1.2x and the frame 1.13x faster
+///   than with chunks handed out in one shared order.
 class TaskScheduler {
 public:
     virtual ~TaskScheduler() = default;
