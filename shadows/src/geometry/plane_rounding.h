@@ -21,6 +21,8 @@
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
 
+#include "simd/simd_width.h"
+
 namespace gnomon::detail {
 
 /// A bound of the relative rounding of a few double operations (2^-53 each) on float inputs,
@@ -28,44 +30,84 @@ namespace gnomon::detail {
 /// magnitudes of the terms involved.
 inline constexpr double kDoubleRounding = 0x1p-50;
 
-/// The smallest float >= x (x finite and within float range).
-inline float floatAtLeast(double x) {
-    float f = float(x);
-    if (double(f) < x) f = std::nextafter(f, INFINITY);
+/// The smallest float >= x, N lanes at a time (x >= 0 in every lane of a vector; the one-lane
+/// instance, floatAtLeast, takes any x).
+template <int N>
+typename Simd<N>::F floatAtLeastLanes(typename Simd<N>::D x) {
+    using S = Simd<N>;
+    using F = typename S::F;
+    F f = S::toFloat(x);
+    if constexpr (N == 1) {
+        if (double(f) < x) f = std::nextafter(f, INFINITY);
+    } else {
+        // For f >= 0 the next float up is the next bit pattern.
+        using I = typename S::I;
+        f = S::mask(S::toDouble(f) < x) ? F(I(f) + 1) : f;
+    }
     return f;
 }
+inline float floatAtLeast(double x) {
+    return floatAtLeastLanes<1>(x);
+}
 
-struct RoundedPlane {
-    glm::vec3 normal{0.0f};    ///< (v1 - v0) x (v2 - v0), evaluated in double, rounded to float
-    glm::dvec3 edgeSpan{0.0};  ///< |e1_i| + |e2_i|: bounds |x - v0|_i over the triangle
-    /// sum_i edgeSpan_i |normal_i - N_i|, N the exact normal: the float plane's distance from
-    /// the exact one anywhere on the triangle, in units of the normal (see above).
-    double tilt = 0.0;
+/// The plane of N triangles, one per lane (simd/simd_width.h), with roundedPlane's operations
+/// in every lane: the one-lane instance is roundedPlane.
+template <int N>
+struct RoundedPlaneLanes {
+    typename Simd<N>::F
+        normal[3];  ///< (v1 - v0) x (v2 - v0), evaluated in double, rounded to float
+    /// sum_i (|e1_i| + |e2_i|) |normal_i - N_i|, N the exact normal: the float plane's distance
+    /// from the exact one anywhere on the triangle, in units of the normal (see above).
+    typename Simd<N>::D tilt;
 };
 
-inline RoundedPlane roundedPlane(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2) {
+/// `v` is [vertex][component].
+template <int N>
+RoundedPlaneLanes<N> roundedPlaneLanes(const typename Simd<N>::F (&v)[3][3]) {
     // Differences of floats are exact in double unless their exponents differ by more than 29
     // bits, and then off by 2^-53 of themselves; products and the difference of two round by
     // 2^-53 each: the double cross product is within 4 x 2^-53 (<= kDoubleRounding) of
     // m_i = |e1_j e2_k| + |e1_k e2_j|. Rounding it to float adds half an ulp of the component
     // (2^-24 relative, or 2^-150 when subnormal).
-    const glm::dvec3 a(v0), e1 = glm::dvec3(v1) - a, e2 = glm::dvec3(v2) - a;
-    const glm::dvec3 n(e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z,
-                       e1.x * e2.y - e1.y * e2.x);
-    RoundedPlane p;
-    p.normal = glm::vec3(n);
-    const glm::dvec3 f1 = glm::abs(e1), f2 = glm::abs(e2);
-    const glm::dvec3 m(f1.y * f2.z + f1.z * f2.y, f1.z * f2.x + f1.x * f2.z,
-                       f1.x * f2.y + f1.y * f2.x);
-    p.edgeSpan = f1 + f2;
-    for (int i = 0; i < 3; ++i) {
-        // 2^-23 rather than 2^-24 of the float component: |N'_i| <= |n_i| (1 + 2^-23).
-        const double error =
-            0x1p-23 * std::fabs(double(p.normal[i])) + kDoubleRounding * m[i] + 0x1p-149;
-        p.tilt += p.edgeSpan[i] * error;
+    using S = Simd<N>;
+    using D = typename S::D;
+    D e1[3], e2[3];
+    for (int k = 0; k < 3; ++k) {
+        const D a = S::toDouble(v[0][k]);
+        e1[k] = S::toDouble(v[1][k]) - a;
+        e2[k] = S::toDouble(v[2][k]) - a;
+    }
+    const D n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                    e1[0] * e2[1] - e1[1] * e2[0]};
+    RoundedPlaneLanes<N> p;
+    D f1[3], f2[3];
+    for (int k = 0; k < 3; ++k) {
+        p.normal[k] = S::toFloat(n[k]);
+        f1[k] = S::abs(e1[k]);
+        f2[k] = S::abs(e2[k]);
+    }
+    const D m[3] = {f1[1] * f2[2] + f1[2] * f2[1], f1[2] * f2[0] + f1[0] * f2[2],
+                    f1[0] * f2[1] + f1[1] * f2[0]};
+    p.tilt = S::toDouble(S::splat(0.0f));
+    for (int k = 0; k < 3; ++k) {
+        // 2^-23 rather than 2^-24 of the float component: |N'_k| <= |n_k| (1 + 2^-23).
+        const D error =
+            (0x1p-23 * S::abs(S::toDouble(p.normal[k])) + kDoubleRounding * m[k]) + 0x1p-149;
+        p.tilt += (f1[k] + f2[k]) * error;
     }
     p.tilt *= 1.0 + kDoubleRounding;  // the sums' own rounding
     return p;
+}
+
+struct RoundedPlane {
+    glm::vec3 normal{0.0f};  ///< (v1 - v0) x (v2 - v0), evaluated in double, rounded to float
+    double tilt = 0.0;       ///< RoundedPlaneLanes::tilt
+};
+
+inline RoundedPlane roundedPlane(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2) {
+    const float v[3][3] = {{v0.x, v0.y, v0.z}, {v1.x, v1.y, v1.z}, {v2.x, v2.y, v2.z}};
+    const RoundedPlaneLanes<1> p = roundedPlaneLanes<1>(v);
+    return {glm::vec3(p.normal[0], p.normal[1], p.normal[2]), p.tilt};
 }
 
 }  // namespace gnomon::detail

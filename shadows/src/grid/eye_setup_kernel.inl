@@ -23,23 +23,7 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
     const int w = int(view.width), h = int(view.height);
 
     auto select = [](I m, F a, F b) { return m ? a : b; };
-    struct V3 {
-        F x, y, z;
-    };
-    auto sub = [](const V3& a, const V3& b) { return V3{a.x - b.x, a.y - b.y, a.z - b.z}; };
-    // glm::cross and glm::dot, operation for operation.
-    auto cross = [](const V3& a, const V3& b) {
-        return V3{a.y * b.z - b.y * a.z, a.z * b.x - b.z * a.x, a.x * b.y - b.x * a.y};
-    };
-    auto dot = [](const V3& a, const V3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; };
-    auto dotC = [](const V3& a, const glm::vec3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; };
-    // edgeNormal: base x (other - base) from the lexicographically smaller end.
-    auto edgeNormal = [&](const V3& p, const V3& q) {
-        const I pFirst =
-            I(p.x != q.x) ? I(p.x < q.x) : (I(p.y != q.y) ? I(p.y < q.y) : I(p.z < q.z));
-        const V3 a = cross(p, sub(q, p)), b = cross(q, sub(p, q));
-        return V3{select(pFirst, a.x, -b.x), select(pFirst, a.y, -b.y), select(pFirst, a.z, -b.z)};
-    };
+    using V3 = LaneVec3<N>;  // simd/lane_vec3.inl
     // clampPixel(floor(v), limit) without a floor: floor(v) > 0 iff v >= 1, floor(v) >= limit
     // iff v >= limit, and in between truncation is the floor (NaN fails both tests: 0).
     auto clampFloor = [&](F v, int limit) {
@@ -72,14 +56,14 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
         I usable = valid;
         for (int j = 0; j < 3; ++j)
             usable &= S::finite(v[j].x) & S::finite(v[j].y) & S::finite(v[j].z);
-        const V3 area = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+        const V3 area = cross(v[1] - v[0], v[2] - v[0]);
         usable &= (I(area.x != 0.0f) | (area.y != 0.0f) | (area.z != 0.0f)) & S::finite(area.x) &
                   S::finite(area.y) & S::finite(area.z);
         skipped += S::count(S::andNot(usable, valid));
 
         const V3 eye{S::splat(view.eye.x), S::splat(view.eye.y), S::splat(view.eye.z)};
-        const V3 a = sub(v[0], eye), b = sub(v[1], eye), c = sub(v[2], eye);
-        const V3 normal = cross(sub(b, a), sub(c, a));
+        const V3 a = v[0] - eye, b = v[1] - eye, c = v[2] - eye;
+        const V3 normal = cross(b - a, c - a);
         const F det = dot(a, normal);
         // det < 0: counter-clockwise as seen from the eye, i.e. front-facing.
         I keep = usable & (det != 0.0f) & S::finite(det);
@@ -107,8 +91,7 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
         const V3* rel[3] = {&a, &b, &c};
         F scale = S::splat(0.0f);
         for (int j = 0; j < 3; ++j) {
-            cam[j] = {dotC(*rel[j], view.right), dotC(*rel[j], view.up),
-                      dotC(*rel[j], view.forward)};
+            cam[j] = {dot(*rel[j], view.right), dot(*rel[j], view.up), dot(*rel[j], view.forward)};
             scale = S::maxNum(
                 scale, S::maxNum(S::abs(cam[j].x), S::maxNum(S::abs(cam[j].y), S::abs(cam[j].z))));
         }
@@ -143,9 +126,9 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
         F c0[4], cx[4], cy[4];
         for (int k = 0; k < 4; ++k) {
             const V3 s{sign * e[k].x, sign * e[k].y, sign * e[k].z};
-            cx[k] = view.pixelSize * dotC(s, view.right);
-            cy[k] = -view.pixelSize * dotC(s, view.up);
-            c0[k] = dotC(s, view.forward) - view.halfWidth * cx[k] - view.halfHeight * cy[k];
+            cx[k] = view.pixelSize * dot(s, view.right);
+            cy[k] = -view.pixelSize * dot(s, view.up);
+            c0[k] = dot(s, view.forward) - view.halfWidth * cx[k] - view.halfHeight * cy[k];
         }
         // The unit normal turned towards the eye: glm::normalize is v * (1 / sqrt(v . v)).
         const V3 facing{select(backFacing, -normal.x, normal.x),

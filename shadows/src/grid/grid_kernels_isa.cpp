@@ -21,6 +21,8 @@
 
 namespace gnomon::detail::GNOMON_ISA {
 
+#include "simd/lane_vec3.inl"
+// The kernels, after the helpers they use.
 #include "grid/eye_setup_kernel.inl"
 // Before the rect step, which calls it.
 #include "grid/light_setup_kernel.inl"

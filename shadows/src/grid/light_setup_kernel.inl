@@ -19,27 +19,7 @@ void lightSetupLanes(const LightRectJob& job, std::size_t first, int count,
     using I = typename S::I;
     using U = typename S::U;
     using D = typename S::D;
-    struct V3 {
-        F x, y, z;
-    };
-    auto sub = [](const V3& a, const V3& b) { return V3{a.x - b.x, a.y - b.y, a.z - b.z}; };
-    auto cross = [](const V3& a, const V3& b) {  // glm::cross, operation for operation
-        return V3{a.y * b.z - b.y * a.z, a.z * b.x - b.z * a.x, a.x * b.y - b.x * a.y};
-    };
-    auto dot = [](const V3& a, const V3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; };
-    auto length = [&](const V3& a) { return S::sqrt(dot(a, a)); };
-    auto scaled = [](const V3& a, F k) { return V3{a.x * k, a.y * k, a.z * k}; };
-    auto plus = [](const V3& a, const V3& b) { return V3{a.x + b.x, a.y + b.y, a.z + b.z}; };
-    auto neg = [](const V3& a) { return V3{-a.x, -a.y, -a.z}; };
-    auto pick = [](I m, const V3& a, const V3& b) {
-        return V3{m ? a.x : b.x, m ? a.y : b.y, m ? a.z : b.z};
-    };
-    // edgeNormal: base x (other - base) from the lexicographically smaller end.
-    auto edgeNormal = [&](const V3& p, const V3& q) {
-        const I pFirst =
-            I(p.x != q.x) ? I(p.x < q.x) : (I(p.y != q.y) ? I(p.y < q.y) : I(p.z < q.z));
-        return pick(pFirst, cross(p, sub(q, p)), neg(cross(q, sub(p, q))));
-    };
+    using V3 = LaneVec3<N>;
     const V3 a{rel[0][0], rel[0][1], rel[0][2]}, b{rel[1][0], rel[1][1], rel[1][2]},
         c{rel[2][0], rel[2][1], rel[2][2]};
 
@@ -47,49 +27,17 @@ void lightSetupLanes(const LightRectJob& job, std::size_t first, int count,
     const V3 n[3] = {edgeNormal(b, c), edgeNormal(c, a), edgeNormal(a, b)};
     const F sign = det > 0.0f ? S::splat(1.0f) : S::splat(-1.0f);
 
-    // roundedPlane(v0, v1, v2).
-    D w0[3], e1[3], e2[3];
-    for (int k = 0; k < 3; ++k) {
-        w0[k] = S::toDouble(v[0][k]);
-        e1[k] = S::toDouble(v[1][k]) - w0[k];
-        e2[k] = S::toDouble(v[2][k]) - w0[k];
-    }
-    const D dn[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                     e1[0] * e2[1] - e1[1] * e2[0]};
-    F normal[3];
-    D f1[3], f2[3];
-    for (int k = 0; k < 3; ++k) {
-        normal[k] = S::toFloat(dn[k]);
-        f1[k] = S::abs(e1[k]);
-        f2[k] = S::abs(e2[k]);
-    }
-    const D m[3] = {f1[1] * f2[2] + f1[2] * f2[1], f1[2] * f2[0] + f1[0] * f2[2],
-                    f1[0] * f2[1] + f1[1] * f2[0]};
-    D tilt = S::toDouble(S::splat(0.0f));
-    for (int k = 0; k < 3; ++k) {
-        const D error =
-            (0x1p-23 * S::abs(S::toDouble(normal[k])) + kDoubleRounding * m[k]) + 0x1p-149;
-        tilt += (f1[k] + f2[k]) * error;
-    }
-    tilt *= 1.0 + kDoubleRounding;
-
     // The plane's det and its bound, with a relative to the light in double.
+    const RoundedPlaneLanes<N> plane = roundedPlaneLanes<N>(v);
     D ad[3], nd[3];
     for (int k = 0; k < 3; ++k) {
-        ad[k] = w0[k] - double(job.light[k]);
-        nd[k] = S::toDouble(normal[k]);
+        ad[k] = S::toDouble(v[0][k]) - double(job.light[k]);
+        nd[k] = S::toDouble(plane.normal[k]);
     }
     const D planeDot = (ad[0] * nd[0] + ad[1] * nd[1]) + ad[2] * nd[2];
     const D magnitude = (S::abs(ad[0] * nd[0]) + S::abs(ad[1] * nd[1])) + S::abs(ad[2] * nd[2]);
-    // floatAtLeast: rounded to nearest, then one ulp up where that fell below (x >= 0 here).
-    const D bound =
-        ((S::abs(planeDot) + kDoubleRounding * magnitude) + tilt) * (1.0 + kDoubleRounding);
-    F planeDet = S::toFloat(bound);
-    if constexpr (N == 1) {
-        if (double(planeDet) < bound) planeDet = std::nextafter(planeDet, INFINITY);
-    } else {
-        planeDet = S::mask(S::toDouble(planeDet) < bound) ? F(I(planeDet) + 1) : planeDet;
-    }
+    const F planeDet = floatAtLeastLanes<N>(
+        ((S::abs(planeDot) + kDoubleRounding * magnitude) + plane.tilt) * (1.0 + kDoubleRounding));
     // A plane beyond float: the triangle is left out.
     const I finitePlane = S::finite(planeDet);
     const I flip = S::mask(planeDot < 0.0);
@@ -97,23 +45,23 @@ void lightSetupLanes(const LightRectJob& job, std::size_t first, int count,
     // The closest point of the triangle to the light (Ericson, Real-Time Collision Detection
     // 5.1.5): its seven Voronoi regions tested in Ericson's order, as selects from the last
     // to the first, then one length.
-    const V3 ab = sub(b, a), ac = sub(c, a);
-    const F d1 = dot(ab, neg(a)), d2 = dot(ac, neg(a));
-    const F d3 = dot(ab, neg(b)), d4 = dot(ac, neg(b));
-    const F d5 = dot(ab, neg(c)), d6 = dot(ac, neg(c));
+    const V3 ab = b - a, ac = c - a;
+    const F d1 = dot(ab, -a), d2 = dot(ac, -a);
+    const F d3 = dot(ab, -b), d4 = dot(ac, -b);
+    const F d5 = dot(ab, -c), d6 = dot(ac, -c);
     const F vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
     const F denom = 1.0f / ((va + vb) + vc);
-    V3 closest = plus(plus(a, scaled(ab, vb * denom)), scaled(ac, vc * denom));
-    closest = pick(I(va <= 0.0f) & I((d4 - d3) >= 0.0f) & I((d5 - d6) >= 0.0f),
-                   plus(b, scaled(sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6)))), closest);
-    closest = pick(I(vb <= 0.0f) & I(d2 >= 0.0f) & I(d6 <= 0.0f),
-                   plus(a, scaled(ac, d2 / (d2 - d6))), closest);
-    closest = pick(I(d6 >= 0.0f) & I(d5 <= d6), c, closest);
-    closest = pick(I(vc <= 0.0f) & I(d1 >= 0.0f) & I(d3 <= 0.0f),
-                   plus(a, scaled(ab, d1 / (d1 - d3))), closest);
-    closest = pick(I(d3 >= 0.0f) & I(d4 <= d3), b, closest);
-    closest = pick(I(d1 <= 0.0f) & I(d2 <= 0.0f), a, closest);
-    const F distance = length(closest);
+    V3 closest = (a + ab * (vb * denom)) + ac * (vc * denom);
+    closest = select<N>(I(va <= 0.0f) & I((d4 - d3) >= 0.0f) & I((d5 - d6) >= 0.0f),
+                        b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))), closest);
+    closest = select<N>(I(vb <= 0.0f) & I(d2 >= 0.0f) & I(d6 <= 0.0f), a + ac * (d2 / (d2 - d6)),
+                        closest);
+    closest = select<N>(I(d6 >= 0.0f) & I(d5 <= d6), c, closest);
+    closest = select<N>(I(vc <= 0.0f) & I(d1 >= 0.0f) & I(d3 <= 0.0f), a + ab * (d1 / (d1 - d3)),
+                        closest);
+    closest = select<N>(I(d3 >= 0.0f) & I(d4 <= d3), b, closest);
+    closest = select<N>(I(d1 <= 0.0f) & I(d2 <= 0.0f), a, closest);
+    const F distance = S::sqrt(dot(closest, closest));  // glm::length
     // Shrunk by a bound on its own rounding (relative to the coordinates' size, since the
     // closest point is computed from them), so the stored value stays a lower bound.
     const F shrunk = distance - 1e-5f * (distance + scale);
@@ -134,7 +82,7 @@ void lightSetupLanes(const LightRectJob& job, std::size_t first, int count,
         }
         const bool negate = S::lane(U(flip), i) != 0;
         for (int k = 0; k < 3; ++k)
-            out.normal[k] = negate ? -S::lane(normal[k], i) : S::lane(normal[k], i);
+            out.normal[k] = negate ? -S::lane(plane.normal[k], i) : S::lane(plane.normal[k], i);
         out.det = S::lane(planeDet, i);
         out.minDistance = S::lane(minDistance, i);
         job.minDistance[t] = out.minDistance;
