@@ -42,71 +42,83 @@ std::optional<TestView> testView(Camera cam, std::uint32_t w, std::uint32_t h) {
     return view;
 }
 
+// Calls body(v, eye view, pixel camera, reference view from the eye) for every view of the
+// scene at w x h; a fatal failure inside body ends that view.
+template <class Body>
+void forEachView(const TestScene& scene, const reference::Triangles& tris, std::uint32_t w,
+                 std::uint32_t h, Body&& body) {
+    for (std::size_t v = 0; v < scene.views.size(); ++v) {
+        const std::optional<TestView> view = testView(scene.views[v], w, h);
+        ASSERT_TRUE(view) << scene.name << " view " << v;
+        const reference::OriginView fromEye(tris, view->pixels.eye);
+        body(v, view->eye, &view->pixels, fromEye);
+    }
+}
+
 TEST_P(EyeGridInvariant, EveryCrossedTriangleIsListedInItsTile) {
     const TestScene scene = generatedScene(GetParam());
     const reference::Triangles tris = reference::toDouble(scene.input());
     SerialScheduler serial;
     constexpr std::uint32_t kW = 150, kH = 110;
-    for (std::size_t v = 0; v < scene.views.size(); ++v) {
-        const std::optional<TestView> view = testView(scene.views[v], kW, kH);
-        ASSERT_TRUE(view);
-        const detail::EyeView& eyeView = view->eye;
-        const reference::PixelCamera* pc = &view->pixels;
-        const reference::OriginView fromEye(tris, pc->eye);
-        std::vector<std::vector<reference::Crossing>> crossed(std::size_t(kW) * kH);
-        std::size_t crossings = 0;
-        for (std::uint32_t y = 0; y < kH; ++y)
-            for (std::uint32_t x = 0; x < kW; ++x) {
-                auto& c = crossed[std::size_t(y) * kW + x];
-                c = reference::crossings(fromEye, tris, pc->direction(x, y),
-                                         reference::Culling::kEye);
-                crossings += c.size();
-            }
-        ASSERT_GT(crossings, std::size_t(kW) * kH / 4) << "the view should see the scene";
-
-        for (std::uint32_t tileSize : {64u, 16u, 7u, 1u}) {
-            detail::EyeGrid grid;
-            const detail::GridKernels kernels = detail::gridKernelsFor(detail::detectKernelIsa());
-            grid.build(scene.input(), eyeView, tileSize, serial, detail::BinSort::kMaxReferences,
-                       &kernels);
-            ASSERT_EQ(grid.tileSize(), tileSize);
-            ASSERT_EQ(grid.tilesX(), (kW + tileSize - 1) / tileSize);
-            ASSERT_EQ(grid.tilesY(), (kH + tileSize - 1) / tileSize);
-            for (std::uint32_t t = 0; t < grid.tileCount(); ++t) {
-                const auto list = grid.tileTriangles(t);
-                for (std::size_t k = 0; k < list.size(); ++k) {
-                    ASSERT_LT(list[k], scene.triangleCount());
-                    if (k > 0) {
-                        ASSERT_LT(list[k - 1], list[k]) << "tile " << t << " not ascending";
-                    }
-                }
-            }
-            std::size_t edgeTies = 0, missing = 0;
+    forEachView(
+        scene, tris, kW, kH,
+        [&](std::size_t v, const detail::EyeView& eyeView, const reference::PixelCamera* pc,
+            const reference::OriginView& fromEye) {
+            std::vector<std::vector<reference::Crossing>> crossed(std::size_t(kW) * kH);
+            std::size_t crossings = 0;
             for (std::uint32_t y = 0; y < kH; ++y)
                 for (std::uint32_t x = 0; x < kW; ++x) {
-                    const auto list =
-                        grid.tileTriangles((y / tileSize) * grid.tilesX() + x / tileSize);
-                    for (const reference::Crossing& c : crossed[std::size_t(y) * kW + x]) {
-                        if (std::binary_search(list.begin(), list.end(), c.triangle)) continue;
-                        if (c.edge < kGridTie) {
-                            ++edgeTies;
-                            continue;
+                    auto& c = crossed[std::size_t(y) * kW + x];
+                    c = reference::crossings(fromEye, tris, pc->direction(x, y),
+                                             reference::Culling::kEye);
+                    crossings += c.size();
+                }
+            ASSERT_GT(crossings, std::size_t(kW) * kH / 4) << "the view should see the scene";
+
+            for (std::uint32_t tileSize : {64u, 16u, 7u, 1u}) {
+                detail::EyeGrid grid;
+                const detail::GridKernels kernels =
+                    detail::gridKernelsFor(detail::detectKernelIsa());
+                grid.build(scene.input(), eyeView, tileSize, serial,
+                           detail::BinSort::kMaxReferences, &kernels);
+                ASSERT_EQ(grid.tileSize(), tileSize);
+                ASSERT_EQ(grid.tilesX(), (kW + tileSize - 1) / tileSize);
+                ASSERT_EQ(grid.tilesY(), (kH + tileSize - 1) / tileSize);
+                for (std::uint32_t t = 0; t < grid.tileCount(); ++t) {
+                    const auto list = grid.tileTriangles(t);
+                    for (std::size_t k = 0; k < list.size(); ++k) {
+                        ASSERT_LT(list[k], scene.triangleCount());
+                        if (k > 0) {
+                            ASSERT_LT(list[k - 1], list[k]) << "tile " << t << " not ascending";
                         }
-                        if (++missing <= 10)
-                            ADD_FAILURE()
-                                << scene.name << " view " << v << " tile size " << tileSize
-                                << ": pixel (" << x << ", " << y << ") crosses triangle "
-                                << c.triangle << " at t " << c.t << " (edge margin " << c.edge
-                                << ") but its tile does not list it";
                     }
                 }
-            std::printf(
-                "[eye grid] %s view %zu tile %u: %zu crossings, %zu missing at edge ties, "
-                "%zu missing beyond\n",
-                scene.name.c_str(), v, tileSize, crossings, edgeTies, missing);
-            EXPECT_EQ(missing, 0u);
-        }
-    }
+                std::size_t edgeTies = 0, missing = 0;
+                for (std::uint32_t y = 0; y < kH; ++y)
+                    for (std::uint32_t x = 0; x < kW; ++x) {
+                        const auto list =
+                            grid.tileTriangles((y / tileSize) * grid.tilesX() + x / tileSize);
+                        for (const reference::Crossing& c : crossed[std::size_t(y) * kW + x]) {
+                            if (std::binary_search(list.begin(), list.end(), c.triangle)) continue;
+                            if (c.edge < kGridTie) {
+                                ++edgeTies;
+                                continue;
+                            }
+                            if (++missing <= 10)
+                                ADD_FAILURE()
+                                    << scene.name << " view " << v << " tile size " << tileSize
+                                    << ": pixel (" << x << ", " << y << ") crosses triangle "
+                                    << c.triangle << " at t " << c.t << " (edge margin " << c.edge
+                                    << ") but its tile does not list it";
+                        }
+                    }
+                std::printf(
+                    "[eye grid] %s view %zu tile %u: %zu crossings, %zu missing at edge ties, "
+                    "%zu missing beyond\n",
+                    scene.name.c_str(), v, tileSize, crossings, edgeTies, missing);
+                EXPECT_EQ(missing, 0u);
+            }
+        });
 }
 
 // The receiver box (gathered by the setup step, grown by ReceiverBounds) holds every visible
@@ -117,44 +129,46 @@ TEST_P(EyeGridInvariant, TheReceiverBoxHoldsEveryVisibleHit) {
     const reference::Triangles tris = reference::toDouble(scene.input());
     SerialScheduler serial;
     constexpr std::uint32_t kW = 120, kH = 90;
-    for (std::size_t v = 0; v < scene.views.size(); ++v) {
-        const std::optional<TestView> view = testView(scene.views[v], kW, kH);
-        ASSERT_TRUE(view);
-        const detail::EyeView& eyeView = view->eye;
-        const reference::PixelCamera* pc = &view->pixels;
-        const reference::OriginView fromEye(tris, pc->eye);
-        detail::EyeGrid grid;
-        const detail::GridKernels kernels = detail::gridKernelsFor(detail::detectKernelIsa());
-        grid.build(scene.input(), eyeView, 16, serial, detail::BinSort::kMaxReferences, &kernels);
-        detail::ReceiverBounds receivers;
-        receivers.build(grid, eyeView);
-        const detail::Box& box = receivers.box();
-        std::size_t hits = 0;
-        for (std::uint32_t y = 0; y < kH; ++y)
-            for (std::uint32_t x = 0; x < kW; ++x) {
-                const reference::EyeHit h = reference::traceEye(fromEye, tris, pc->direction(x, y));
-                if (!h.hit()) continue;
-                ++hits;
-                for (int c = 0; c < 3; ++c)
-                    ASSERT_TRUE(h.point[c] >= box.min[c] && h.point[c] <= box.max[c])
-                        << scene.name << " view " << v << " pixel " << x << "," << y << " axis "
-                        << c << ": " << h.point[c] << " outside [" << box.min[c] << ", "
-                        << box.max[c] << "]";
-            }
-        if (hits == 0) continue;
-        ASSERT_FALSE(box.empty()) << scene.name << " view " << v;
-        glm::dvec3 lo(INFINITY), hi(-INFINITY);
-        for (const glm::vec3& p : scene.positions) {
-            lo = glm::min(lo, glm::dvec3(p));
-            hi = glm::max(hi, glm::dvec3(p));
-        }
-        const glm::dvec3 slack =
-            1e-3 * (hi - lo + glm::max(glm::abs(lo), glm::abs(hi)) + glm::abs(pc->eye));
-        for (int c = 0; c < 3; ++c) {
-            EXPECT_GE(box.min[c], lo[c] - slack[c]) << scene.name << " view " << v << " axis " << c;
-            EXPECT_LE(box.max[c], hi[c] + slack[c]) << scene.name << " view " << v << " axis " << c;
-        }
-    }
+    forEachView(scene, tris, kW, kH,
+                [&](std::size_t v, const detail::EyeView& eyeView, const reference::PixelCamera* pc,
+                    const reference::OriginView& fromEye) {
+                    detail::EyeGrid grid;
+                    const detail::GridKernels kernels =
+                        detail::gridKernelsFor(detail::detectKernelIsa());
+                    grid.build(scene.input(), eyeView, 16, serial, detail::BinSort::kMaxReferences,
+                               &kernels);
+                    detail::ReceiverBounds receivers;
+                    receivers.build(grid, eyeView);
+                    const detail::Box& box = receivers.box();
+                    std::size_t hits = 0;
+                    for (std::uint32_t y = 0; y < kH; ++y)
+                        for (std::uint32_t x = 0; x < kW; ++x) {
+                            const reference::EyeHit h =
+                                reference::traceEye(fromEye, tris, pc->direction(x, y));
+                            if (!h.hit()) continue;
+                            ++hits;
+                            for (int c = 0; c < 3; ++c)
+                                ASSERT_TRUE(h.point[c] >= box.min[c] && h.point[c] <= box.max[c])
+                                    << scene.name << " view " << v << " pixel " << x << "," << y
+                                    << " axis " << c << ": " << h.point[c] << " outside ["
+                                    << box.min[c] << ", " << box.max[c] << "]";
+                        }
+                    if (hits == 0) return;
+                    ASSERT_FALSE(box.empty()) << scene.name << " view " << v;
+                    glm::dvec3 lo(INFINITY), hi(-INFINITY);
+                    for (const glm::vec3& p : scene.positions) {
+                        lo = glm::min(lo, glm::dvec3(p));
+                        hi = glm::max(hi, glm::dvec3(p));
+                    }
+                    const glm::dvec3 slack =
+                        1e-3 * (hi - lo + glm::max(glm::abs(lo), glm::abs(hi)) + glm::abs(pc->eye));
+                    for (int c = 0; c < 3; ++c) {
+                        EXPECT_GE(box.min[c], lo[c] - slack[c])
+                            << scene.name << " view " << v << " axis " << c;
+                        EXPECT_LE(box.max[c], hi[c] + slack[c])
+                            << scene.name << " view " << v << " axis " << c;
+                    }
+                });
 }
 
 // The SIMD setup (grid/eye_setup_kernel.inl) against its one-lane instance: the same tile
