@@ -63,7 +63,7 @@ inline bool isFinite(const glm::vec3& v) {
 
 /// True for triangles that cannot be traced: a non-finite coordinate or zero area.
 inline bool isUnusableTriangle(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2) {
-    if (!(isFinite(v0) & isFinite(v1) & isFinite(v2))) return true;
+    if (!(isFinite(v0) && isFinite(v1) && isFinite(v2))) return true;
     const glm::vec3 n = glm::cross(v1 - v0, v2 - v0);
     return !(n.x != 0.0f || n.y != 0.0f || n.z != 0.0f) || !isFinite(n);
 }

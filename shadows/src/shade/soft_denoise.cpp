@@ -9,10 +9,10 @@ namespace gnomon::detail {
 namespace {
 
 // Spatial falloff: a Gaussian whose sigma is kPenumbraSigma penumbra widths (a ramp blurred by
-// a third of its width keeps its shape), in [kMinSigma, kMaxSigma] pixels; kUnknownSigma where
-// no ray was blocked (lit: only neighbours in a penumbra could pull it down).
+// a third of its width keeps its shape), in [kMinSigma, kMaxSigma] pixels; kMinSigma where no
+// ray was blocked (sigmaPass).
 constexpr float kPenumbraSigma = 0.35f;
-constexpr float kMinSigma = 0.5f, kMaxSigma = 0.5f * float(kDenoiseRadius), kUnknownSigma = 1.0f;
+constexpr float kMinSigma = 0.5f, kMaxSigma = 0.5f * float(kDenoiseRadius);
 // A neighbour one pixel away whose surface point is one pixel footprint off this pixel's
 // tangent plane gets weight e^-1: a silhouette or a step is many footprints off.
 constexpr float kPlaneSigma = 1.0f;
