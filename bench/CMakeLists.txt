@@ -48,6 +48,7 @@ add_executable(gnomon-bench
   frame_images.cpp
   gnomon_side.cpp
   embree_side.cpp
+  embree_geometry.cpp
   llvmpipe_side.cpp
   llvmpipe_renderer.cpp
   pipe_io.cpp

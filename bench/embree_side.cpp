@@ -1,5 +1,7 @@
 #include "embree_side.h"
 
+#include "embree_geometry.h"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -109,9 +111,7 @@ struct EmbreeSide::Impl {
     std::string error;
     RTCDevice device = nullptr;
     RTCScene rtcScene = nullptr;
-    RTCGeometry geometry = nullptr;
-    std::vector<float> vertices;         // 3 floats per vertex, + 1 float of padding (Embree)
-    std::vector<std::uint32_t> indices;  // 0, 1, 2, ...: the world triangles are a soup
+    std::unique_ptr<EmbreeGeometry> geometry;  // opaque and alpha-tested (embree_geometry.h)
     std::vector<WorkerScratch> scratch;
     FrameImages images;
     SrgbTable srgb;
@@ -136,24 +136,14 @@ void EmbreeSide::Impl::create() {
     }
     rtcSetDeviceErrorFunction(device, errorCallback, &error);
 
-    const std::size_t n = scene.triangleCount();
-    vertices.resize(9 * n + 1, 0.0f);
-    std::copy_n(&scene.positions[0].x, 9 * n, vertices.begin());
-    indices.resize(3 * n);
-    for (std::size_t i = 0; i < indices.size(); ++i)
-        indices[i] = std::uint32_t(i);
-
     rtcScene = rtcNewScene(device);
     rtcSetSceneFlags(rtcScene, RTC_SCENE_FLAG_DYNAMIC);
     rtcSetSceneBuildQuality(rtcScene, RTC_BUILD_QUALITY_LOW);
-    geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_LOW);
-    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                               vertices.data(), 0, 3 * sizeof(float), 3 * n);
-    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, indices.data(),
-                               0, 3 * sizeof(std::uint32_t), n);
-    rtcCommitGeometry(geometry);
-    rtcAttachGeometryByID(rtcScene, geometry, 0);
+    geometry = std::make_unique<EmbreeGeometry>(device, rtcScene, scene, RTC_BUILD_QUALITY_LOW);
+    if (!geometry->error().empty()) {
+        error = geometry->error();
+        return;
+    }
     rtcCommitScene(rtcScene);
 
     scratch.resize(jobs.workerCount());
@@ -208,7 +198,7 @@ void EmbreeSide::Impl::traceTile(std::uint32_t tile, std::uint32_t worker, Mode 
                     s.tri[p] = gnomon::kNoTriangle;
                     continue;
                 }
-                s.tri[p] = rh.hit.primID[i];
+                s.tri[p] = geometry->triangle(rh.hit.geomID[i], rh.hit.primID[i]);
                 s.t[p] = rh.ray.tfar[i];
                 if (mode == Mode::kEye) continue;  // visibility only (frame_images.h)
                 const glm::vec3 d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
@@ -344,8 +334,8 @@ EmbreeSide::EmbreeSide(const BenchScene& scene, engine::JobSystem& jobs)
 }
 
 EmbreeSide::~EmbreeSide() {
+    impl_->geometry.reset();
     if (impl_->rtcScene) rtcReleaseScene(impl_->rtcScene);
-    if (impl_->geometry) rtcReleaseGeometry(impl_->geometry);
     if (impl_->device) rtcReleaseDevice(impl_->device);
 }
 
@@ -371,8 +361,7 @@ bool EmbreeSide::renderFrame(Mode mode, PhaseTimes& times, std::string& error) {
         // (RTC_BUILD_QUALITY_LOW: the fast, lower-quality build meant for dynamic scenes) on
         // Embree's own threads; measured: a commit without the update costs microseconds.
         FlushDenormals ftz;
-        rtcUpdateGeometryBuffer(m.geometry, RTC_BUFFER_TYPE_VERTEX, 0);
-        rtcCommitGeometry(m.geometry);
+        m.geometry->update();
         rtcCommitScene(m.rtcScene);
     }
     const Clock::time_point buildEnd = Clock::now();

@@ -3,7 +3,9 @@
 // RTC_SCENE_FLAG_DYNAMIC and RTC_BUILD_QUALITY_LOW whose BVH is rebuilt by rtcCommitScene
 // every frame (one BVH serves every light), coherent rtcIntersect16 / rtcOccluded16 packets
 // over 4x4 pixel blocks, 64x64-pixel tiles spread over the same JobSystem with FTZ/DAZ set in
-// every worker, and the same outputs and shading as Gnomon.
+// every worker, and the same outputs and shading as Gnomon. Alpha-tested triangles (the
+// courtyard's leaf cards) form a second geometry whose filter function runs the alpha test
+// on Embree's barycentrics of each candidate hit, for eye and shadow rays.
 
 #include <memory>
 #include <string>

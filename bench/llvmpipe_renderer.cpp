@@ -35,6 +35,26 @@ constexpr const char* kDepthFragment = R"(#version 330 core
 void main() {}
 )";
 
+// The alpha-tested triangles' variants: the CONTRACT's nearest texel with wrap-around, a hole
+// where its alpha is below the cutoff (discard, which also keeps them out of the depth buffer).
+// One vertex shader serves the depth and the shading pass (kAlphaVertex, below).
+constexpr const char* kAlphaTest = R"(
+uniform usampler2D alphaMask;
+uniform float cutoff255;
+bool alphaHole(vec2 uv) {
+    ivec2 size = textureSize(alphaMask, 0);
+    ivec2 texel = ivec2(mod(floor(uv * vec2(size)), vec2(size)));
+    return float(texelFetch(alphaMask, texel, 0).r) < cutoff255;
+}
+)";
+
+constexpr const char* kAlphaDepthFragment = R"(
+in vec2 texcoord;
+void main() {
+    if (alphaHole(texcoord)) discard;
+}
+)";
+
 constexpr const char* kShadeVertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 uniform mat4 viewProjection;
@@ -71,6 +91,20 @@ void main() {
     }
     vec3 c = vec3(ambient) + lightColor * (lit * max(0.0, dot(n, normalize(-q))));
     color = vec4(c, lit);
+}
+)";
+
+constexpr const char* kAlphaVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec2 uv;
+uniform mat4 viewProjection;
+out vec3 worldPosition;
+out vec2 texcoord;
+invariant gl_Position;
+void main() {
+    worldPosition = position;
+    texcoord = uv;
+    gl_Position = viewProjection * vec4(position, 1.0);
 }
 )";
 
@@ -125,8 +159,12 @@ struct LlvmpipeRenderer::Gl {
     OSMesaContext context = nullptr;
     std::array<std::uint8_t, 4> defaultBuffer{};  // OSMesa needs one; all work goes to FBOs
     RasterScene scene;
-    GLuint vao = 0, vbo = 0;
-    GLuint depthProgram = 0, shadeProgram = 0;
+    GLuint vao = 0, vbo = 0, uvVbo = 0;
+    GLuint depthProgram = 0, shadeProgram = 0, alphaDepthProgram = 0, alphaShadeProgram = 0;
+    // Uniform locations read on the frame path, looked up once after linking.
+    GLint depthViewProjection = -1, alphaDepthViewProjection = -1;
+    GLint alphaDepthCutoff = -1, alphaShadeCutoff = -1;
+    std::vector<GLuint> maskTextures;  // one GL_R8UI texture per alpha mask
     GLuint depthRenderbuffer = 0, colorRenderbuffer = 0, depthFbo = 0, shadeFbo = 0;
     GLuint cubeTexture = 0;
     std::array<GLuint, 6> faceFbos{};
@@ -135,17 +173,44 @@ struct LlvmpipeRenderer::Gl {
     glm::vec2 faceDepth{0.0f};
     bool haveScene = false;
 
-    void drawTriangles(GLenum closedCull) const {
+    // The scene with `program` bound (closed triangles culled on `closedCull`), its
+    // alpha-tested triangles with `alphaProgram` (its cutoff uniform at `cutoff`), one draw per
+    // mask.
+    void drawTriangles(GLenum closedCull, GLuint program, GLuint alphaProgram, GLint cutoff) const {
+        std::uint64_t alphaTotal = 0;
+        for (std::uint64_t n : scene.alphaTriangles)
+            alphaTotal += n;
         const auto closedVertices = GLsizei(3 * scene.closedTriangles);
-        const auto allVertices = GLsizei(scene.positions.size());
+        const auto opaqueVertices = GLsizei(scene.positions.size() - 3 * alphaTotal);
         if (closedVertices > 0) {
             glEnable(GL_CULL_FACE);
             glCullFace(closedCull);
             glDrawArrays(GL_TRIANGLES, 0, closedVertices);
         }
         glDisable(GL_CULL_FACE);
-        if (allVertices > closedVertices)
-            glDrawArrays(GL_TRIANGLES, closedVertices, allVertices - closedVertices);
+        if (opaqueVertices > closedVertices)
+            glDrawArrays(GL_TRIANGLES, closedVertices, opaqueVertices - closedVertices);
+        if (alphaTotal == 0) return;
+        glUseProgram(alphaProgram);
+        glActiveTexture(GL_TEXTURE1);
+        GLint first = opaqueVertices;
+        for (std::size_t m = 0; m < scene.alphaTriangles.size(); ++m) {
+            const auto count = GLsizei(3 * scene.alphaTriangles[m]);
+            if (count == 0) continue;
+            glBindTexture(GL_TEXTURE_2D, maskTextures[m]);
+            glUniform1f(cutoff, scene.maskCutoff[m] * 255.0f);
+            glDrawArrays(GL_TRIANGLES, first, count);
+            first += count;
+        }
+        glActiveTexture(GL_TEXTURE0);
+        glUseProgram(program);
+    }
+    // viewProjection of the depth program and its alpha-tested variant.
+    void setDepthViewProjection(const glm::mat4& m) const {
+        glUseProgram(alphaDepthProgram);
+        glUniformMatrix4fv(alphaDepthViewProjection, 1, GL_FALSE, glm::value_ptr(m));
+        glUseProgram(depthProgram);
+        glUniformMatrix4fv(depthViewProjection, 1, GL_FALSE, glm::value_ptr(m));
     }
     void release() {
         if (!context) return;
@@ -155,6 +220,9 @@ struct LlvmpipeRenderer::Gl {
         glDeleteRenderbuffers(1, &depthRenderbuffer);
         glDeleteRenderbuffers(1, &colorRenderbuffer);
         glDeleteTextures(1, &cubeTexture);
+        if (!maskTextures.empty())
+            glDeleteTextures(GLsizei(maskTextures.size()), maskTextures.data());
+        maskTextures.clear();
         depthFbo = shadeFbo = depthRenderbuffer = colorRenderbuffer = cubeTexture = 0;
         faceFbos.fill(0);
     }
@@ -196,13 +264,36 @@ bool LlvmpipeRenderer::createContext(std::string& error) {
     }
     gl_->depthProgram = link(kDepthVertex, kDepthFragment, error);
     gl_->shadeProgram = link(kShadeVertex, kShadeFragment, error);
+    const std::string version = "#version 330 core\n";
+    const std::string alphaDepth = version + kAlphaTest + kAlphaDepthFragment;
+    std::string alphaShade = kShadeFragment;
+    const std::string mainStart = "void main() {";
+    alphaShade.replace(alphaShade.find(mainStart), mainStart.size(),
+                       std::string(kAlphaTest) + "in vec2 texcoord;\n" + mainStart +
+                           "\n    if (alphaHole(texcoord)) discard;");
+    gl_->alphaDepthProgram = link(kAlphaVertex, alphaDepth.c_str(), error);
+    gl_->alphaShadeProgram = link(kAlphaVertex, alphaShade.c_str(), error);
     if (!error.empty()) return false;
+    for (GLuint p : {gl_->alphaDepthProgram, gl_->alphaShadeProgram}) {
+        glUseProgram(p);
+        glUniform1i(glGetUniformLocation(p, "alphaMask"), 1);  // texture unit 1
+    }
+    gl_->depthViewProjection = glGetUniformLocation(gl_->depthProgram, "viewProjection");
+    gl_->alphaDepthViewProjection = glGetUniformLocation(gl_->alphaDepthProgram, "viewProjection");
+    gl_->alphaDepthCutoff = glGetUniformLocation(gl_->alphaDepthProgram, "cutoff255");
+    gl_->alphaShadeCutoff = glGetUniformLocation(gl_->alphaShadeProgram, "cutoff255");
+    glUseProgram(0);
     glGenVertexArrays(1, &gl_->vao);
     glBindVertexArray(gl_->vao);
     glGenBuffers(1, &gl_->vbo);
     glBindBuffer(GL_ARRAY_BUFFER, gl_->vbo);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glGenBuffers(1, &gl_->uvVbo);
+    glBindBuffer(GL_ARRAY_BUFFER, gl_->uvVbo);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
+    glBindBuffer(GL_ARRAY_BUFFER, gl_->vbo);
     // One flushed clear, so the rasteriser pool exists before anyone counts its threads.
     glClear(GL_COLOR_BUFFER_BIT);
     glFinish();
@@ -291,19 +382,43 @@ bool LlvmpipeRenderer::setScene(RasterScene scene, std::string& error) {
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
-    glUseProgram(g.shadeProgram);
+    // Texture coordinates for every vertex (zeros for the opaque ones, whose programs do not
+    // read them), and the masks: static, uploaded once.
+    std::vector<glm::vec2> uvs(g.scene.positions.size() - g.scene.alphaUvs.size());
+    uvs.insert(uvs.end(), g.scene.alphaUvs.begin(), g.scene.alphaUvs.end());
+    glBindBuffer(GL_ARRAY_BUFFER, g.uvVbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(uvs.size() * sizeof(glm::vec2)), uvs.data(),
+                 GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    g.maskTextures.resize(g.scene.maskWidth.size());
+    if (!g.maskTextures.empty())
+        glGenTextures(GLsizei(g.maskTextures.size()), g.maskTextures.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    std::size_t texelStart = 0;
+    for (std::size_t m = 0; m < g.maskTextures.size(); ++m) {
+        glBindTexture(GL_TEXTURE_2D, g.maskTextures[m]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_R8UI, GLsizei(g.scene.maskWidth[m]),
+                     GLsizei(g.scene.maskHeight[m]), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
+                     g.scene.maskTexels.data() + texelStart);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        texelStart += std::size_t(g.scene.maskWidth[m]) * g.scene.maskHeight[m];
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+
     const glm::vec3 eye = cam.eye;
-    glUniform3fv(glGetUniformLocation(g.shadeProgram, "eyePosition"), 1, glm::value_ptr(eye));
-    glUniform3fv(glGetUniformLocation(g.shadeProgram, "lightPosition"), 1,
-                 glm::value_ptr(g.scene.lightPosition));
-    glUniform3fv(glGetUniformLocation(g.shadeProgram, "lightColor"), 1,
-                 glm::value_ptr(g.scene.lightColor));
-    glUniform1f(glGetUniformLocation(g.shadeProgram, "ambient"), 0.08f);
-    glUniform2fv(glGetUniformLocation(g.shadeProgram, "depthFromDistance"), 1,
-                 glm::value_ptr(g.faceDepth));
-    glUniform1i(glGetUniformLocation(g.shadeProgram, "shadowMap"), 0);
-    glUniformMatrix4fv(glGetUniformLocation(g.shadeProgram, "viewProjection"), 1, GL_FALSE,
-                       glm::value_ptr(g.viewProjection));
+    for (GLuint p : {g.shadeProgram, g.alphaShadeProgram}) {
+        glUseProgram(p);
+        glUniform3fv(glGetUniformLocation(p, "eyePosition"), 1, glm::value_ptr(eye));
+        glUniform3fv(glGetUniformLocation(p, "lightPosition"), 1,
+                     glm::value_ptr(g.scene.lightPosition));
+        glUniform3fv(glGetUniformLocation(p, "lightColor"), 1, glm::value_ptr(g.scene.lightColor));
+        glUniform1f(glGetUniformLocation(p, "ambient"), 0.08f);
+        glUniform2fv(glGetUniformLocation(p, "depthFromDistance"), 1, glm::value_ptr(g.faceDepth));
+        glUniform1i(glGetUniformLocation(p, "shadowMap"), 0);
+        glUniformMatrix4fv(glGetUniformLocation(p, "viewProjection"), 1, GL_FALSE,
+                           glm::value_ptr(g.viewProjection));
+    }
     glUseProgram(0);
 
     const GLenum glError = glGetError();
@@ -340,10 +455,8 @@ PhaseTimes LlvmpipeRenderer::frame(Mode mode) {
     glDepthMask(GL_TRUE);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glClear(GL_DEPTH_BUFFER_BIT);
-    glUseProgram(g.depthProgram);
-    const GLint vpLocation = glGetUniformLocation(g.depthProgram, "viewProjection");
-    glUniformMatrix4fv(vpLocation, 1, GL_FALSE, glm::value_ptr(g.viewProjection));
-    g.drawTriangles(GL_BACK);
+    g.setDepthViewProjection(g.viewProjection);
+    g.drawTriangles(GL_BACK, g.depthProgram, g.alphaDepthProgram, g.alphaDepthCutoff);
     glFinish();
     t.eyeMs = msSince(phase);
 
@@ -357,8 +470,8 @@ PhaseTimes LlvmpipeRenderer::frame(Mode mode) {
         for (std::size_t i = 0; i < 6; ++i) {
             glBindFramebuffer(GL_FRAMEBUFFER, g.faceFbos[i]);
             glClear(GL_DEPTH_BUFFER_BIT);
-            glUniformMatrix4fv(vpLocation, 1, GL_FALSE, glm::value_ptr(g.faceViewProjection[i]));
-            g.drawTriangles(GL_FRONT);
+            g.setDepthViewProjection(g.faceViewProjection[i]);
+            g.drawTriangles(GL_FRONT, g.depthProgram, g.alphaDepthProgram, g.alphaDepthCutoff);
         }
         glDisable(GL_POLYGON_OFFSET_FILL);
         glFinish();
@@ -374,7 +487,7 @@ PhaseTimes LlvmpipeRenderer::frame(Mode mode) {
         glUseProgram(g.shadeProgram);
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_CUBE_MAP, g.cubeTexture);
-        g.drawTriangles(GL_BACK);
+        g.drawTriangles(GL_BACK, g.shadeProgram, g.alphaShadeProgram, g.alphaShadeCutoff);
         glFinish();
         t.shadeMs = msSince(phase);
     }

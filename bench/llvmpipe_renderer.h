@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "gnomon/camera.h"
@@ -27,6 +28,15 @@ struct RasterScene {
     /// two-sided.
     std::vector<glm::vec3> positions;
     std::uint64_t closedTriangles = 0;
+    /// The alpha-tested triangles come last (two-sided, never culled), grouped by mask:
+    /// alphaTriangles[m] of mask m, in mask order. alphaUvs holds 3 texture coordinates per
+    /// vertex of them; each mask is maskWidth[m] x maskHeight[m] texels of maskTexels (masks in
+    /// order, rows from v = 0), solid where alpha >= maskCutoff[m] * 255. Empty: all opaque.
+    std::vector<std::uint64_t> alphaTriangles;
+    std::vector<glm::vec2> alphaUvs;
+    std::vector<std::uint32_t> maskWidth, maskHeight;
+    std::vector<float> maskCutoff;
+    std::vector<std::uint8_t> maskTexels;
 };
 
 class LlvmpipeRenderer {

@@ -76,7 +76,10 @@ int serve(int in, int out, std::uint32_t threads) {
                 !r.get(scene.camera.target) || !r.get(scene.camera.up) ||
                 !r.get(scene.camera.fovYDegrees) || !r.get(scene.lightPosition) ||
                 !r.get(scene.lightColor) || !r.get(scene.boundsMin) || !r.get(scene.boundsMax) ||
-                !r.get(scene.closedTriangles) || !r.getArray(scene.positions)) {
+                !r.get(scene.closedTriangles) || !r.getArray(scene.positions) ||
+                !r.getArray(scene.alphaTriangles) || !r.getArray(scene.alphaUvs) ||
+                !r.getArray(scene.maskWidth) || !r.getArray(scene.maskHeight) ||
+                !r.getArray(scene.maskCutoff) || !r.getArray(scene.maskTexels)) {
                 replyError(out, "llvmpipe child: malformed scene message");
                 continue;
             }
@@ -180,26 +183,51 @@ bool LlvmpipeProcess::request(int type, const std::vector<std::uint8_t>& payload
 
 bool LlvmpipeProcess::setScene(const BenchScene& scene, std::uint32_t shadowMapSize,
                                std::string& error) {
-    // Closed triangles first, so the child culls them with one draw call and the rest with
-    // another; the order within each group is the scene's.
+    // Closed triangles first, so the child culls them with one draw call and the other opaque
+    // ones with another, then the alpha-tested ones, one draw per mask; the order within each
+    // group is the scene's. Alpha-tested triangles are two-sided, as in the module.
+    const std::size_t masks = scene.alpha.masks.size();
+    auto group = [&](std::size_t t) -> std::size_t {  // 0 closed, 1 open, 2 + m mask m
+        if (scene.alphaTested(t)) return 2 + scene.alphaMask[t];
+        return (scene.flags[t] & gnomon::kTriangleClosed) != 0 ? 0 : 1;
+    };
     std::vector<glm::vec3> positions;
+    std::vector<glm::vec2> uvs;
     positions.reserve(scene.positions.size());
-    std::uint64_t closed = 0;
-    for (int pass = 0; pass < 2; ++pass) {
+    std::vector<std::uint64_t> counts(2 + masks, 0);
+    for (std::size_t g = 0; g < counts.size(); ++g) {
         for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
-            const bool isClosed = (scene.flags[t] & gnomon::kTriangleClosed) != 0;
-            if (isClosed != (pass == 0)) continue;
+            if (group(t) != g) continue;
             positions.insert(positions.end(), scene.positions.begin() + std::ptrdiff_t(3 * t),
                              scene.positions.begin() + std::ptrdiff_t(3 * t + 3));
-            closed += pass == 0 ? 1 : 0;
+            if (g >= 2)
+                uvs.insert(uvs.end(), scene.uvs.begin() + std::ptrdiff_t(3 * t),
+                           scene.uvs.begin() + std::ptrdiff_t(3 * t + 3));
+            ++counts[g];
         }
     }
+    std::vector<std::uint32_t> widths, heights;
+    std::vector<float> cutoffs;
+    std::vector<std::uint8_t> texels;
+    for (const gnomon::AlphaMask& m : scene.alpha.masks) {
+        widths.push_back(m.width);
+        heights.push_back(m.height);
+        cutoffs.push_back(m.cutoff);
+        texels.insert(texels.end(), m.alpha, m.alpha + std::size_t(m.width) * m.height);
+    }
+    const std::vector<std::uint64_t> alphaCounts(counts.begin() + 2, counts.end());
     ByteWriter w;
     w.put(scene.camera.width).put(scene.camera.height).put(shadowMapSize);
     w.put(scene.camera.eye).put(scene.camera.target).put(scene.camera.up);
     w.put(scene.camera.fovYDegrees).put(scene.light.position).put(scene.light.color);
-    w.put(scene.boundsMin).put(scene.boundsMax).put(closed);
+    w.put(scene.boundsMin).put(scene.boundsMax).put(counts[0]);
     w.putArray(positions.data(), positions.size());
+    w.putArray(alphaCounts.data(), alphaCounts.size());
+    w.putArray(uvs.data(), uvs.size());
+    w.putArray(widths.data(), widths.size());
+    w.putArray(heights.data(), heights.size());
+    w.putArray(cutoffs.data(), cutoffs.size());
+    w.putArray(texels.data(), texels.size());
     std::vector<std::uint8_t> reply;
     return request(int(MessageType::kScene), w.bytes, reply, error);
 }

@@ -128,6 +128,7 @@ json jsonReport(const BenchResults& r, const std::vector<TargetResult>& targets)
                    {"source", b.source},
                    {"triangles", b.triangleCount()},
                    {"closed_triangles", b.closedTriangleCount()},
+                   {"alpha_tested_triangles", b.alphaTestedTriangleCount()},
                    {"notes", b.notes},
                    {"foreign_cpu_share", jsonNumber(s.foreignCpuShare)},
                    {"camera",

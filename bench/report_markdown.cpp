@@ -252,9 +252,10 @@ void writeNotes(std::ostream& out, const BenchResults& r) {
     for (const SceneResult& s : r.scenes) {
         const BenchScene& b = *s.scene;
         out << "- " << b.label << ": " << thousands(b.triangleCount()) << " triangles ("
-            << thousands(b.closedTriangleCount()) << " in closed meshes), " << b.source << "; "
-            << b.cameraSource << "; other processes took " << fixed(100.0 * s.foreignCpuShare, 0)
-            << "% of the CPU while it was measured";
+            << thousands(b.closedTriangleCount()) << " in closed meshes, "
+            << thousands(b.alphaTestedTriangleCount()) << " alpha-tested on every side), "
+            << b.source << "; " << b.cameraSource << "; other processes took "
+            << fixed(100.0 * s.foreignCpuShare, 0) << "% of the CPU while it was measured";
         for (const std::string& n : b.notes)
             out << "; " << n;
         out << "\n";

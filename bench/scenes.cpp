@@ -90,6 +90,16 @@ void flattenInto(const engine::Scene& scene, BenchScene& out) {
         out.flags.assign(in.flags, in.flags + in.count);
     else
         out.flags.assign(in.count, 0);
+    if (in.alphaMask) {
+        out.uvs.assign(in.uvs, in.uvs + 3 * in.count);
+        out.alphaMask.assign(in.alphaMask, in.alphaMask + in.count);
+        for (const gnomon::AlphaMask& m : in.alphaMasks) {
+            out.alpha.texels.emplace_back(m.alpha, m.alpha + std::size_t(m.width) * m.height);
+            out.alpha.masks.push_back(m);
+        }
+        for (std::size_t i = 0; i < out.alpha.masks.size(); ++i)
+            out.alpha.masks[i].alpha = out.alpha.texels[i].data();
+    }
     engine::Bounds bounds;
     for (const glm::vec3& p : out.positions)
         bounds.extend(p);
@@ -115,6 +125,13 @@ std::size_t BenchScene::closedTriangleCount() const {
     }));
 }
 
+std::size_t BenchScene::alphaTestedTriangleCount() const {
+    std::size_t n = 0;
+    for (std::size_t t = 0; t < alphaMask.size(); ++t)
+        n += alphaTested(t);
+    return n;
+}
+
 float BenchScene::diagonal() const {
     return glm::length(boundsMax - boundsMin);
 }
@@ -126,6 +143,11 @@ gnomon::TriangleInput BenchScene::input() const {
     in.colors = colors.empty() ? nullptr : colors.data();
     in.flags = flags.data();
     in.count = flags.size();
+    if (!alphaMask.empty()) {
+        in.uvs = uvs.data();
+        in.alphaMask = alphaMask.data();
+        in.alphaMasks = alpha.masks;
+    }
     return in;
 }
 

@@ -30,6 +30,21 @@ struct BenchScene {
     std::vector<glm::vec3> normals;   ///< empty: shade with the geometric normal
     std::vector<glm::vec3> colors;    ///< empty: white
     std::vector<std::uint8_t> flags;  ///< gnomon::TriangleFlags per triangle
+    /// The alpha test, as the scene file gives it (the courtyard's leaf cards): every side
+    /// renders the same holes. Both empty when every triangle is opaque.
+    std::vector<glm::vec2> uvs;            ///< 3 per triangle
+    std::vector<std::uint16_t> alphaMask;  ///< per triangle: index into masks, or kOpaque
+    /// The masks alphaMask indexes, each owning its texels (AlphaMask::alpha points into
+    /// them, so a copy would point into the original: moves only).
+    struct Masks {
+        std::vector<std::vector<std::uint8_t>> texels;
+        std::vector<gnomon::AlphaMask> masks;
+        Masks() = default;
+        Masks(Masks&&) noexcept = default;
+        Masks& operator=(Masks&&) noexcept = default;
+        Masks(const Masks&) = delete;
+        Masks& operator=(const Masks&) = delete;
+    } alpha;
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
     gnomon::Camera camera;     ///< width and height set to the run's resolution
     gnomon::Light light;       ///< one omni point light
@@ -37,6 +52,10 @@ struct BenchScene {
 
     std::size_t triangleCount() const { return flags.size(); }
     std::size_t closedTriangleCount() const;
+    std::size_t alphaTestedTriangleCount() const;
+    bool alphaTested(std::size_t t) const {
+        return !alphaMask.empty() && alphaMask[t] != gnomon::kOpaque;
+    }
     float diagonal() const;  ///< length of the bounds' diagonal, world units
     gnomon::TriangleInput input() const;
 };

@@ -53,6 +53,22 @@ string(JSON threads LENGTH "${json}" scenes 0 results)
 if(NOT threads EQUAL 2)
   message(FATAL_ERROR "bench.json: --quick should measure 2 thread counts, found ${threads}")
 endif()
+# The courtyard's leaf cards are alpha-tested on every side: the scene must carry its masks,
+# and Embree (alpha test in a filter function) must see the same holes as Gnomon. With the
+# masks dropped on one side the leaf cards differ (5.3% of these pixels with Embree's filter
+# left out); with them kept, the differences are ties and shadow-offset pixels.
+string(JSON key GET "${json}" scenes 0 key)
+if(key STREQUAL "courtyard")
+  string(JSON alpha GET "${json}" scenes 0 alpha_tested_triangles)
+  if(NOT alpha GREATER 0)
+    message(FATAL_ERROR "bench.json: the courtyard has no alpha-tested triangles (masks dropped?)")
+  endif()
+  string(JSON differs GET "${json}" scenes 0 agreement embree differs_percent)
+  if(differs GREATER 0.5)
+    message(FATAL_ERROR "bench.json: Embree and Gnomon differ on ${differs}% of the courtyard's "
+                        "pixels (alpha test not the same on both sides?)")
+  endif()
+endif()
 message(STATUS "gnomon-bench smoke run: ok")
 
 # --sweep-defaults: Gnomon alone; per scene 2 thread counts x 3 options, each with 2 settings.

@@ -1,10 +1,13 @@
 #include "soft_bench.h"
 
+#include "embree_geometry.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <ostream>
 #include <span>
 
@@ -79,20 +82,13 @@ public:
             error_ = "embree: rtcNewDevice failed";
             return;
         }
-        const std::size_t n = scene.triangleCount();
-        vertices_.assign(9 * n + 1, 0.0f);
-        std::copy_n(&scene.positions[0].x, 9 * n, vertices_.begin());
-        indices_.resize(3 * n);
-        for (std::size_t i = 0; i < indices_.size(); ++i)
-            indices_[i] = std::uint32_t(i);
         rtcScene_ = rtcNewScene(device_);
-        geometry_ = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-        rtcSetSharedGeometryBuffer(geometry_, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                   vertices_.data(), 0, 3 * sizeof(float), 3 * n);
-        rtcSetSharedGeometryBuffer(geometry_, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                   indices_.data(), 0, 3 * sizeof(std::uint32_t), n);
-        rtcCommitGeometry(geometry_);
-        rtcAttachGeometryByID(rtcScene_, geometry_, 0);
+        geometry_ =
+            std::make_unique<EmbreeGeometry>(device_, rtcScene_, scene, RTC_BUILD_QUALITY_MEDIUM);
+        if (!geometry_->error().empty()) {
+            error_ = geometry_->error();
+            return;
+        }
         {
             FlushDenormals ftz;
             rtcCommitScene(rtcScene_);
@@ -106,8 +102,8 @@ public:
         rays_.assign(jobs.workerCount(), 0);
     }
     ~EmbreeSoft() {
+        geometry_.reset();
         if (rtcScene_) rtcReleaseScene(rtcScene_);
-        if (geometry_) rtcReleaseGeometry(geometry_);
         if (device_) rtcReleaseDevice(device_);
     }
     EmbreeSoft(const EmbreeSoft&) = delete;
@@ -204,7 +200,7 @@ private:
                     glm::vec3 n =
                         glm::normalize(glm::vec3(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]));
                     if (glm::dot(n, d) > 0.0f) n = -n;
-                    ids_[o] = rh.hit.primID[i];
+                    ids_[o] = geometry_->triangle(rh.hit.geomID[i], rh.hit.primID[i]);
                     point[p] = cam.eye + rh.ray.tfar[i] * d;
                     normal[p] = n;
                 }
@@ -273,9 +269,7 @@ private:
     std::string error_;
     RTCDevice device_ = nullptr;
     RTCScene rtcScene_ = nullptr;
-    RTCGeometry geometry_ = nullptr;
-    std::vector<float> vertices_;
-    std::vector<std::uint32_t> indices_;
+    std::unique_ptr<EmbreeGeometry> geometry_;  // opaque and alpha-tested (embree_geometry.h)
     float epsilon_ = 0.0f;
     std::vector<float> visible_;
     std::vector<std::uint32_t> ids_;
