@@ -4,6 +4,8 @@
 // the peak: a frame with fewer references keeps the capacity of the largest one. If a grid
 // gains a buffer, this test fails until the bound (and the doc) say what it costs.
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -22,21 +24,24 @@ namespace {
 
 using detail::BinSort;
 
-/// Bands of a BinSort over `cells` cells (grid/bin_sort.cpp: consecutive cells per band
-/// double until fewer than kMaxBands bands remain, plus one).
-std::size_t bands(std::size_t cells) {
+/// log2 of the cells per band of a BinSort over `cells` cells (grid/bin_sort.cpp: consecutive
+/// cells per band double until fewer than kMaxBands bands remain).
+std::uint32_t bandShift(std::size_t cells) {
     std::uint32_t shift = 0;
     while ((cells >> shift) >= BinSort::kMaxBands)
         ++shift;
-    return (cells >> shift) + 1;
+    return shift;
 }
 
-/// One BinSort: list starts per cell, the chunk x band histogram, and three arrays of `refs`
-/// entries (cell and triangle of each reference grouped by band, the lists).
-std::size_t binSortBound(std::size_t cells, std::size_t refs) {
-    const std::size_t b = bands(cells);
+/// One BinSort: list starts per cell, the chunk x band histogram, and per reference the list
+/// entry and its band-grouped triangle and cell: one packed word when the triangle ids leave
+/// room for the cell within the band, else two.
+std::size_t binSortBound(std::size_t cells, std::size_t refs, std::size_t triangles) {
+    const std::uint32_t shift = bandShift(cells);
+    const std::size_t b = (cells >> shift) + 1;
     const std::size_t grown = refs + refs / 2;  // grid/grow.h headroom
-    return 4 * ((cells + 1) + BinSort::kChunks * b + (b + 1) + 3 * grown);
+    const std::size_t perReference = triangles <= (std::uint64_t(1) << (32 - shift)) ? 2 : 3;
+    return 4 * ((cells + 1) + BinSort::kChunks * b + (b + 1) + perReference * grown);
 }
 
 struct GridShape {
@@ -49,25 +54,34 @@ struct GridShape {
 /// `eyeRefs` in the eye grid and `lightRefs` over all light grids.
 std::size_t gridBound(const GridShape& g, std::size_t eyeRefs, std::size_t lightRefs) {
     std::size_t bytes = g.triangles * (sizeof(detail::EyeTriangle) + 4 + sizeof(detail::TileSpan)) +
-                        (8 + sizeof(detail::Box)) * g.workers + binSortBound(g.tiles, eyeRefs);
+                        (8 + sizeof(detail::Box)) * g.workers +
+                        binSortBound(g.tiles, eyeRefs, g.triangles);
     // Light references are summed over the grids; the per-reference cost is linear, so all of
-    // them may be charged to the first grid's BinSort (the others get only their fixed part).
+    // them may be charged to one grid's BinSort (the others get only their fixed part): the one
+    // with the most cells, whose bands are widest and so the last to pack (the largest cost).
+    std::size_t widest = 0;
+    for (std::size_t cells : g.lightCells)
+        widest = std::max(widest, cells);
+    for (std::size_t cells : g.sunCells)
+        widest = std::max(widest, cells);
     bool charged = false;
-    auto chargeRefs = [&] {
-        const std::size_t r = charged ? 0 : lightRefs;
+    auto chargeRefs = [&](std::size_t cells) {
+        if (charged || cells != widest) return std::size_t(0);
         charged = true;
-        return r;
+        return lightRefs;
     };
     for (std::size_t cells : g.lightCells) {
         // Setup, face rectangles, reference count and the packed distance bound.
         const std::size_t perTriangle = sizeof(detail::LightTriangle) +
                                         detail::LightGrid::kMaxFaces * sizeof(detail::FaceRect) + 8;
-        bytes += g.triangles * perTriangle + 4 * cells + binSortBound(cells, chargeRefs());
+        bytes += g.triangles * perTriangle + 4 * cells +
+                 binSortBound(cells, chargeRefs(cells), g.triangles);
     }
     for (std::size_t cells : g.sunCells) {
         // Setup, reference count and a 4-entry cell rectangle per triangle.
         const std::size_t perTriangle = sizeof(detail::SunTriangle) + 4 + 16;
-        bytes += g.triangles * perTriangle + 4 * cells + binSortBound(cells, chargeRefs());
+        bytes += g.triangles * perTriangle + 4 * cells +
+                 binSortBound(cells, chargeRefs(cells), g.triangles);
     }
     return bytes;
 }
@@ -94,8 +108,9 @@ void expectWithinBound(const std::string& label, const TestScene& scene, const C
                 label.c_str(), g.triangles, refs, m.stats.gridBytes, bound);
     EXPECT_LE(m.stats.gridBytes, bound)
         << label << ": grid memory beyond the bound of docs/robustness.md; update both";
-    // Every reference really costs its three 32-bit entries: the per-reference term is not slack.
-    EXPECT_GE(m.stats.gridBytes, 12 * refs) << label;
+    // Every reference really costs at least its two 32-bit entries (the list entry and the
+    // packed band entry): the per-reference term is not slack.
+    EXPECT_GE(m.stats.gridBytes, 8 * refs) << label;
 }
 
 TEST(GridMemory, WithinTheStatedBoundForDefaultAndOddGrids) {

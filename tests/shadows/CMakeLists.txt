@@ -16,7 +16,7 @@ if(TARGET gnomon::engine)
     PUBLIC GNOMON_TESTS_HAVE_ENGINE=1 PRIVATE GNOMON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
-set(_gnomon_shadow_tests eye_visibility hard_shadow eye_grid light_grid light_grid_locate
+set(_gnomon_shadow_tests eye_visibility hard_shadow bin_sort eye_grid light_grid light_grid_locate
                          directional_grid exactness mesh_input kernel_paths
                          mesh_closure async_scheduler tone_map)
 if(TARGET gnomon::engine)

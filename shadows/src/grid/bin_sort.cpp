@@ -13,6 +13,7 @@ void BinSort::setBands(std::size_t triangleCount, std::uint32_t cellCount) {
     while ((cellCount_ >> bandShift_) >= kMaxBands)
         ++bandShift_;
     bandCount_ = (cellCount_ >> bandShift_) + 1;
+    packed_ = triangleCount <= (std::uint64_t(1) << (32 - bandShift_));
     chunkBand_.resize(std::size_t(kChunks) * bandCount_);  // each chunk clears its own row
 }
 
@@ -21,7 +22,7 @@ bool BinSort::allocate(std::uint64_t maxReferences) {
     for (std::uint64_t r : chunkRefs_)
         total_ += r;
     if (total_ > std::min(maxReferences, kMaxReferences)) return false;
-    resizeWithHeadroom(bandedCell_, total_);
+    resizeWithHeadroom(bandedCell_, packed_ ? 0 : total_);
     resizeWithHeadroom(bandedTri_, total_);
     resizeWithHeadroom(items_, total_);
     start_.resize(std::size_t(cellCount_) + 1);
@@ -55,8 +56,16 @@ void BinSort::sortByCell(TaskScheduler& scheduler, CellsDone cellsDone) {
             const std::uint32_t c1 = std::min(cellCount_, (std::uint32_t(band) + 1) << bandShift_);
             std::fill(start_.begin() + c0, start_.begin() + c1, 0u);
             const std::uint32_t r0 = bandStart_[band], r1 = bandStart_[band + 1];
-            for (std::uint32_t r = r0; r < r1; ++r)
-                ++start_[bandedCell_[r]];
+            const std::uint32_t* words = bandedTri_.data();  // packed_: triangle and cell
+            const std::uint32_t shift = bandShift_, local = (1u << shift) - 1u;
+            std::uint32_t* startOfBand = start_.data() + c0;
+            if (packed_) {
+                for (std::uint32_t r = r0; r < r1; ++r)
+                    ++startOfBand[words[r] & local];
+            } else {
+                for (std::uint32_t r = r0; r < r1; ++r)
+                    ++start_[bandedCell_[r]];
+            }
             std::uint32_t at = r0;
             for (std::uint32_t c = c0; c < c1; ++c) {
                 const std::uint32_t count = start_[c];
@@ -64,8 +73,13 @@ void BinSort::sortByCell(TaskScheduler& scheduler, CellsDone cellsDone) {
                 at += count;
             }
             // Scatter with start_ as cursors, then shift the cursors back to the starts.
-            for (std::uint32_t r = r0; r < r1; ++r)
-                items_[start_[bandedCell_[r]]++] = bandedTri_[r];
+            if (packed_) {
+                for (std::uint32_t r = r0; r < r1; ++r)
+                    items_[startOfBand[words[r] & local]++] = words[r] >> shift;
+            } else {
+                for (std::uint32_t r = r0; r < r1; ++r)
+                    items_[start_[bandedCell_[r]]++] = bandedTri_[r];
+            }
             for (std::uint32_t c = c1 - 1; c > c0; --c)
                 start_[c] = start_[c - 1];
             start_[c0] = r0;

@@ -81,15 +81,19 @@ private:
     std::size_t chunkBegin(std::size_t k) const { return k * triangleCount_ / kChunks; }
 
     std::uint32_t cellCount_ = 0, bandShift_ = 0, bandCount_ = 0;
+    // A band's references as one word each, (triangle << bandShift) | cell within the band,
+    // when the triangle ids leave room for it (below 2^22 for the 1024-cell bands of a 150^2
+    // cube): half the scatter's writes and the sort's reads. Else two arrays.
+    bool packed_ = false;
     std::uint64_t total_ = 0;
     std::size_t triangleCount_ = 0;
     std::array<std::uint64_t, kChunks> chunkRefs_{};  // references per chunk
     std::vector<std::uint32_t> chunkBand_;            // kChunks x bandCount: counts, then offsets
     std::vector<std::uint32_t> bandStart_;            // bandCount + 1
     std::vector<std::uint32_t> bandedCell_;           // references grouped by band (stable)
-    std::vector<std::uint32_t> bandedTri_;
-    std::vector<std::uint32_t> start_;  // per cell list start, size cellCount + 1
-    std::vector<std::uint32_t> items_;  // triangle ids, grouped by cell
+    std::vector<std::uint32_t> bandedTri_;            // their triangles, or packed (packed_)
+    std::vector<std::uint32_t> start_;                // per cell list start, size cellCount + 1
+    std::vector<std::uint32_t> items_;                // triangle ids, grouped by cell
 };
 
 template <class Spans>
@@ -130,6 +134,7 @@ bool BinSort::build(std::span<const std::uint32_t> refCount, std::uint32_t cellC
             std::uint32_t* cursor = chunkBand_.data() + k * bands;
             std::uint32_t* __restrict cells = bandedCell_.data();
             std::uint32_t* __restrict tris = bandedTri_.data();
+            const bool packed = packed_;
             for (std::size_t i = chunkBegin(k); i < chunkBegin(k + 1); ++i) {
                 if (refCount[i] == 0) continue;
                 const std::uint32_t id = std::uint32_t(i);
@@ -139,9 +144,15 @@ bool BinSort::build(std::span<const std::uint32_t> refCount, std::uint32_t cellC
                         const std::uint32_t stop = std::min(end, (band + 1) << shift);
                         const std::uint32_t dst = cursor[band], len = stop - c;
                         cursor[band] = dst + len;
-                        for (std::uint32_t j = 0; j < len; ++j) {
-                            cells[dst + j] = c + j;
-                            tris[dst + j] = id;
+                        if (packed) {
+                            const std::uint32_t word = (id << shift) | (c - (band << shift));
+                            for (std::uint32_t j = 0; j < len; ++j)
+                                tris[dst + j] = word + j;
+                        } else {
+                            for (std::uint32_t j = 0; j < len; ++j) {
+                                cells[dst + j] = c + j;
+                                tris[dst + j] = id;
+                            }
                         }
                         c = stop;
                     }
