@@ -87,7 +87,11 @@ void expectListsOfTheReference(std::size_t triangles, TaskScheduler& scheduler) 
     std::size_t at = 0, mismatches = 0;
     for (std::uint32_t c = 0; c < kCells; ++c) {
         for (const std::uint32_t id : bins.cell(c)) {
-            const bool same = at < pairs.size() && pairs[at].first == c && pairs[at].second == id;
+            if (at >= pairs.size()) {
+                ++mismatches;
+                break;  // more entries than the reference: reported by the counts below
+            }
+            const bool same = pairs[at].first == c && pairs[at].second == id;
             if (!same && ++mismatches <= 5)
                 ADD_FAILURE() << triangles << " triangles: cell " << c << " lists " << id
                               << " where the reference has cell " << pairs[at].first

@@ -56,29 +56,31 @@ void BinSort::sortByCell(TaskScheduler& scheduler, CellsDone cellsDone) {
             const std::uint32_t c1 = std::min(cellCount_, (std::uint32_t(band) + 1) << bandShift_);
             std::fill(start_.begin() + c0, start_.begin() + c1, 0u);
             const std::uint32_t r0 = bandStart_[band], r1 = bandStart_[band + 1];
-            const std::uint32_t* words = bandedTri_.data();  // packed_: triangle and cell
-            const std::uint32_t shift = bandShift_, local = (1u << shift) - 1u;
-            std::uint32_t* startOfBand = start_.data() + c0;
+            // Count, prefix-sum and scatter by cell, reading reference r's cell within the band
+            // with localOf(r) and its triangle with triangleOf(r).
+            std::uint32_t* __restrict startOfBand = start_.data() + c0;
+            std::uint32_t* __restrict items = items_.data();
+            auto sortBand = [&](auto localOf, auto triangleOf) {
+                for (std::uint32_t r = r0; r < r1; ++r)
+                    ++startOfBand[localOf(r)];
+                std::uint32_t at = r0;
+                for (std::uint32_t c = 0; c < c1 - c0; ++c) {
+                    const std::uint32_t count = startOfBand[c];
+                    startOfBand[c] = at;
+                    at += count;
+                }
+                // Scatter with the starts as cursors, then shift the cursors back to the starts.
+                for (std::uint32_t r = r0; r < r1; ++r)
+                    items[startOfBand[localOf(r)]++] = triangleOf(r);
+            };
             if (packed_) {
-                for (std::uint32_t r = r0; r < r1; ++r)
-                    ++startOfBand[words[r] & local];
+                const std::uint32_t* words = bandedTri_.data();
+                const std::uint32_t shift = bandShift_, local = (1u << shift) - 1u;
+                sortBand([&](std::uint32_t r) { return words[r] & local; },
+                         [&](std::uint32_t r) { return words[r] >> shift; });
             } else {
-                for (std::uint32_t r = r0; r < r1; ++r)
-                    ++start_[bandedCell_[r]];
-            }
-            std::uint32_t at = r0;
-            for (std::uint32_t c = c0; c < c1; ++c) {
-                const std::uint32_t count = start_[c];
-                start_[c] = at;
-                at += count;
-            }
-            // Scatter with start_ as cursors, then shift the cursors back to the starts.
-            if (packed_) {
-                for (std::uint32_t r = r0; r < r1; ++r)
-                    items_[startOfBand[words[r] & local]++] = words[r] >> shift;
-            } else {
-                for (std::uint32_t r = r0; r < r1; ++r)
-                    items_[start_[bandedCell_[r]]++] = bandedTri_[r];
+                sortBand([&](std::uint32_t r) { return bandedCell_[r] - c0; },
+                         [&](std::uint32_t r) { return bandedTri_[r]; });
             }
             for (std::uint32_t c = c1 - 1; c > c0; --c)
                 start_[c] = start_[c - 1];

@@ -32,13 +32,7 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
         I hit =
             active & (exclude != id) & (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) & (up > t.slack);
         if (!S::any(hit)) continue;
-        // Rays already blocked need no lookup (trace/alpha_lanes.inl), and a triangle that
-        // hits only those no call (as in trace/shadow_local_kernel.inl).
-        if (hasAlpha(in, id)) {
-            hit = S::andNot(blocked, hit);
-            if (!S::any(hit)) continue;
-            hit = alphaSolidLanes<N>(in, id, e0, e1, e2, hit);
-        }
+        if (hasAlpha(in, id)) hit = alphaBlockedLanes<N>(in, id, e0, e1, e2, hit, blocked);
         blocked |= hit;
         if (S::all(blocked == active)) break;  // every ray of the batch is blocked
     }
