@@ -125,7 +125,7 @@ detail::LightTriangle shadowTriangle(std::mt19937& rng, float lo, float hi, glm:
         t.normal = sign * s.normal;
         // LightGrid adds a bound on the test's rounding; its size does not matter here.
         t.det = std::fabs(s.det) * (1.0f + 1e-6f);
-        t.minDistance = 0.0f;
+        t.listDistance = 0.0f;
         return t;
     }
 }

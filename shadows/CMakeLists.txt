@@ -3,6 +3,7 @@ add_library(gnomon_shadows
   src/frame/light_grids.cpp
   src/frame/shadow_system.cpp
   src/grid/bin_sort.cpp
+  src/grid/distance_order.cpp
   src/grid/eye_grid.cpp
   src/grid/light_grid.cpp
   src/grid/directional_grid.cpp

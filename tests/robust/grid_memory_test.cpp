@@ -71,10 +71,13 @@ std::size_t gridBound(const GridShape& g, std::size_t eyeRefs, std::size_t light
         return lightRefs;
     };
     for (std::size_t cells : g.lightCells) {
-        // Setup, face rectangles, reference count and the packed distance bound.
+        // Setup, face rectangles, reference count and the packed distance bound; the distance
+        // order (grid/distance_order.h): an id per triangle with headroom and 4097 key counts.
         const std::size_t perTriangle = sizeof(detail::LightTriangle) +
                                         detail::LightGrid::kMaxFaces * sizeof(detail::FaceRect) + 8;
-        bytes += g.triangles * perTriangle + 4 * cells +
+        const std::size_t order = 4 * (g.triangles + g.triangles / 2) +
+                                  4 * ((std::size_t(1) << (31 - detail::kDistanceKeyShift)) + 1);
+        bytes += g.triangles * perTriangle + order + 4 * cells +
                  binSortBound(cells, chargeRefs(cells), g.triangles);
     }
     for (std::size_t cells : g.sunCells) {

@@ -16,8 +16,8 @@ if(TARGET gnomon::engine)
     PUBLIC GNOMON_TESTS_HAVE_ENGINE=1 PRIVATE GNOMON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
-set(_gnomon_shadow_tests eye_visibility hard_shadow bin_sort eye_grid light_grid light_grid_locate
-                         directional_grid exactness mesh_input kernel_paths
+set(_gnomon_shadow_tests eye_visibility hard_shadow bin_sort distance_order eye_grid light_grid
+                         light_grid_locate directional_grid exactness mesh_input kernel_paths
                          mesh_closure async_scheduler tone_map)
 if(TARGET gnomon::engine)
   list(APPEND _gnomon_shadow_tests determinism steady_state_alloc)

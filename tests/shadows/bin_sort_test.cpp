@@ -2,7 +2,8 @@
 // triangles hand over, sorted by cell and then by triangle id. On both sides of the limit
 // where a band's references fit in one packed word each (triangle ids below 2^(32 - s) for
 // bands of 2^s cells, grid/bin_sort.h), so the packed and the two-array paths are both run;
-// with one thread and with several, which must list the same.
+// with one thread and with several, which must list the same. With a caller's order (the light
+// grids hand their triangles over nearest first), each cell lists its triangles in that order.
 
 #include <algorithm>
 #include <cstdint>
@@ -63,11 +64,25 @@ public:
     }
 };
 
-void expectListsOfTheReference(std::size_t triangles, TaskScheduler& scheduler) {
-    const std::vector<std::vector<Span>> spans = makeSpans(triangles);
+// `order`: the triangles to hand over, in this order (empty: all, ascending id); the others get
+// no cells.
+void expectListsOfTheReference(std::size_t triangles, TaskScheduler& scheduler,
+                               const std::vector<std::uint32_t>& order = {}) {
+    std::vector<std::vector<Span>> spans = makeSpans(triangles);
+    std::vector<std::uint32_t> visit = order;
+    if (order.empty()) {
+        for (std::size_t i = 0; i < triangles; ++i)
+            visit.push_back(std::uint32_t(i));
+    } else {
+        std::vector<bool> listed(triangles, false);
+        for (std::uint32_t id : order)
+            listed[id] = true;
+        for (std::size_t i = 0; i < triangles; ++i)
+            if (!listed[i]) spans[i].clear();
+    }
     std::vector<std::uint32_t> refCount(triangles, 0);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (cell, triangle)
-    for (std::size_t i = 0; i < triangles; ++i) {
+    for (const std::uint32_t i : visit) {
         for (const Span& s : spans[i]) {
             refCount[i] += s.count;
             for (std::uint32_t c = s.first; c < s.first + s.count; ++c)
@@ -78,11 +93,13 @@ void expectListsOfTheReference(std::size_t triangles, TaskScheduler& scheduler) 
                      [](const auto& a, const auto& b) { return a.first < b.first; });
 
     detail::BinSort bins;
-    ASSERT_TRUE(bins.build(refCount, kCells, detail::BinSort::kMaxReferences, scheduler,
-                           [&](std::size_t i, auto&& sink) {
-                               for (const Span& s : spans[i])
-                                   sink(s.first, s.count);
-                           }));
+    ASSERT_TRUE(bins.build(
+        refCount, order, kCells, detail::BinSort::kMaxReferences, scheduler,
+        [&](std::size_t i, auto&& sink) {
+            for (const Span& s : spans[i])
+                sink(s.first, s.count);
+        },
+        [](const detail::BinSort::BandLists&) {}));
     ASSERT_EQ(bins.references(), pairs.size());
     std::size_t at = 0, mismatches = 0;
     for (std::uint32_t c = 0; c < kCells; ++c) {
@@ -115,6 +132,33 @@ TEST(BinSort, ListsEveryCellsTrianglesInIdOrderPastThePackingLimit) {
     expectListsOfTheReference(kPackingLimit + 1, serial);
     ReversedScheduler reversed;
     expectListsOfTheReference(kPackingLimit + 1, reversed);
+}
+
+// Every third triangle left out, the rest in a scrambled order (a multiplicative permutation
+// of the ids): lists in that order, not by id.
+std::vector<std::uint32_t> scrambledOrder(std::size_t triangles) {
+    std::vector<std::uint32_t> order;
+    for (std::size_t k = 0; k < triangles; ++k) {
+        const std::uint32_t id = std::uint32_t((k * 2654435761ull) % triangles);
+        if (id % 3 != 0) order.push_back(id);
+    }
+    return order;
+}
+
+TEST(BinSort, ListsEveryCellsTrianglesInTheGivenOrderBelowThePackingLimit) {
+    const std::vector<std::uint32_t> order = scrambledOrder(kPackingLimit);
+    SerialScheduler serial;
+    expectListsOfTheReference(kPackingLimit, serial, order);
+    ReversedScheduler reversed;
+    expectListsOfTheReference(kPackingLimit, reversed, order);
+}
+
+TEST(BinSort, ListsEveryCellsTrianglesInTheGivenOrderPastThePackingLimit) {
+    const std::vector<std::uint32_t> order = scrambledOrder(kPackingLimit + 1);
+    SerialScheduler serial;
+    expectListsOfTheReference(kPackingLimit + 1, serial, order);
+    ReversedScheduler reversed;
+    expectListsOfTheReference(kPackingLimit + 1, reversed, order);
 }
 
 }  // namespace

@@ -60,7 +60,8 @@ Counts checkGrid(const TestScene& scene, std::size_t lightIndex, std::uint32_t r
     for (std::size_t i = 0; i < tris.size(); ++i)
         distance[i] = reference::pointTriangleDistance(l, tris.vertex(i, 0), tris.vertex(i, 1),
                                                        tris.vertex(i, 2));
-    // Every list: ascending, and its triangles no nearer than the cell's bound.
+    // Every list: nearest first by its key (listDistance, then id) in a distance-ordered grid,
+    // else ascending ids, and its triangles no nearer than the cell's bound or their own key.
     for (std::uint32_t f = 0; f < grid.faceCount(); ++f)
         for (std::uint32_t c = 0; c < grid.cellsPerFace(); ++c) {
             const auto list = grid.cellTriangles(f, c);
@@ -73,17 +74,24 @@ Counts checkGrid(const TestScene& scene, std::size_t lightIndex, std::uint32_t r
                                                  << tris.size());
                     return n;
                 }
-                if (k > 0 && !(list[k - 1] < id))
+                if (k > 0 && grid.distanceOrdered()) {
+                    const float before = grid.triangle(list[k - 1]).listDistance,
+                                key = grid.triangle(id).listDistance;
+                    if (!(before < key || (before == key && list[k - 1] < id)))
+                        GNOMON_GRID_FAILURE(n, where << ": face " << f << " cell " << c
+                                                     << " not in (distance, id) order at " << k);
+                } else if (k > 0 && !(list[k - 1] < id)) {
                     GNOMON_GRID_FAILURE(
                         n, where << ": face " << f << " cell " << c << " not ascending");
+                }
                 if (distance[id] < bound)
                     GNOMON_GRID_FAILURE(n, where << ": face " << f << " cell " << c
                                                  << " lists triangle " << id << " at distance "
                                                  << distance[id] << " below the cell minimum "
                                                  << bound);
-                if (distance[id] < grid.triangle(id).minDistance)
-                    GNOMON_GRID_FAILURE(n, where << ": triangle " << id << " minDistance "
-                                                 << grid.triangle(id).minDistance
+                if (distance[id] < grid.triangle(id).listDistance)
+                    GNOMON_GRID_FAILURE(n, where << ": triangle " << id << " listDistance "
+                                                 << grid.triangle(id).listDistance
                                                  << " exceeds its true distance " << distance[id]);
             }
         }
@@ -97,7 +105,7 @@ Counts checkGrid(const TestScene& scene, std::size_t lightIndex, std::uint32_t r
              reference::crossings(fromLight, tris, dd, reference::Culling::kCasterBack)) {
             ++n.crossings;
             const double at = c.t * glm::length(dd);
-            if (!std::binary_search(list.begin(), list.end(), c.triangle)) {
+            if (std::find(list.begin(), list.end(), c.triangle) == list.end()) {
                 if (c.edge < kGridTie) {
                     ++n.edgeTies;
                     continue;
@@ -186,8 +194,10 @@ Counts checkGrid(const TestScene& scene, std::size_t lightIndex, std::uint32_t r
         }
     }
     std::printf(
-        "[light grid] %s: %zu rays, %zu crossings, %zu missing at edge ties, %zu failures\n",
-        where.c_str(), n.rays, n.crossings, n.edgeTies, n.failures);
+        "[light grid] %s (%s): %zu rays, %zu crossings, %zu missing at edge ties, %zu "
+        "failures\n",
+        where.c_str(), grid.distanceOrdered() ? "distance order" : "id order", n.rays, n.crossings,
+        n.edgeTies, n.failures);
     EXPECT_EQ(n.failures, 0u) << where;
     return n;
 }

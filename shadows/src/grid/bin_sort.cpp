@@ -6,8 +6,11 @@
 
 namespace gnomon::detail {
 
-void BinSort::setBands(std::size_t triangleCount, std::uint32_t cellCount) {
-    triangleCount_ = triangleCount;
+void BinSort::setBands(std::size_t triangleCount, std::span<const std::uint32_t> order,
+                       std::uint32_t cellCount) {
+    order_ = order;
+    visitCount_ = order.empty() ? triangleCount : order.size();
+
     cellCount_ = cellCount;
     bandShift_ = 0;
     while ((cellCount_ >> bandShift_) >= kMaxBands)

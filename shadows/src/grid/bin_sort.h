@@ -3,7 +3,8 @@
 // together with count, prefix-sum and scatter (the paper left a parallel build as future
 // work, 6.1). No locks or atomics: triangles are cut into a fixed number of chunks (not one
 // per worker), so the output is identical for any worker count, and every step is stable, so
-// each cell lists its triangles in ascending id.
+// each cell lists its triangles in the order they were handed over: ascending id, or the
+// caller's order (the light grids': nearest first, grid/distance_order.h).
 //
 // Two levels keep the histograms small: references are first scattered into bands of
 // consecutive cells (chunk x band histograms), then each band is sorted by cell on its own.
@@ -36,7 +37,8 @@ public:
     template <class Spans>
     bool build(std::span<const std::uint32_t> refCount, std::uint32_t cellCount,
                std::uint64_t maxReferences, TaskScheduler& scheduler, Spans&& spans) {
-        return build(refCount, cellCount, maxReferences, scheduler, spans, [](const BandLists&) {});
+        return build(refCount, {}, cellCount, maxReferences, scheduler, spans,
+                     [](const BandLists&) {});
     }
     /// The final lists of cells [first, end) while the other bands are still being sorted
     /// (cell() of the grid is not usable yet: a band's last list ends at the next one's start).
@@ -48,15 +50,17 @@ public:
             return {items + start[c], items + (c + 1 < end ? start[c + 1] : stop)};
         }
     };
-    /// As above; `cellsDone` is called once per band when its lists are final, on the worker
-    /// that sorted them, while they are still in its cache: per-cell reductions (the light
-    /// grids' distance bounds) run there instead of in a pass of their own. The bands cover
-    /// all cells once; they are called concurrently.
+    /// As above, with the triangles handed over in `order` (empty: ascending id; else every
+    /// triangle with refCount > 0 exactly once, others optional), which is then their order
+    /// within each cell. `cellsDone` is called once per band when its lists are final, on the
+    /// worker that sorted them, while they are still in its cache: per-cell reductions (the
+    /// light grids' distance bounds) run there instead of in a pass of their own. The bands
+    /// cover all cells once; they are called concurrently.
     using CellsDone = FunctionRef<void(const BandLists& lists)>;
     template <class Spans>
-    bool build(std::span<const std::uint32_t> refCount, std::uint32_t cellCount,
-               std::uint64_t maxReferences, TaskScheduler& scheduler, Spans&& spans,
-               CellsDone cellsDone);
+    bool build(std::span<const std::uint32_t> refCount, std::span<const std::uint32_t> order,
+               std::uint32_t cellCount, std::uint64_t maxReferences, TaskScheduler& scheduler,
+               Spans&& spans, CellsDone cellsDone);
 
     std::span<const std::uint32_t> cell(std::uint32_t c) const {
         return {items_.data() + start_[c], items_.data() + start_[c + 1]};
@@ -72,13 +76,27 @@ public:
     static constexpr std::uint32_t kMaxBands = 256;
 
 private:
-    void setBands(std::size_t triangleCount, std::uint32_t cellCount);
+    void setBands(std::size_t triangleCount, std::span<const std::uint32_t> order,
+                  std::uint32_t cellCount);
     // Sums the chunks' references; if they fit in maxReferences, sizes the buffers for them.
     bool allocate(std::uint64_t maxReferences);
     void offsetBands();
     void sortByCell(TaskScheduler& scheduler, CellsDone cellsDone);
-    // Triangles [chunkBegin(k), chunkBegin(k + 1)) form chunk k.
-    std::size_t chunkBegin(std::size_t k) const { return k * triangleCount_ / kChunks; }
+    // Positions [chunkBegin(k), chunkBegin(k + 1)) of the order form chunk k.
+    std::size_t chunkBegin(std::size_t k) const { return k * visitCount_ / kChunks; }
+    // f(triangle) for chunk k's triangles, in order. The loop is written out for each source of
+    // the order so that the ascending-id one stays a plain counted loop.
+    template <class F>
+    void forChunk(std::size_t k, F&& f) const {
+        const std::size_t b = chunkBegin(k), e = chunkBegin(k + 1);
+        if (order_.empty()) {
+            for (std::size_t i = b; i < e; ++i)
+                f(std::uint32_t(i));
+        } else {
+            for (std::size_t j = b; j < e; ++j)
+                f(order_[j]);
+        }
+    }
 
     std::uint32_t cellCount_ = 0, bandShift_ = 0, bandCount_ = 0;
     // A band's references as one word each, (triangle << bandShift) | cell within the band,
@@ -86,7 +104,8 @@ private:
     // cube): half the scatter's writes and the sort's reads. Else two arrays.
     bool packed_ = false;
     std::uint64_t total_ = 0;
-    std::size_t triangleCount_ = 0;
+    std::size_t visitCount_ = 0;
+    std::span<const std::uint32_t> order_;            // during build() only; empty for ascending id
     std::array<std::uint64_t, kChunks> chunkRefs_{};  // references per chunk
     std::vector<std::uint32_t> chunkBand_;            // kChunks x bandCount: counts, then offsets
     std::vector<std::uint32_t> bandStart_;            // bandCount + 1
@@ -97,10 +116,10 @@ private:
 };
 
 template <class Spans>
-bool BinSort::build(std::span<const std::uint32_t> refCount, std::uint32_t cellCount,
-                    std::uint64_t maxReferences, TaskScheduler& scheduler, Spans&& spans,
-                    CellsDone cellsDone) {
-    setBands(refCount.size(), cellCount);
+bool BinSort::build(std::span<const std::uint32_t> refCount, std::span<const std::uint32_t> order,
+                    std::uint32_t cellCount, std::uint64_t maxReferences, TaskScheduler& scheduler,
+                    Spans&& spans, CellsDone cellsDone) {
+    setBands(refCount.size(), order, cellCount);
     const std::uint32_t bands = bandCount_, shift = bandShift_;
 
     // Level 1a: per chunk, references per band (a run at a time) and in all, the latter summed
@@ -111,8 +130,8 @@ bool BinSort::build(std::span<const std::uint32_t> refCount, std::uint32_t cellC
             std::uint32_t* hist = chunkBand_.data() + k * bands;
             std::fill(hist, hist + bands, 0u);
             std::uint64_t sum = 0;
-            for (std::size_t i = chunkBegin(k); i < chunkBegin(k + 1); ++i) {
-                if (refCount[i] == 0) continue;
+            forChunk(k, [&](std::uint32_t i) {
+                if (refCount[i] == 0) return;
                 sum += refCount[i];
                 spans(i, [&](std::uint32_t first, std::uint32_t count) {
                     for (std::uint32_t c = first, end = first + count; c < end;) {
@@ -122,23 +141,22 @@ bool BinSort::build(std::span<const std::uint32_t> refCount, std::uint32_t cellC
                         c = stop;
                     }
                 });
-            }
+            });
             chunkRefs_[k] = sum;
         }
     });
     if (!allocate(maxReferences)) return false;
     offsetBands();
-    // Level 1c: scatter into bands, in triangle order within each (band, chunk).
+    // Level 1c: scatter into bands, in the order's order within each (band, chunk).
     scheduler.parallelFor(kChunks, 1, [&](std::size_t b, std::size_t e, std::uint32_t) {
         for (std::size_t k = b; k < e; ++k) {
             std::uint32_t* cursor = chunkBand_.data() + k * bands;
             std::uint32_t* __restrict cells = bandedCell_.data();
             std::uint32_t* __restrict tris = bandedTri_.data();
             const bool packed = packed_;
-            for (std::size_t i = chunkBegin(k); i < chunkBegin(k + 1); ++i) {
-                if (refCount[i] == 0) continue;
-                const std::uint32_t id = std::uint32_t(i);
-                spans(i, [&](std::uint32_t first, std::uint32_t count) {
+            forChunk(k, [&](std::uint32_t id) {
+                if (refCount[id] == 0) return;
+                spans(id, [&](std::uint32_t first, std::uint32_t count) {
                     for (std::uint32_t c = first, end = first + count; c < end;) {
                         const std::uint32_t band = c >> shift;
                         const std::uint32_t stop = std::min(end, (band + 1) << shift);
@@ -157,7 +175,7 @@ bool BinSort::build(std::span<const std::uint32_t> refCount, std::uint32_t cellC
                         c = stop;
                     }
                 });
-            }
+            });
         }
     });
     sortByCell(scheduler, cellsDone);

@@ -175,7 +175,7 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
 
     cellMin_.resize(cellCount());
     return bins_.build(
-        refCount_, cellCount(), maxReferences, scheduler,
+        refCount_, {}, cellCount(), maxReferences, scheduler,
         [&](std::size_t i, auto&& sink) {
             const std::uint32_t* r = rect_.data() + 4 * i;
             for (std::uint32_t y = r[1]; y <= r[3]; ++y)

@@ -93,8 +93,9 @@ bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& schedul
     const std::uint32_t res = resolution_, perFace = cellsPerFace(), faces = faceCount_;
     cellMin_.resize(std::size_t(faces) * perFace);
     const float* dist = minDistance_.data();
+    order_.build(refCount_, dist);
     return bins_.build(
-        refCount_, faces * perFace, maxReferences, scheduler,
+        refCount_, order_.order(), faces * perFace, maxReferences, scheduler,
         [&](std::size_t i, auto&& sink) {
             const FaceRect* rects = rects_.data() + i * kMaxFaces;
             for (std::uint32_t f = 0; f < faces; ++f) {
@@ -104,18 +105,25 @@ bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& schedul
                     sink(f * perFace + y * res + r.x0, r.x1 - r.x0 + 1u);
             }
         },
-        // The per-cell lower bound of paper 5.2, as each band of lists is finished.
-        // The distances are never NaN (setupTriangles: fmax with 0), so a plain minimum is
-        // minNum's, and a list is walked between its two offsets without building a span.
+        // The per-cell lower bound of paper 5.2, as each band of lists is finished. A list in
+        // distance order (grid/distance_order.h) has its minimum among the entries of its first
+        // key: only those are read. The distances are never NaN (setupTriangles: fmax with 0),
+        // so a plain minimum is minNum's.
         [&](const BinSort::BandLists& lists) {
             const std::uint32_t* items = lists.items;
-            std::uint32_t at = lists.start[lists.first];
+            const bool ordered = order_.ordered();
             for (std::uint32_t c = lists.first; c < lists.end; ++c) {
+                const std::uint32_t at = lists.start[c];
                 const std::uint32_t end = c + 1 < lists.end ? lists.start[c + 1] : lists.stop;
                 float m = std::numeric_limits<float>::infinity();
-                for (; at < end; ++at) {
-                    const float d = dist[items[at]];
-                    m = d < m ? d : m;
+                if (at < end) {
+                    m = dist[items[at]];
+                    const float key = distanceFloor(m);
+                    for (std::uint32_t k = at + 1; k < end; ++k) {
+                        const float d = dist[items[k]];
+                        if (ordered && distanceFloor(d) != key) break;
+                        m = d < m ? d : m;
+                    }
                 }
                 cellMin_[c] = m;
             }
@@ -150,7 +158,8 @@ glm::vec3 LightGrid::cellDirection(std::uint32_t face, float fx, float fy) const
 std::size_t LightGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(LightTriangle) + rects_.capacity() * sizeof(FaceRect) +
            refCount_.capacity() * sizeof(std::uint32_t) +
-           (minDistance_.capacity() + cellMin_.capacity()) * sizeof(float) + bins_.memoryBytes();
+           (minDistance_.capacity() + cellMin_.capacity()) * sizeof(float) + bins_.memoryBytes() +
+           order_.memoryBytes();
 }
 
 }  // namespace gnomon::detail

@@ -3,7 +3,8 @@
 // point light, one face over the cone's square footprint for a spot light, no depth splits, so
 // every shadow ray lies in exactly one cell. Closed meshes insert only the triangles whose back
 // faces the light (front-face culling); two-sided meshes insert both sides. Each cell stores a
-// lower bound of the distance from the light to any triangle listed in it.
+// lower bound of the distance from the light to any triangle listed in it, and lists its
+// triangles nearest first when they are large against the cells (grid/distance_order.h).
 
 #include <cstdint>
 #include <span>
@@ -15,6 +16,7 @@
 #include "gnomon/task_scheduler.h"
 #include "gnomon/triangle_input.h"
 #include "grid/bin_sort.h"
+#include "grid/distance_order.h"
 #include "grid/light_face_rect.h"
 #include "grid/spot_cone.h"
 
@@ -56,7 +58,9 @@ struct LightTriangle {
     /// actual products, so a plane passing near the light does not widen the band with the
     /// occluder's size (it did, by kTestRounding x the largest coordinate: docs/robustness.md).
     float det;
-    float minDistance;  ///< lower bound of the distance from the light to the triangle
+    /// distanceFloor of the lower bound of the distance from the light to the triangle: the
+    /// key its cells list it by, ascending, when the grid is distanceOrdered().
+    float listDistance;
 };
 
 class LightGrid {
@@ -102,6 +106,9 @@ public:
         return bins_.cell(globalCell);
     }
     const float* cellMinima() const { return cellMin_.data(); }
+    /// Whether each cell lists its triangles by ascending listDistance (then id), else by id
+    /// (grid/distance_order.h says when).
+    bool distanceOrdered() const { return order_.ordered(); }
     const SpotCone& cone() const { return cone_; }  ///< spot lights only
 
     std::uint32_t cellsPerFace() const { return resolution_ * resolution_; }
@@ -122,9 +129,10 @@ private:
     std::vector<LightTriangle> setup_;  // indexed by source triangle id
     std::vector<FaceRect> rects_;       // kMaxFaces per source triangle
     std::vector<std::uint32_t> refCount_;
-    // setup_[i].minDistance again, packed: the per-cell minimum reads it once per reference,
-    // in cell order, where the 56-byte setups missed the cache.
+    // Lower bounds of the distance from the light, per triangle: the per-cell minimum reads
+    // them once per reference, in cell order, where the 56-byte setups missed the cache.
     std::vector<float> minDistance_;
+    DistanceOrder order_;
     std::vector<float> cellMin_;
     BinSort bins_;
 };

@@ -84,7 +84,7 @@ void lightSetupLanes(const LightRectJob& job, std::size_t first, int count,
         for (int k = 0; k < 3; ++k)
             out.normal[k] = negate ? -S::lane(plane.normal[k], i) : S::lane(plane.normal[k], i);
         out.det = S::lane(planeDet, i);
-        out.minDistance = S::lane(minDistance, i);
-        job.minDistance[t] = out.minDistance;
+        job.minDistance[t] = S::lane(minDistance, i);
+        out.listDistance = distanceFloor(job.minDistance[t]);
     }
 }

@@ -1,0 +1,64 @@
+#pragma once
+// The order in which a light grid hands its triangles to the bin sort, so that every cell
+// lists them nearest the light first: a shadow batch then stops at the first entry beyond all
+// its rays (trace/shadow_local_kernel.inl), since no later entry can block them either.
+// Measured on the courtyard, half the entries a batch tested lay beyond its longest ray (353k
+// of 696k a frame; Sponza 1.29M of 3.06M); skipping them one at a time cost more than it saved
+// (a data-dependent branch per entry), and sorting each cell's list after the bin sort cost
+// 5 ms a frame (lists of 30-250 entries, a mispredicted compare per entry). Ordering the
+// triangles once instead is a counting sort of the triangles, not of their references.
+//
+// It pays only where triangles are large against the cells. The bin sort then reads each
+// triangle's face rectangles in distance order, not id order: gnomon-render 1920x1200, one
+// point light, 10-12 interleaved rounds, the build took +0.3 ms at 1 thread and +0.3-0.8 ms at
+// 2 on the courtyard (7 references per triangle), for -0.6 / -0.2 ms of shadow rays, but on
+// Sponza (45 per triangle) +0.5 ms of build saved 3.4 / 1.6 ms of shadow rays. So grids with
+// fewer than kOrderedReferencesPerTriangle references per inserted triangle keep id order, and
+// their batches do not stop early.
+//
+// The key is a distance's float bits above its low 19 mantissa bits (4 are kept): 4096 keys
+// over all non-negative floats, monotone in the distance, each bucket 1/16 of an octave wide.
+// The batch compares against the bucket's floor (`distanceFloor`), which is monotone along a
+// list and at most every later entry's distance, so the stop is exact.
+
+#include <bit>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace gnomon::detail {
+
+inline constexpr std::uint32_t kDistanceKeyShift = 19;
+inline constexpr std::uint32_t kOrderedReferencesPerTriangle = 16;
+
+/// The distance with its low kDistanceKeyShift bits cleared: a lower bound of it, and of every
+/// distance with a larger key. `d` is non-negative.
+inline float distanceFloor(float d) {
+    return std::bit_cast<float>(std::bit_cast<std::uint32_t>(d) &
+                                ~((1u << kDistanceKeyShift) - 1u));
+}
+
+class DistanceOrder {
+public:
+    /// The triangles with refCount[i] > 0, sorted by (key of distance[i], i), or none (ordered()
+    /// false) when they average fewer than `minReferences` references. The distances of those
+    /// triangles are non-negative and not NaN.
+    void build(std::span<const std::uint32_t> refCount, const float* distance,
+               std::uint32_t minReferences = kOrderedReferencesPerTriangle);
+    /// Empty when not ordered.
+    std::span<const std::uint32_t> order() const {
+        return ordered_ ? std::span<const std::uint32_t>(order_) : std::span<const std::uint32_t>();
+    }
+    bool ordered() const { return ordered_; }
+    std::size_t memoryBytes() const {
+        return (start_.capacity() + order_.capacity()) * sizeof(std::uint32_t);
+    }
+
+private:
+    static constexpr std::uint32_t kKeys = 1u << (32 - 1 - kDistanceKeyShift);  // sign bit 0
+    std::vector<std::uint32_t> start_;  // kKeys + 1: counts, then cursors
+    std::vector<std::uint32_t> order_;
+    bool ordered_ = false;
+};
+
+}  // namespace gnomon::detail
