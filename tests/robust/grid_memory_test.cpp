@@ -70,20 +70,21 @@ std::size_t gridBound(const GridShape& g, std::size_t eyeRefs, std::size_t light
         charged = true;
         return lightRefs;
     };
+    // The distance order (grid/distance_order.h) of a point, spot or directional light's grid:
+    // an id per triangle with headroom and one count per key.
+    const std::size_t order = 4 * (g.triangles + g.triangles / 2) +
+                              4 * ((std::size_t(1) << (32 - detail::kDistanceKeyShift)) + 1);
     for (std::size_t cells : g.lightCells) {
-        // Setup, face rectangles, reference count and the packed distance bound; the distance
-        // order (grid/distance_order.h): an id per triangle with headroom and 4097 key counts.
+        // Setup, face rectangles, reference count and the packed distance bound.
         const std::size_t perTriangle = sizeof(detail::LightTriangle) +
                                         detail::LightGrid::kMaxFaces * sizeof(detail::FaceRect) + 8;
-        const std::size_t order = 4 * (g.triangles + g.triangles / 2) +
-                                  4 * ((std::size_t(1) << (31 - detail::kDistanceKeyShift)) + 1);
         bytes += g.triangles * perTriangle + order + 4 * cells +
                  binSortBound(cells, chargeRefs(cells), g.triangles);
     }
     for (std::size_t cells : g.sunCells) {
-        // Setup, reference count and a 4-entry cell rectangle per triangle.
-        const std::size_t perTriangle = sizeof(detail::SunTriangle) + 4 + 16;
-        bytes += g.triangles * perTriangle + 4 * cells +
+        // Setup, reference count, a 4-entry cell rectangle and the packed depth bound.
+        const std::size_t perTriangle = sizeof(detail::SunTriangle) + 4 + 16 + 4;
+        bytes += g.triangles * perTriangle + order + 4 * cells +
                  binSortBound(cells, chargeRefs(cells), g.triangles);
     }
     return bytes;

@@ -47,11 +47,24 @@ TEST_P(DirectionalGridInvariant, ListsCoverRaysAndBoundDepths) {
                 const std::uint32_t cell = grid.locate(pu, pv);
                 const auto list = grid.cellTriangles(cell);
                 ++rays;
-                for (std::uint32_t id : list) {
+                for (std::size_t k = 0; k < list.size(); ++k) {
+                    const std::uint32_t id = list[k];
                     const detail::SunTriangle& t = grid.triangle(id);
                     for (int v = 0; v < 3; ++v)
-                        if (glm::dot(grid.direction(), scene.positions[3 * id + v]) < t.minDepth)
+                        if (glm::dot(grid.direction(), scene.positions[3 * id + v]) < t.listDepth)
                             ++failures;
+                    // Upstream first by (listDepth, id) in a distance-ordered grid (the shadow
+                    // batch stops on it), else ascending ids.
+                    if (k > 0) {
+                        const float before = grid.triangle(list[k - 1]).listDepth;
+                        const bool inOrder = grid.distanceOrdered()
+                                                 ? before < t.listDepth ||
+                                                       (before == t.listDepth && list[k - 1] < id)
+                                                 : list[k - 1] < id;
+                        if (!inOrder && ++failures <= 10)
+                            ADD_FAILURE() << scene.name << " resolution " << res << ": cell "
+                                          << cell << " out of order at " << k;
+                    }
                     if (glm::dot(grid.direction(), scene.positions[3 * id]) <
                         grid.cellMinDepth(cell))
                         ++failures;
@@ -89,9 +102,10 @@ TEST_P(DirectionalGridInvariant, ListsCoverRaysAndBoundDepths) {
                     check(q + 0.25f * along);
                 }
             std::printf(
-                "[directional grid] %s resolution %u: %zu rays, %zu crossings, %zu "
+                "[directional grid] %s resolution %u (%s): %zu rays, %zu crossings, %zu "
                 "missing at edge ties, %zu failures\n",
-                scene.name.c_str(), res, rays, crossings, ties, failures);
+                scene.name.c_str(), res, grid.distanceOrdered() ? "distance order" : "id order",
+                rays, crossings, ties, failures);
             EXPECT_EQ(failures, 0u);
             EXPECT_GT(crossings, 40u) << "the samples should see occluders";
         }

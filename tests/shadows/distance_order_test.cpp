@@ -2,8 +2,9 @@
 // on: it holds every inserted triangle once and no other; along it the floors never decrease,
 // each floor is at most its own distance (so every later triangle's distance is at least an
 // earlier floor: the exact stop), equal floors keep ascending ids (deterministic lists), and a
-// floor is within 1/16 of its distance (the buckets are fine enough to stop early). Floors of
-// hand-picked values are checked against their binary expansions.
+// floor is within 1/16 of its distance (the buckets are fine enough to stop early), for
+// distances of either sign (a directional light's depths). Floors of hand-picked values are
+// checked against their binary expansions.
 
 #include <cmath>
 #include <cstdint>
@@ -28,6 +29,15 @@ TEST(DistanceOrder, FloorsKeepTheTopFourMantissaBits) {
     EXPECT_EQ(detail::distanceFloor(inf), inf);
     const float tiny = std::numeric_limits<float>::denorm_min();
     EXPECT_EQ(detail::distanceFloor(tiny), 0.0f);  // below the first bucket's floor
+    // A directional light's depths may be negative: the floor is the bucket's most negative
+    // value, -1 - (1/16 - 2^-23) for -1 (the low 19 mantissa bits set).
+    EXPECT_EQ(detail::distanceFloor(-1.0f), -(1.0625f - 0x1p-23f));
+    EXPECT_EQ(detail::distanceFloor(-1.07f), -(1.125f - 0x1p-23f));
+    EXPECT_LT(detail::distanceFloor(-0.0f), 0.0f);
+    EXPECT_LT(detail::distanceKey(-2.0f), detail::distanceKey(-1.0f));
+    EXPECT_LT(detail::distanceKey(-0.0f), detail::distanceKey(0.0f));
+    EXPECT_EQ(detail::distanceKey(0.0f), detail::distanceKey(tiny));  // one bucket
+    EXPECT_LT(detail::distanceKey(0.0f), detail::distanceKey(1.0f));
 }
 
 TEST(DistanceOrder, InsertedTrianglesNearestFirstWithIdsBreakingTies) {
@@ -40,24 +50,17 @@ TEST(DistanceOrder, InsertedTrianglesNearestFirstWithIdsBreakingTies) {
         return std::uint32_t(state >> 33);
     };
     for (std::size_t i = 0; i < kTriangles; ++i) {
-        // Distances over 2^-12 .. 2^12 with repeats, zeros, infinities and denormals.
+        // Distances over +-2^-12 .. 2^12 (a directional light's depths have either sign) with
+        // repeats, signed zeros, infinity and denormals.
         const std::uint32_t r = next();
-        switch (r % 16) {
-            case 0:
-                distance[i] = 0.0f;
-                break;
-            case 1:
-                distance[i] = std::numeric_limits<float>::infinity();
-                break;
-            case 2:
-                distance[i] = std::numeric_limits<float>::denorm_min() * float(r % 100);
-                break;
-            case 3:
-                distance[i] = 5.0f;
-                break;
-            default:
-                distance[i] = std::ldexp(float(r % 65536) / 65536.0f, int(r % 25) - 12);
-        }
+        const float magnitude = std::ldexp(float(r % 65536) / 65536.0f, int(r % 25) - 12);
+        const float special[6] = {0.0f,
+                                  std::numeric_limits<float>::infinity(),
+                                  std::numeric_limits<float>::denorm_min() * float(r % 100),
+                                  5.0f,
+                                  -0.0f,
+                                  -5.0f};
+        distance[i] = r % 16 < 6 ? special[r % 16] : (r % 16 < 9 ? -magnitude : magnitude);
         refCount[i] = (next() % 5 == 0) ? 0 : 1 + next() % 9;  // a fifth not inserted
     }
     detail::DistanceOrder order;
@@ -81,7 +84,7 @@ TEST(DistanceOrder, InsertedTrianglesNearestFirstWithIdsBreakingTies) {
             ASSERT_LE(floor, d) << "position " << k;
             // Below the normal floats the mantissa holds the magnitude: a floor of 0.
             if (std::isnormal(d) && d < std::numeric_limits<float>::infinity()) {
-                ASSERT_GT(floor, d * (1.0f - 1.0f / 16.0f)) << "position " << k;
+                ASSERT_LT(d - floor, std::fabs(d) / 16.0f) << "position " << k;
             }
             if (k == 0) continue;
             const float before = detail::distanceFloor(distance[ids[k - 1]]);

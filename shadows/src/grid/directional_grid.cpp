@@ -8,7 +8,6 @@
 
 #include "geometry/alpha_sample.h"
 #include "geometry/hit_offset.h"
-#include "geometry/min_num.h"
 #include "geometry/plane_rounding.h"
 #include "geometry/triangle_setup.h"
 
@@ -79,6 +78,7 @@ bool DirectionalGrid::build(const TriangleInput& input, const Light& light, cons
 
     const std::size_t n = input.count;
     setup_.resize(n);
+    minDepth_.resize(n);
     refCount_.resize(n);
     rect_.resize(4 * n);
     // Over the budget, the grid is rebuilt at half the resolution (as LightGrid::build).
@@ -162,7 +162,8 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
                 share +=
                     std::fabs(double(normal[k])) * std::fabs(double(v[0][k]) - double(centre[k]));
             t.slack = floatAtLeast((double(gamma(4)) * share + plane.tilt) * (1.0 + 0x1p-20));
-            t.minDepth = depth - kDepthRounding * scale;
+            minDepth_[i] = depth - kDepthRounding * scale;
+            t.listDepth = distanceFloor(minDepth_[i]);
 
             std::uint32_t* r = rect_.data() + 4 * i;
             r[0] = cellCoord(loU, minU_, scaleU_, res);
@@ -174,20 +175,22 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
     });
 
     cellMin_.resize(cellCount());
+    order_.build(refCount_, minDepth_.data());
     return bins_.build(
-        refCount_, {}, cellCount(), maxReferences, scheduler,
+        refCount_, order_.order(), cellCount(), maxReferences, scheduler,
         [&](std::size_t i, auto&& sink) {
             const std::uint32_t* r = rect_.data() + 4 * i;
             for (std::uint32_t y = r[1]; y <= r[3]; ++y)
                 sink(y * res + r[0], r[2] - r[0] + 1);
         },
-        // Each cell's nearest listed depth, as each band of lists is finished.
+        // Each cell's nearest listed depth, as each band of lists is finished. The depths of
+        // inserted triangles are finite (never NaN), so a plain minimum is minNum's.
         [&](const BinSort::BandLists& lists) {
+            const bool ordered = order_.ordered();
             for (std::uint32_t c = lists.first; c < lists.end; ++c) {
-                float m = std::numeric_limits<float>::infinity();
-                for (std::uint32_t id : lists.cell(c))
-                    m = minNum(m, setup_[id].minDepth);
-                cellMin_[c] = m;
+                const std::span<const std::uint32_t> list = lists.cell(c);
+                cellMin_[c] =
+                    listMinimum(list.data(), list.data() + list.size(), minDepth_.data(), ordered);
             }
         });
 }
@@ -195,7 +198,8 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
 std::size_t DirectionalGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(SunTriangle) +
            (refCount_.capacity() + rect_.capacity()) * sizeof(std::uint32_t) +
-           cellMin_.capacity() * sizeof(float) + bins_.memoryBytes();
+           (minDepth_.capacity() + cellMin_.capacity()) * sizeof(float) + bins_.memoryBytes() +
+           order_.memoryBytes();
 }
 
 }  // namespace gnomon::detail

@@ -7,7 +7,8 @@
 // that reaches upstream of the farthest receiver. Closed meshes insert only the triangles the
 // light sees from behind (front-face culling), two-sided meshes both sides. Each cell stores a
 // lower bound of the light-space depth (along the light) of its triangles: a point at or above
-// it cannot be blocked.
+// it cannot be blocked. Cells list their triangles upstream first when they are large against
+// the cells (grid/distance_order.h), so a shadow batch can stop early, as a point light's.
 
 #include <cstdint>
 #include <span>
@@ -19,6 +20,7 @@
 #include "gnomon/task_scheduler.h"
 #include "gnomon/triangle_input.h"
 #include "grid/bin_sort.h"
+#include "grid/distance_order.h"
 #include "grid/receiver_bounds.h"
 
 namespace gnomon::detail {
@@ -35,8 +37,10 @@ struct SunTriangle {
     float du[3], dv[3];
     glm::vec3 normal;
     glm::vec3 v0;
-    float slack;     ///< rounding bound of normal . (P - v0) but P's share (directional_grid.cpp)
-    float minDepth;  ///< lower bound of direction . x over the triangle
+    float slack;  ///< rounding bound of normal . (P - v0) but P's share (directional_grid.cpp)
+    /// distanceFloor of a lower bound of direction . x over the triangle: the key its cells
+    /// list it by, ascending, when the grid is distanceOrdered().
+    float listDepth;
 };
 
 class DirectionalGrid {
@@ -77,6 +81,8 @@ public:
     float scaleU() const { return scaleU_; }
     float scaleV() const { return scaleV_; }
     const float* cellMinima() const { return cellMin_.data(); }
+    /// Whether each cell lists its triangles by ascending listDepth (then id), else by id.
+    bool distanceOrdered() const { return order_.ordered(); }
     const SunTriangle& triangle(std::uint32_t id) const { return setup_[id]; }
 
     /// Magnitude of P - receivers' centre for any receiver P: the query side of the tests'
@@ -98,6 +104,10 @@ private:
     glm::vec3 u_{1, 0, 0}, v_{0, 1, 0}, w_{0, 0, 1};
     float minU_ = 0.0f, minV_ = 0.0f, scaleU_ = 1.0f, scaleV_ = 1.0f, testScale_ = 0.0f;
     std::vector<SunTriangle> setup_;
+    // Lower bounds of direction . x per inserted triangle, packed: read per reference in cell
+    // order for the cell minima, and by the distance order.
+    std::vector<float> minDepth_;
+    DistanceOrder order_;
     std::vector<std::uint32_t> refCount_;
     std::vector<std::uint32_t> rect_;  // 4 per triangle: x0, y0, x1, y1
     std::vector<float> cellMin_;

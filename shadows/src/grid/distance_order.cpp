@@ -19,7 +19,7 @@ void DistanceOrder::build(std::span<const std::uint32_t> refCount, const float* 
     start_.assign(kKeys + 1, 0u);
     for (std::size_t i = 0; i < refCount.size(); ++i) {
         if (refCount[i] == 0) continue;
-        ++start_[std::bit_cast<std::uint32_t>(distance[i]) >> kDistanceKeyShift];
+        ++start_[distanceKey(distance[i])];
     }
     std::uint32_t at = 0;
     for (std::uint32_t& s : start_) {
@@ -30,8 +30,7 @@ void DistanceOrder::build(std::span<const std::uint32_t> refCount, const float* 
     resizeWithHeadroom(order_, inserted);
     for (std::size_t i = 0; i < refCount.size(); ++i) {
         if (refCount[i] == 0) continue;
-        order_[start_[std::bit_cast<std::uint32_t>(distance[i]) >> kDistanceKeyShift]++] =
-            std::uint32_t(i);
+        order_[start_[distanceKey(distance[i])]++] = std::uint32_t(i);
     }
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The order in which a light grid hands its triangles to the bin sort, so that every cell
 // lists them nearest the light first: a shadow batch then stops at the first entry beyond all
-// its rays (trace/shadow_local_kernel.inl), since no later entry can block them either.
+// its rays (trace/shadow_local_kernel.inl, trace/shadow_sun_kernel.inl), since no later entry
+// can block them either. "Distance" is the grid's lower bound per triangle: from a point or
+// spot light (non-negative), or the depth along a directional light (any sign).
 // Measured on the courtyard, half the entries a batch tested lay beyond its longest ray (353k
 // of 696k a frame; Sponza 1.29M of 3.06M); skipping them one at a time cost more than it saved
 // (a data-dependent branch per entry), and sorting each cell's list after the bin sort cost
@@ -16,10 +18,12 @@
 // fewer than kOrderedReferencesPerTriangle references per inserted triangle keep id order, and
 // their batches do not stop early.
 //
-// The key is a distance's float bits above its low 19 mantissa bits (4 are kept): 4096 keys
-// over all non-negative floats, monotone in the distance, each bucket 1/16 of an octave wide.
-// The batch compares against the bucket's floor (`distanceFloor`), which is monotone along a
-// list and at most every later entry's distance, so the stop is exact.
+// The key is a float's bits mapped to an unsigned integer that orders as the float does (the
+// sign bit set for non-negative values, all bits flipped for negative ones), above its low 19
+// mantissa bits (4 are kept): 8192 keys over all floats, each bucket 1/16 of an octave wide.
+// The batch compares against the bucket's floor (`distanceFloor`, its smallest value), which
+// never decreases along a list and is at most every later entry's distance, so the stop is
+// exact.
 
 #include <bit>
 #include <cstdint>
@@ -31,18 +35,45 @@ namespace gnomon::detail {
 inline constexpr std::uint32_t kDistanceKeyShift = 19;
 inline constexpr std::uint32_t kOrderedReferencesPerTriangle = 16;
 
-/// The distance with its low kDistanceKeyShift bits cleared: a lower bound of it, and of every
-/// distance with a larger key. `d` is non-negative.
+/// The float's bits as an unsigned integer of the same order (for non-NaN floats).
+inline std::uint32_t orderedBits(float d) {
+    const std::uint32_t b = std::bit_cast<std::uint32_t>(d);
+    return (b & 0x80000000u) ? ~b : b | 0x80000000u;
+}
+inline std::uint32_t distanceKey(float d) {
+    return orderedBits(d) >> kDistanceKeyShift;
+}
+
+/// The smallest float with d's key: a lower bound of d and of every distance with a larger key.
+/// For a non-negative d, d with its low kDistanceKeyShift bits cleared; for a negative one, d
+/// with them set (NaN only for d = -infinity, which no finite triangle has).
 inline float distanceFloor(float d) {
-    return std::bit_cast<float>(std::bit_cast<std::uint32_t>(d) &
-                                ~((1u << kDistanceKeyShift) - 1u));
+    const std::uint32_t low = (1u << kDistanceKeyShift) - 1u;
+    const std::uint32_t b = std::bit_cast<std::uint32_t>(d);
+    return std::bit_cast<float>((b & 0x80000000u) ? b | low : b & ~low);
+}
+
+/// The smallest distance of a cell's list [first, last) (infinity when empty). A list in
+/// distance order has it among the entries of its first key: only those are read (the reads
+/// are scattered over `distance`, so the rest of a long list is not touched).
+inline float listMinimum(const std::uint32_t* first, const std::uint32_t* last,
+                         const float* distance, bool ordered) {
+    if (first == last) return __builtin_inff();
+    float m = distance[*first];
+    const std::uint32_t key = distanceKey(m);
+    for (const std::uint32_t* at = first + 1; at != last; ++at) {
+        const float d = distance[*at];
+        if (ordered && distanceKey(d) != key) break;
+        m = d < m ? d : m;
+    }
+    return m;
 }
 
 class DistanceOrder {
 public:
     /// The triangles with refCount[i] > 0, sorted by (key of distance[i], i), or none (ordered()
     /// false) when they average fewer than `minReferences` references. The distances of those
-    /// triangles are non-negative and not NaN.
+    /// triangles are not NaN.
     void build(std::span<const std::uint32_t> refCount, const float* distance,
                std::uint32_t minReferences = kOrderedReferencesPerTriangle);
     /// Empty when not ordered.
@@ -55,7 +86,7 @@ public:
     }
 
 private:
-    static constexpr std::uint32_t kKeys = 1u << (32 - 1 - kDistanceKeyShift);  // sign bit 0
+    static constexpr std::uint32_t kKeys = 1u << (32 - kDistanceKeyShift);
     std::vector<std::uint32_t> start_;  // kKeys + 1: counts, then cursors
     std::vector<std::uint32_t> order_;
     bool ordered_ = false;

@@ -105,27 +105,14 @@ bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& schedul
                     sink(f * perFace + y * res + r.x0, r.x1 - r.x0 + 1u);
             }
         },
-        // The per-cell lower bound of paper 5.2, as each band of lists is finished. A list in
-        // distance order (grid/distance_order.h) has its minimum among the entries of its first
-        // key: only those are read. The distances are never NaN (setupTriangles: fmax with 0),
-        // so a plain minimum is minNum's.
+        // The per-cell lower bound of paper 5.2, as each band of lists is finished. The
+        // distances are never NaN (setupTriangles: fmax with 0), so a plain minimum is minNum's.
         [&](const BinSort::BandLists& lists) {
-            const std::uint32_t* items = lists.items;
             const bool ordered = order_.ordered();
             for (std::uint32_t c = lists.first; c < lists.end; ++c) {
-                const std::uint32_t at = lists.start[c];
                 const std::uint32_t end = c + 1 < lists.end ? lists.start[c + 1] : lists.stop;
-                float m = std::numeric_limits<float>::infinity();
-                if (at < end) {
-                    m = dist[items[at]];
-                    const float key = distanceFloor(m);
-                    for (std::uint32_t k = at + 1; k < end; ++k) {
-                        const float d = dist[items[k]];
-                        if (ordered && distanceFloor(d) != key) break;
-                        m = d < m ? d : m;
-                    }
-                }
-                cellMin_[c] = m;
+                cellMin_[c] =
+                    listMinimum(lists.items + lists.start[c], lists.items + end, dist, ordered);
             }
         });
 }

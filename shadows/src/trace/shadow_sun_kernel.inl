@@ -18,11 +18,26 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
     const U exclude = batchLanes<N>(b.exclude);
     const I active = S::laneIndex() < std::int32_t(b.count);
     I blocked = active & 0;
+    // The batch's deepest ray start, as the early-lit test computes depth. In a distance-ordered
+    // grid the cell lists its triangles by ascending listDepth, at most the depth of every later
+    // entry (grid/distance_order.h); a start at or above a triangle's depth bound is not blocked
+    // by it (the early-lit test's bound), so the first entry at or below every start ends the
+    // list.
+    const bool ordered = grid.distanceOrdered();
+    float deepest = -INFINITY;
+    if (ordered) {
+        const glm::vec3 w = grid.direction();
+        for (std::uint32_t i = 0; i < b.count; ++i) {
+            const float depth = (w.x * b.ray[0][i] + w.y * b.ray[1][i]) + w.z * b.ray[2][i];
+            deepest = depth > deepest ? depth : deepest;
+        }
+    }
     const std::span<const std::uint32_t> ids = grid.cellTriangles(b.cell);
     for (std::size_t k = 0; k < ids.size(); ++k) {
         const std::uint32_t id = ids[k];
         if (k + 4 < ids.size()) __builtin_prefetch(&grid.triangle(ids[k + 4]));
         const SunTriangle& t = grid.triangle(id);
+        if (ordered && deepest <= t.listDepth) break;
         const F e0 = t.du[0] * (pv - t.bv[0]) - t.dv[0] * (pu - t.bu[0]);
         const F e1 = t.du[1] * (pv - t.bv[1]) - t.dv[1] * (pu - t.bu[1]);
         const F e2 = t.du[2] * (pv - t.bv[2]) - t.dv[2] * (pu - t.bu[2]);
