@@ -19,10 +19,10 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
     const I active = S::laneIndex() < std::int32_t(b.count);
     I blocked = active & 0;
     // The batch's deepest ray start, as the early-lit test computes depth. In a distance-ordered
-    // grid the cell lists its triangles by ascending listDepth, at most the depth of every later
-    // entry (grid/distance_order.h); a start at or above a triangle's depth bound is not blocked
-    // by it (the early-lit test's bound), so the first entry at or below every start ends the
-    // list.
+    // grid the cell lists its triangles by ascending listDepth, at most the depth bound of every
+    // later entry (grid/distance_order.h); a start no deeper than a triangle's bound is not
+    // blocked by it (the early-lit test's bound), so the first entry whose listDepth is at
+    // least every start's depth ends the list.
     const bool ordered = grid.distanceOrdered();
     float deepest = -INFINITY;
     if (ordered) {
