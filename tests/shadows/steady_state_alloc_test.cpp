@@ -3,6 +3,8 @@
 // heap allocation at all, in the engine's frame loop or the module (issue: frames without
 // allocation). Counted by replacing the global operator new of this test binary.
 
+#include <algorithm>
+#include <cstdio>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -17,27 +19,25 @@
 namespace gnomon::testing {
 namespace {
 
-TEST(SteadyStateFrame, MakesNoHeapAllocation) {
-    if (!kCountsAllocations) GTEST_SKIP() << "sanitizer build: operator new not counted";
+// Frames 3-7 of the courtyard with `lights`, at 1, 2 and 8 threads, must not allocate. With
+// `ordered`, each frame's light grid must hold 16 or more references per triangle, so it is
+// built and traced in distance order (grid/distance_order.h); `lights` is then one light.
+void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& options,
+                                   bool ordered) {
     const std::filesystem::path path = sourcePath("assets/courtyard.glb");
     engine::LoadResult loaded = engine::loadScene(path);
     ASSERT_TRUE(loaded.ok) << loaded.error;
 
     for (const std::uint32_t threads : {1u, 2u, 8u}) {
         engine::JobSystem jobs(threads);
-        engine::FrameLoop loop(loaded.scene, jobs);
+        engine::FrameLoop loop(loaded.scene, jobs, options);
         Camera camera;
         camera.eye = {5.5f, 2.4f, 15.5f};
         camera.target = {-1.0f, 1.8f, -12.0f};
         camera.width = 333;  // not a multiple of the tile size
         camera.height = 201;
-        Light lights[2];
-        lights[0].position = {1.0f, 5.4f, 0.5f};
-        lights[1].type = LightType::kSpot;
-        lights[1].position = {-15.0f, 5.0f, 15.0f};
-        lights[1].direction = {1.0f, -0.6f, -1.0f};
         std::vector<std::uint8_t> color(camera.width * camera.height * 4);
-        std::vector<std::uint8_t> masks(2 * camera.width * camera.height);
+        std::vector<std::uint8_t> masks(lights.size() * camera.width * camera.height);
         std::vector<float> depth(camera.width * camera.height);
         FrameOutput out;
         out.color = color.data();
@@ -52,12 +52,46 @@ TEST(SteadyStateFrame, MakesNoHeapAllocation) {
             ASSERT_TRUE(loop.runFrame(frame, camera, lights, out, timings).ok());
 
         AllocationCount::begin();
+        std::uint64_t fewestRefs = ~std::uint64_t(0);
         for (int frame = 3; frame < 8; ++frame) {
             lights[0].position.x = 0.2f * float(frame);  // lights move too
+            lights[0].direction.x = 0.3f + 0.01f * float(frame);
             ASSERT_TRUE(loop.runFrame(frame, camera, lights, out, timings).ok());
+            fewestRefs = std::min(fewestRefs, timings.module.lightTriangleRefs);
         }
         EXPECT_EQ(AllocationCount::end(), 0u) << "at " << threads << " threads";
+        if (ordered) {
+            EXPECT_GE(fewestRefs, 16u * loop.triangleCount())
+                << "the light's grid should be distance-ordered";
+        }
+        std::printf("[steady state] %u threads: %.1f light references per triangle\n", threads,
+                    double(fewestRefs) / double(loop.triangleCount()));
     }
+}
+
+TEST(SteadyStateFrame, MakesNoHeapAllocation) {
+    if (!kCountsAllocations) GTEST_SKIP() << "sanitizer build: operator new not counted";
+    std::vector<Light> lights(2);
+    lights[0].position = {1.0f, 5.4f, 0.5f};
+    lights[1].type = LightType::kSpot;
+    lights[1].position = {-15.0f, 5.0f, 15.0f};
+    lights[1].direction = {1.0f, -0.6f, -1.0f};
+    expectNoSteadyStateAllocation(lights, Options{}, false);
+}
+
+// Fine grids hold many references per triangle, so the point light's cube and the sun's grid
+// take the distance order, whose buffers must be reused as well.
+TEST(SteadyStateFrame, MakesNoHeapAllocationWithDistanceOrderedGrids) {
+    if (!kCountsAllocations) GTEST_SKIP() << "sanitizer build: operator new not counted";
+    Options options;
+    options.cubeFaceResolution = 400;
+    options.directionalResolution = 1024;
+    std::vector<Light> point(1), sun(1);
+    point[0].position = {1.0f, 5.4f, 0.5f};
+    sun[0].type = LightType::kDirectional;
+    sun[0].direction = {0.3f, -1.0f, 0.2f};
+    expectNoSteadyStateAllocation(point, options, true);
+    expectNoSteadyStateAllocation(sun, options, true);
 }
 
 }  // namespace
