@@ -30,12 +30,15 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
     // grid the cell lists its triangles by ascending listDistance, which is at most the
     // distance of each later entry (grid/distance_order.h); a triangle at distance d does not
     // block a ray with |q|^2 < d^2 (the early-lit test's bound), so the first entry past every
-    // ray ends the list. Otherwise reach2 stays infinite and the list is walked to its end.
-    float reach2 = grid.distanceOrdered() ? 0.0f : INFINITY;
-    for (std::uint32_t i = 0; i < b.count && reach2 < INFINITY; ++i) {
-        const float x = b.ray[0][i], y = b.ray[1][i], z = b.ray[2][i];
-        const float len2 = (x * x + y * y) + z * z;
-        reach2 = len2 > reach2 ? len2 : reach2;
+    // ray ends the list. In id order the list is walked to its end.
+    const bool ordered = grid.distanceOrdered();
+    float reach2 = 0.0f;
+    if (ordered) {
+        for (std::uint32_t i = 0; i < b.count; ++i) {
+            const float x = b.ray[0][i], y = b.ray[1][i], z = b.ray[2][i];
+            const float len2 = (x * x + y * y) + z * z;
+            reach2 = len2 > reach2 ? len2 : reach2;
+        }
     }
     const std::span<const std::uint32_t> ids = grid.cellTrianglesAt(b.cell);
     for (std::size_t k = 0; k < ids.size(); ++k) {
@@ -44,7 +47,7 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
         // a few ahead (measured on the courtyard: the loads of the setups were the hot spot).
         if (k + 4 < ids.size()) __builtin_prefetch(&grid.triangle(ids[k + 4]));
         const LightTriangle& t = grid.triangle(id);
-        if (reach2 < t.listDistance * t.listDistance) break;
+        if (ordered && reach2 < t.listDistance * t.listDistance) break;
         // glm::dot's order: (x x' + y y') + z z'.
         const F e0 = (qx * t.edge[0].x + qy * t.edge[0].y) + qz * t.edge[0].z;
         const F e1 = (qx * t.edge[1].x + qy * t.edge[1].y) + qz * t.edge[1].z;
