@@ -75,9 +75,10 @@ std::size_t gridBound(const GridShape& g, std::size_t eyeRefs, std::size_t light
     const std::size_t order = 4 * (g.triangles + g.triangles / 2) +
                               4 * ((std::size_t(1) << (32 - detail::kDistanceKeyShift)) + 1);
     for (std::size_t cells : g.lightCells) {
-        // Setup, face rectangles, reference count and the packed distance bound.
+        // Setup, face rectangles, narrowed rows, reference count and the packed distance bound.
         const std::size_t perTriangle = sizeof(detail::LightTriangle) +
-                                        detail::LightGrid::kMaxFaces * sizeof(detail::FaceRect) + 8;
+                                        detail::LightGrid::kMaxFaces * sizeof(detail::FaceRect) +
+                                        sizeof(detail::FaceRows) + 8;
         bytes += g.triangles * perTriangle + order + 4 * cells +
                  binSortBound(cells, chargeRefs(cells), g.triangles);
     }

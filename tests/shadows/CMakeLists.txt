@@ -17,6 +17,7 @@ if(TARGET gnomon::engine)
 endif()
 
 set(_gnomon_shadow_tests eye_visibility hard_shadow bin_sort distance_order eye_grid light_grid
+                         face_rows
                          light_grid_locate directional_grid exactness mesh_input kernel_paths
                          mesh_closure async_scheduler tone_map)
 if(TARGET gnomon::engine)

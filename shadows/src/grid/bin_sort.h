@@ -28,10 +28,12 @@ public:
     /// List entries are 32-bit offsets: no grid can hold more references than this.
     static constexpr std::uint64_t kMaxReferences = 0xFFFFFFFFull;
 
-    /// Rebuilds the lists. `refCount[i]` is the number of cells triangle i goes into;
-    /// `spans(i, sink)` calls `sink(firstCell, count)` for runs of consecutive cells that
-    /// together are those refCount[i] cells (each cell < cellCount, cellCount < 2^31), in any
-    /// order; it is called twice per triangle, from any worker. Returns false, with no list
+    /// Rebuilds the lists. Triangle i goes into no cell when `refCount[i]` is 0; otherwise
+    /// `spans(i, sink)` calls `sink(firstCell, count)` for runs of consecutive distinct cells
+    /// that are the cells it goes into (each < cellCount, cellCount < 2^31), in any order, the
+    /// same runs each time: it is called twice per triangle, from any worker. (Only the runs
+    /// are counted, so refCount may be a bound: the light grid's face rectangles, whose rows
+    /// the spans narrow, grid/face_rows.h.) Returns false, with no list
     /// built and nothing allocated, when the references (summed in 64 bits) exceed
     /// `maxReferences` (capped at kMaxReferences); the lists must not be read after that.
     template <class Spans>
@@ -132,8 +134,8 @@ bool BinSort::build(std::span<const std::uint32_t> refCount, std::span<const std
             std::uint64_t sum = 0;
             forChunk(k, [&](std::uint32_t i) {
                 if (refCount[i] == 0) return;
-                sum += refCount[i];
                 spans(i, [&](std::uint32_t first, std::uint32_t count) {
+                    sum += count;  // not refCount[i]: that may be a bound
                     for (std::uint32_t c = first, end = first + count; c < end;) {
                         const std::uint32_t band = c >> shift;
                         const std::uint32_t stop = std::min(end, (band + 1) << shift);

@@ -11,6 +11,7 @@
 #include "gnomon/triangle_input.h"
 #include "grid/eye_grid.h"
 #include "grid/eye_view.h"
+#include "grid/face_rows.h"
 #include "grid/light_face_rect.h"
 #include "grid/light_grid.h"
 #include "simd/kernel_isa.h"
@@ -31,6 +32,7 @@ struct LightRectJob {
     std::uint32_t* refCount = nullptr;  // per triangle; 0 when it is not inserted
     LightTriangle* setup = nullptr;     // per triangle; written for inserted ones
     float* minDistance = nullptr;       // per triangle; written for inserted ones
+    FaceRows* faceRows = nullptr;       // per triangle; written for every one
 };
 
 /// The eye grid's setup step (grid/eye_setup_kernel.inl).
@@ -52,13 +54,22 @@ struct GridKernels {
     /// (non-finite or zero area).
     std::uint64_t (*eyeSetup)(const EyeSetupJob& job, std::size_t begin, std::size_t end,
                               Box& receivers);
+    /// Rows [first, first + count) of a tall narrowed rectangle whose columns are [x0, x1]
+    /// (grid/face_rows.h): cells[k] holds row first + k's cells as offsets from x0,
+    /// first | last << 16, with first > last where the row has none.
+    void (*tallRowCells)(const FaceTriangle& triangle, std::uint32_t x0, std::uint32_t x1,
+                         std::uint32_t resolution, std::uint32_t first, std::uint32_t count,
+                         std::uint32_t* cells);
 };
 
-#define GNOMON_DECLARE_GRID_KERNELS(isa)                                               \
-    namespace isa {                                                                    \
-    void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end);      \
-    std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end, \
-                           Box& receivers);                                            \
+#define GNOMON_DECLARE_GRID_KERNELS(isa)                                                  \
+    namespace isa {                                                                       \
+    void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end);         \
+    std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end,    \
+                           Box& receivers);                                               \
+    void tallRowCells(const FaceTriangle& triangle, std::uint32_t x0, std::uint32_t x1,   \
+                      std::uint32_t resolution, std::uint32_t first, std::uint32_t count, \
+                      std::uint32_t* cells);                                              \
     }
 GNOMON_DECLARE_GRID_KERNELS(scalar)
 GNOMON_DECLARE_GRID_KERNELS(sse2)
@@ -71,19 +82,19 @@ GNOMON_DECLARE_GRID_KERNELS(avx512)
 inline GridKernels gridKernelsFor(KernelIsa isa) {
 #if defined(GNOMON_SCALAR_KERNELS_ONLY)
     (void)isa;
-    return {scalar::lightRects, scalar::eyeSetup};
+    return {scalar::lightRects, scalar::eyeSetup, scalar::tallRowCells};
 #else
     switch (isa) {
         case KernelIsa::kScalar:
-            return {scalar::lightRects, scalar::eyeSetup};
+            return {scalar::lightRects, scalar::eyeSetup, scalar::tallRowCells};
         case KernelIsa::kSse2:
-            return {sse2::lightRects, sse2::eyeSetup};
+            return {sse2::lightRects, sse2::eyeSetup, sse2::tallRowCells};
         case KernelIsa::kAvx2:
-            return {avx2::lightRects, avx2::eyeSetup};
+            return {avx2::lightRects, avx2::eyeSetup, avx2::tallRowCells};
         case KernelIsa::kAvx512:
-            return {avx512::lightRects, avx512::eyeSetup};
+            return {avx512::lightRects, avx512::eyeSetup, avx512::tallRowCells};
     }
-    return {scalar::lightRects, scalar::eyeSetup};
+    return {scalar::lightRects, scalar::eyeSetup, scalar::tallRowCells};
 #endif
 }
 

@@ -27,10 +27,19 @@ namespace gnomon::detail::GNOMON_ISA {
 // Before the rect step, which calls it.
 #include "grid/light_setup_kernel.inl"
 
+// Before the rect step, which calls it.
+#include "grid/face_rows_kernel.inl"
+
 #include "grid/light_rect_kernel.inl"
 
 void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end) {
     lightRectRows<GNOMON_ISA_LANES>(job, begin, end);
+}
+
+void tallRowCells(const FaceTriangle& triangle, std::uint32_t x0, std::uint32_t x1,
+                  std::uint32_t resolution, std::uint32_t first, std::uint32_t count,
+                  std::uint32_t* cells) {
+    tallRowCellsRows<GNOMON_ISA_LANES>(triangle, x0, x1, resolution, first, count, cells);
 }
 
 std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end, Box& receivers) {

@@ -17,6 +17,9 @@ namespace gnomon::detail {
 
 /// Per-triangle, per-face inclusive cell rectangle (x0 > x1 when the face is not touched).
 struct FaceRect {
+    /// Set in y1 on the one face whose rows are narrowed to the triangle (grid/face_rows.h);
+    /// coordinates are below 4096.
+    static constexpr std::uint16_t kNarrowed = 0x8000;
     std::uint16_t x0, y0, x1, y1;
 };
 

@@ -13,6 +13,8 @@ namespace gnomon::detail {
 namespace {
 
 constexpr std::size_t kSetupGrain = 512;
+// Rows of a tall narrowed rectangle computed per kernel call (grid/face_rows.h).
+constexpr std::uint32_t kTallRowBatch = 64;
 // Face coordinates (u, v, depth) of a light-relative vector. For the cube the components are
 // selected, not computed, so a direction on a face edge has |u| == depth exactly.
 glm::vec3 toFace(const LightFace& f, bool cube, std::uint32_t faceIndex, const glm::vec3& q) {
@@ -58,12 +60,13 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
     setup_.resize(n);
     minDistance_.resize(n);
     rects_.resize(n * kMaxFaces);
+    faceRows_.resize(n);
     refCount_.resize(n);
     // Over the budget, the grid is rebuilt at half the resolution: references of triangles
     // larger than a cell fall with the square of it, and a coarser grid is still exact.
     for (resolution_ = requested_;; resolution_ /= 2) {
         setupTriangles(input, cube, scheduler, setupKernels);
-        if (binTriangles(maxReferences, scheduler)) break;
+        if (binTriangles(maxReferences, scheduler, setupKernels)) break;
         if (resolution_ == 1) return false;
     }
 
@@ -83,26 +86,55 @@ void LightGrid::setupTriangles(const TriangleInput& input, bool cube, TaskSchedu
     job.refCount = refCount_.data();
     job.setup = setup_.data();
     job.minDistance = minDistance_.data();
+    job.faceRows = faceRows_.data();
     scheduler.parallelFor(input.count, kSetupGrain,
                           [&](std::size_t b, std::size_t e, std::uint32_t) {
                               kernels.lightRects(job, b, e);  // grid/light_rect_kernel.inl
                           });
 }
 
-bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler) {
+bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler,
+                             const GridKernels& kernels) {
     const std::uint32_t res = resolution_, perFace = cellsPerFace(), faces = faceCount_;
     cellMin_.resize(std::size_t(faces) * perFace);
     const float* dist = minDistance_.data();
+    // The threshold counts the rectangles' cells (refCount_), before their rows are narrowed:
+    // the measurements it rests on were made with whole rectangles (grid/distance_order.h).
     order_.build(refCount_, dist);
     return bins_.build(
         refCount_, order_.order(), faces * perFace, maxReferences, scheduler,
+        // Each face's rectangle a row at a time; the rows of the face flagged kNarrowed only
+        // where the triangle reaches (grid/face_rows.h), stored or, for a tall rectangle,
+        // computed here by the kernel.
         [&](std::size_t i, auto&& sink) {
             const FaceRect* rects = rects_.data() + i * kMaxFaces;
             for (std::uint32_t f = 0; f < faces; ++f) {
                 const FaceRect& r = rects[f];
                 if (r.x0 > r.x1) continue;
-                for (std::uint32_t y = r.y0; y <= r.y1; ++y)
-                    sink(f * perFace + y * res + r.x0, r.x1 - r.x0 + 1u);
+                const std::uint32_t y1 = r.y1 & ~std::uint32_t(FaceRect::kNarrowed);
+                const std::uint32_t face = f * perFace;
+                if (!(r.y1 & FaceRect::kNarrowed)) {
+                    for (std::uint32_t y = r.y0; y <= y1; ++y)
+                        sink(face + y * res + r.x0, r.x1 - r.x0 + 1u);
+                    continue;
+                }
+                const FaceRows& rows = faceRows_[i];
+                if (!rows.tall) {
+                    for (std::uint32_t y = r.y0; y <= y1; ++y) {
+                        const std::uint8_t* c = rows.cells[y - r.y0];
+                        if (c[0] <= c[1]) sink(face + y * res + r.x0 + c[0], c[1] - c[0] + 1u);
+                    }
+                    continue;
+                }
+                for (std::uint32_t y = r.y0; y <= y1; y += kTallRowBatch) {
+                    const std::uint32_t n = std::min(kTallRowBatch, y1 + 1u - y);
+                    std::uint32_t cells[kTallRowBatch];
+                    kernels.tallRowCells(rows.triangle, r.x0, r.x1, res, y, n, cells);
+                    for (std::uint32_t k = 0; k < n; ++k) {
+                        const std::uint32_t c0 = cells[k] & 0xFFFFu, c1 = cells[k] >> 16;
+                        if (c0 <= c1) sink(face + (y + k) * res + r.x0 + c0, c1 - c0 + 1u);
+                    }
+                }
             }
         },
         // The per-cell lower bound of paper 5.2, as each band of lists is finished. The
@@ -144,7 +176,7 @@ glm::vec3 LightGrid::cellDirection(std::uint32_t face, float fx, float fy) const
 
 std::size_t LightGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(LightTriangle) + rects_.capacity() * sizeof(FaceRect) +
-           refCount_.capacity() * sizeof(std::uint32_t) +
+           faceRows_.capacity() * sizeof(FaceRows) + refCount_.capacity() * sizeof(std::uint32_t) +
            (minDistance_.capacity() + cellMin_.capacity()) * sizeof(float) + bins_.memoryBytes() +
            order_.memoryBytes();
 }

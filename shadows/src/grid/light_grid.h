@@ -17,6 +17,7 @@
 #include "gnomon/triangle_input.h"
 #include "grid/bin_sort.h"
 #include "grid/distance_order.h"
+#include "grid/face_rows.h"
 #include "grid/light_face_rect.h"
 #include "grid/spot_cone.h"
 
@@ -119,7 +120,8 @@ private:
     // Setup, face rectangles and reference counts of every triangle at resolution_.
     void setupTriangles(const TriangleInput& triangles, bool cube, TaskScheduler& scheduler,
                         const GridKernels& kernels);
-    bool binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler);
+    bool binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler,
+                      const GridKernels& kernels);
 
     std::uint32_t faceCount_ = 0, resolution_ = 0, requested_ = 0;
     float extent_ = 1.0f;  // tan of the half-angle a face covers
@@ -128,6 +130,7 @@ private:
     LightFace faces_[kMaxFaces]{};
     std::vector<LightTriangle> setup_;  // indexed by source triangle id
     std::vector<FaceRect> rects_;       // kMaxFaces per source triangle
+    std::vector<FaceRows> faceRows_;    // per source triangle: its one narrowed face
     std::vector<std::uint32_t> refCount_;
     // Lower bounds of the distance from the light, per triangle: the per-cell minimum reads
     // them once per reference, in cell order, where the 56-byte setups missed the cache.

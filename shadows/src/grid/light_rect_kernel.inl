@@ -94,6 +94,14 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
             const F near = kLightRelativeNear * scale;
             float nearLane[N];
             std::memcpy(nearLane, &near, sizeof near);
+            // The face with the largest rectangle of at least 2 x 2 cells among those the
+            // triangle does not cross the near plane of, and its projected vertices: its rows
+            // are narrowed to the triangle (grid/face_rows.h).
+            I bestArea = lane & 0, bestFace = bestArea, bestX0 = bestArea, bestX1 = bestArea,
+              bestY0 = bestArea, bestY1 = bestArea;
+            F bestX[3], bestY[3];
+            for (int j = 0; j < 3; ++j)
+                bestX[j] = bestY[j] = S::splat(0.0f);
 
             // One face from the face coordinates (u, v, depth) of the three vertices.
             auto face = [&](std::uint32_t f, const F(&fc)[3][3]) {
@@ -105,8 +113,10 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
                 if (S::any(all)) {
                     F minX = S::splat(INFINITY), minY = minX;
                     F maxX = S::splat(-INFINITY), maxY = maxX;
+                    F px[3], py[3];
                     for (int j = 0; j < 3; ++j) {
                         const F x = fc[j][0] / fc[j][2], y = fc[j][1] / fc[j][2];
+                        px[j] = x, py[j] = y;
                         minX = S::minNum(minX, x);
                         maxX = S::maxNum(maxX, x);
                         minY = S::minNum(minY, y);
@@ -121,6 +131,18 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
                     touched = S::andNot(outside, all);
                     x0 = cellCoord(minX), x1 = cellCoord(maxX);
                     y0 = cellCoord(minY), y1 = cellCoord(maxY);
+                    const I area = (x1 - x0 + 1) * (y1 - y0 + 1);
+                    const I better = touched & I(x1 > x0) & I(y1 > y0) & I(area > bestArea);
+                    if (S::any(better)) {
+                        bestArea = better ? area : bestArea;
+                        bestFace = better ? S::splat(std::int32_t(f)) : bestFace;
+                        bestX0 = better ? x0 : bestX0, bestX1 = better ? x1 : bestX1;
+                        bestY0 = better ? y0 : bestY0, bestY1 = better ? y1 : bestY1;
+                        for (int j = 0; j < 3; ++j) {
+                            bestX[j] = better ? px[j] : bestX[j];
+                            bestY[j] = better ? py[j] : bestY[j];
+                        }
+                    }
                 }
                 // Every lane's rectangle of this face, empty ({1, 1, 0, 0}) where it is not
                 // touched, as x0 | y0 << 16 and x1 | y1 << 16 (FaceRect's layout), stored
@@ -181,6 +203,8 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
                 }
                 face(0, fc);
             }
+            faceRowsLanes<N>(job, first, bestArea > 0, bestFace, bestX, bestY, bestX0, bestX1,
+                             bestY0, bestY1);
             std::memcpy(refs, &refsV, sizeof refs);
             for (int i = 0; i < N; ++i)
                 refs[i] = keepLane[i] ? refs[i] + partialRefs[i] : 0u;
