@@ -14,6 +14,8 @@
 
 #include "brute_force_tracer.h"
 #include "grid/directional_grid.h"
+#include "grid/grid_kernels.h"
+#include "simd/kernel_isa.h"
 #include "test_scenes.h"
 #include "tie_policy.h"
 
@@ -37,7 +39,11 @@ TEST_P(DirectionalGridInvariant, ListsCoverRaysAndBoundDepths) {
                                                 reference::sceneScale(tris));
         for (std::uint32_t res : {1u, 7u, 64u, 512u}) {
             detail::DirectionalGrid grid;
-            grid.build(scene.input(), light, box, res, serial);
+            // With the widest kernels this CPU runs, as frames are (its rows of large rectangles,
+            // grid/row_cells.inl).
+            const detail::GridKernels kernels = detail::gridKernelsFor(detail::detectKernelIsa());
+            grid.build(scene.input(), light, box, res, serial, detail::BinSort::kMaxReferences,
+                       &kernels);
             ASSERT_FALSE(grid.empty());
             std::size_t rays = 0, crossings = 0, ties = 0, failures = 0;
             std::mt19937 rng(res);

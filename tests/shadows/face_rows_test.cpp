@@ -20,6 +20,8 @@
 #include <gtest/gtest.h>
 #include <glm/vec3.hpp>
 
+#include "geometry/box.h"
+#include "grid/directional_grid.h"
 #include "grid/grid_kernels.h"
 #include "grid/light_grid.h"
 #include "simd/kernel_isa.h"
@@ -84,6 +86,60 @@ TEST(FaceRows, ListExactlyTheCellsTheTriangleMeets) {
                                               << (want ? "not listed" : "listed");
                         }
                     // Only face +z: the triangle lies within |x|, |y| < z.
+                    EXPECT_EQ(grid.references(), expected) << where;
+                    EXPECT_EQ(wrong, 0u) << where;
+                }
+        }
+}
+
+// The same triangles on a directional light's grid (grid/directional_grid.cpp), whose rows of
+// rectangles of 64 cells or more are narrowed to the triangle by the kernel. The light points
+// down -y, so the grid's axes are u = -z and v = x (its helper axis is x), and receivers over
+// u, v in [-1, 1] at y = 0 give cell coordinates (u + 1) res / 2, (v + 1) res / 2: the face's.
+TEST(FaceRows, DirectionalGridListsExactlyTheCellsTheTriangleMeets) {
+    const detail::KernelIsa widest = detail::detectKernelIsa();
+    detail::Box receivers;
+    receivers.extend(glm::vec3(-1.0f, 0.0f, -1.0f));
+    receivers.extend(glm::vec3(1.0f, 0.0f, 1.0f));
+    for (int sx : {1, -1})
+        for (int sy : {1, -1}) {
+            // (u, v) = (-a sx, -a sy), (a sx, -a sy), (-a sx, a sy) at y = 1, above the receivers.
+            const float a = float(kA);
+            auto at = [](float u, float v) { return glm::vec3(v, 1.0f, -u); };
+            const glm::vec3 positions[3] = {at(-a * sx, -a * sy), at(a * sx, -a * sy),
+                                            at(-a * sx, a * sy)};
+            TriangleInput input;
+            input.positions = positions;
+            input.count = 1;
+            Light light;
+            light.type = LightType::kDirectional;
+            light.direction = glm::vec3(0.0f, -1.0f, 0.0f);
+            for (std::uint32_t res : {8u, 32u, 200u})
+                for (detail::KernelIsa isa :
+                     {detail::KernelIsa::kScalar, detail::KernelIsa::kSse2,
+                      detail::KernelIsa::kAvx2, detail::KernelIsa::kAvx512}) {
+                    if (isa > widest) continue;
+                    const detail::GridKernels kernels = detail::gridKernelsFor(isa);
+                    SerialScheduler serial;
+                    detail::DirectionalGrid grid;
+                    ASSERT_TRUE(grid.build(input, light, receivers, res, serial,
+                                           detail::BinSort::kMaxReferences, &kernels));
+                    ASSERT_EQ(grid.resolution(), res);
+                    ASSERT_FLOAT_EQ(grid.axisU().z, -1.0f);
+                    ASSERT_FLOAT_EQ(grid.axisV().x, 1.0f);
+                    const std::string where =
+                        "sun, mirror (" + std::to_string(sx) + ", " + std::to_string(sy) +
+                        ") resolution " + std::to_string(res) + " " + detail::kernelIsaName(isa);
+                    std::uint64_t expected = 0, wrong = 0;
+                    for (std::uint32_t j = 0; j < res; ++j)
+                        for (std::uint32_t i = 0; i < res; ++i) {
+                            const bool want = meets(i, j, res, sx, sy);
+                            const bool listed = grid.cellTriangles(j * res + i).size() == 1;
+                            expected += want;
+                            if (want != listed && ++wrong <= 5)
+                                ADD_FAILURE() << where << ": cell (" << i << ", " << j << ") "
+                                              << (want ? "not listed" : "listed");
+                        }
                     EXPECT_EQ(grid.references(), expected) << where;
                     EXPECT_EQ(wrong, 0u) << where;
                 }

@@ -53,7 +53,7 @@ RenderResult ShadowSystemImpl::buildLightGrids(const TriangleInput& triangles,
                 if (l.type == LightType::kDirectional) {
                     DirectionalGrid& g = sunGrids_[plans_[i].grid];
                     gridBuilt_[i] = g.build(triangles, l, receivers, options.directionalResolution,
-                                            scheduler, budget);
+                                            scheduler, budget, &gridKernels_);
                     ls.cells = g.cellCount();
                     ls.resolution = g.resolution();
                     ls.triangleRefs = g.references();

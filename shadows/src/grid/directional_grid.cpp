@@ -10,6 +10,7 @@
 #include "geometry/hit_offset.h"
 #include "geometry/plane_rounding.h"
 #include "geometry/triangle_setup.h"
+#include "grid/grid_kernels.h"
 
 namespace gnomon::detail {
 namespace {
@@ -18,6 +19,21 @@ constexpr std::size_t kSetupGrain = 512;
 // The per-triangle depth bound is shrunk by this much relative to the coordinates' size: its
 // dot products round by a few ulps of that size (the stored value must stay a lower bound).
 constexpr float kDepthRounding = 1e-6f;
+// A rectangle flagged in its y1 has its rows narrowed to the triangle (grid/row_cells.inl),
+// computed by the kernel as the bin sort asks, so only rectangles large enough to pay for the
+// two calls per triangle are. gnomon-render 1920x1200, 2 threads, a sun along (0.3, -1, 0.2),
+// against whole rectangles: from 64 cells, frame -0.19 ms on the courtyard (references of the
+// sun's grid 558k -> 428k) and -1.1 ms on Sponza (1.37M -> 0.93M); from 16 cells, +0.42 and
+// -0.87 ms; from 4, +1.3 ms on the courtyard.
+constexpr std::uint32_t kNarrowedRows = 0x80000000u;
+constexpr std::uint32_t kNarrowedRowsArea = 64;
+// Rows computed per kernel call.
+constexpr std::uint32_t kRowBatch = 64;
+// The rows' margin in cells, relative to the grid's resolution and the coordinates' reach in
+// cells (as for the light grids, grid/face_rows.h): it covers the rounding of the cell mapping
+// (x - lo) * scale, of the rows' interpolation and of the shadow kernel's edge functions, each a
+// few ulps of those magnitudes.
+constexpr float kRowsMargin = 8e-5f;
 
 bool lexLess(float au, float av, float bu, float bv) {
     return au != bu ? au < bu : av < bv;
@@ -46,7 +62,8 @@ std::uint32_t DirectionalGrid::locate(float pu, float pv) const {
 
 bool DirectionalGrid::build(const TriangleInput& input, const Light& light, const Box& receivers,
                             std::uint32_t resolution, TaskScheduler& scheduler,
-                            std::uint64_t maxReferences) {
+                            std::uint64_t maxReferences, const GridKernels* kernels) {
+    const GridKernels rowKernels = kernels ? *kernels : gridKernelsFor(KernelIsa::kScalar);
     requested_ = std::clamp<std::uint32_t>(resolution, 1, 4096);
     w_ = glm::normalize(light.direction);
     const glm::vec3 helper = std::fabs(w_.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
@@ -87,7 +104,8 @@ bool DirectionalGrid::build(const TriangleInput& input, const Light& light, cons
             scaleU_ = float(resolution_) / std::fmax(maxU - minU_, tiny);
             scaleV_ = float(resolution_) / std::fmax(maxV - minV_, tiny);
         }
-        if (setupAndBin(input, centre, maxU, maxV, maxDepth, maxReferences, scheduler)) break;
+        if (setupAndBin(input, centre, maxU, maxV, maxDepth, maxReferences, scheduler, rowKernels))
+            break;
         if (resolution_ == 1) return false;
     }
 
@@ -96,7 +114,7 @@ bool DirectionalGrid::build(const TriangleInput& input, const Light& light, cons
 
 bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& centre, float maxU,
                                   float maxV, float maxDepth, std::uint64_t maxReferences,
-                                  TaskScheduler& scheduler) {
+                                  TaskScheduler& scheduler, const GridKernels& kernels) {
     const std::size_t n = input.count;
     const std::uint32_t res = resolution_;
     scheduler.parallelFor(n, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t) {
@@ -170,18 +188,52 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
             r[1] = cellCoord(loV, minV_, scaleV_, res);
             r[2] = cellCoord(hiU, minU_, scaleU_, res);
             r[3] = cellCoord(hiV, minV_, scaleV_, res);
-            refCount_[i] = (r[2] - r[0] + 1) * (r[3] - r[1] + 1);
+            const std::uint32_t width = r[2] - r[0] + 1, height = r[3] - r[1] + 1;
+            refCount_[i] = width * height;
+            if (width > 1 && height > 1 && width * height >= kNarrowedRowsArea)
+                r[3] |= kNarrowedRows;
         }
     });
 
+    // A flagged rectangle's rows where the triangle reaches, its vertices in cells as locate()
+    // maps points; false where they reach beyond 2^24 cells (then the rows are whole).
+    auto narrowRows = [&](std::size_t i, const std::uint32_t* r, std::uint32_t y1, auto&& sink) {
+        const glm::vec3* v = input.positions + 3 * i;
+        RowTriangle t;
+        float reachU = 0.0f, reachV = 0.0f;
+        for (int k = 0; k < 3; ++k) {
+            const float pu = projectU(v[k]), pv = projectV(v[k]);
+            t.x[k] = (pu - minU_) * scaleU_;
+            t.y[k] = (pv - minV_) * scaleV_;
+            reachU = std::max(reachU, std::fabs(pu));
+            reachV = std::max(reachV, std::fabs(pv));
+        }
+        const float reach =
+            std::max((reachU + std::fabs(minU_)) * scaleU_, (reachV + std::fabs(minV_)) * scaleV_);
+        if (!(reach <= 16777216.0f)) return false;
+        t.margin = kRowsMargin * (float(res) + reach);
+        std::uint32_t cells[kRowBatch];
+        for (std::uint32_t y = r[1]; y <= y1; y += kRowBatch) {
+            const std::uint32_t n = std::min(kRowBatch, y1 + 1u - y);
+            kernels.rowCells(t, r[0], r[2], res, y, n, cells);
+            for (std::uint32_t k = 0; k < n; ++k) {
+                const std::uint32_t first = cells[k] & 0xFFFFu, last = cells[k] >> 16;
+                if (first <= last) sink((y + k) * res + r[0] + first, last - first + 1);
+            }
+        }
+        return true;
+    };
     cellMin_.resize(cellCount());
     order_.build(refCount_, minDepth_.data());
     return bins_.build(
         refCount_, order_.order(), cellCount(), maxReferences, scheduler,
         [&](std::size_t i, auto&& sink) {
             const std::uint32_t* r = rect_.data() + 4 * i;
-            for (std::uint32_t y = r[1]; y <= r[3]; ++y)
-                sink(y * res + r[0], r[2] - r[0] + 1);
+            const std::uint32_t y1 = r[3] & ~kNarrowedRows;
+            if (!(r[3] & kNarrowedRows) || !narrowRows(i, r, y1, sink)) {
+                for (std::uint32_t y = r[1]; y <= y1; ++y)
+                    sink(y * res + r[0], r[2] - r[0] + 1);
+            }
         },
         // Each cell's nearest listed depth, as each band of lists is finished. The depths of
         // inserted triangles are finite (never NaN), so a plain minimum is minNum's.

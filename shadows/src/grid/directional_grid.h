@@ -25,6 +25,8 @@
 
 namespace gnomon::detail {
 
+struct GridKernels;  // grid/grid_kernels.h
+
 /// Setup of an inserted triangle. The ray from P against the light is the point
 /// (u.P, v.P) of the light's plane; it crosses the triangle's projection iff the three edge
 /// functions e_i = du[i] (pv - bv[i]) - dv[i] (pu - bu[i]) are >= 0. Each edge is evaluated
@@ -51,7 +53,8 @@ public:
     /// not be queried, when even one cell holds too many.
     bool build(const TriangleInput& triangles, const Light& light, const Box& receivers,
                std::uint32_t resolution, TaskScheduler& scheduler,
-               std::uint64_t maxReferences = BinSort::kMaxReferences);
+               std::uint64_t maxReferences = BinSort::kMaxReferences,
+               const GridKernels* kernels = nullptr);
 
     /// Unit travel direction of the light.
     const glm::vec3& direction() const { return w_; }
@@ -97,7 +100,7 @@ private:
     // Setup, cell rectangles and lists of every triangle at resolution_ (scales set).
     bool setupAndBin(const TriangleInput& triangles, const glm::vec3& centre, float maxU,
                      float maxV, float maxDepth, std::uint64_t maxReferences,
-                     TaskScheduler& scheduler);
+                     TaskScheduler& scheduler, const GridKernels& kernels);
 
     std::uint32_t resolution_ = 0, requested_ = 0;
     bool empty_ = true;

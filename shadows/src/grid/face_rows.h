@@ -25,10 +25,12 @@
 
 namespace gnomon::detail {
 
-/// A tall narrowed triangle's vertices projected onto its face, in cells (lightCellCoord's c):
-/// the kernel derives its edges and margin from them as the setup does (face_rows_kernel.inl).
-struct FaceTriangle {
+/// A triangle's vertices in a grid's cells (the cell coordinate before the floor) and the
+/// margin its rows are grown by, for rows computed as the bin sort asks for them
+/// (GridKernels::rowCells, grid/row_cells.inl).
+struct RowTriangle {
     float x[3], y[3];
+    float margin;
 };
 
 /// The narrowed rows of the one face whose rectangle has FaceRect::kNarrowed set.
@@ -44,7 +46,7 @@ struct FaceRows {
         // Per row from the rectangle's first, its cells as offsets [first, last] from the
         // rectangle's x0; first > last where the row has none.
         std::uint8_t cells[kInlineRows][2];
-        FaceTriangle triangle;
+        RowTriangle triangle;
     };
 };
 

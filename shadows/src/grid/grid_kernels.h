@@ -54,22 +54,22 @@ struct GridKernels {
     /// (non-finite or zero area).
     std::uint64_t (*eyeSetup)(const EyeSetupJob& job, std::size_t begin, std::size_t end,
                               Box& receivers);
-    /// Rows [first, first + count) of a tall narrowed rectangle whose columns are [x0, x1]
-    /// (grid/face_rows.h): cells[k] holds row first + k's cells as offsets from x0,
-    /// first | last << 16, with first > last where the row has none.
-    void (*tallRowCells)(const FaceTriangle& triangle, std::uint32_t x0, std::uint32_t x1,
-                         std::uint32_t resolution, std::uint32_t first, std::uint32_t count,
-                         std::uint32_t* cells);
+    /// Rows [first, first + count) of a triangle's rectangle of columns [x0, x1] in a grid of
+    /// `resolution` rows, narrowed to the triangle (grid/row_cells.inl): cells[k] holds row
+    /// first + k's cells as offsets from x0, first | last << 16, first > last where it has none.
+    void (*rowCells)(const RowTriangle& triangle, std::uint32_t x0, std::uint32_t x1,
+                     std::uint32_t resolution, std::uint32_t first, std::uint32_t count,
+                     std::uint32_t* cells);
 };
 
-#define GNOMON_DECLARE_GRID_KERNELS(isa)                                                  \
-    namespace isa {                                                                       \
-    void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end);         \
-    std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end,    \
-                           Box& receivers);                                               \
-    void tallRowCells(const FaceTriangle& triangle, std::uint32_t x0, std::uint32_t x1,   \
-                      std::uint32_t resolution, std::uint32_t first, std::uint32_t count, \
-                      std::uint32_t* cells);                                              \
+#define GNOMON_DECLARE_GRID_KERNELS(isa)                                               \
+    namespace isa {                                                                    \
+    void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end);      \
+    std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end, \
+                           Box& receivers);                                            \
+    void rowCells(const RowTriangle& triangle, std::uint32_t x0, std::uint32_t x1,     \
+                  std::uint32_t resolution, std::uint32_t first, std::uint32_t count,  \
+                  std::uint32_t* cells);                                               \
     }
 GNOMON_DECLARE_GRID_KERNELS(scalar)
 GNOMON_DECLARE_GRID_KERNELS(sse2)
@@ -82,19 +82,19 @@ GNOMON_DECLARE_GRID_KERNELS(avx512)
 inline GridKernels gridKernelsFor(KernelIsa isa) {
 #if defined(GNOMON_SCALAR_KERNELS_ONLY)
     (void)isa;
-    return {scalar::lightRects, scalar::eyeSetup, scalar::tallRowCells};
+    return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells};
 #else
     switch (isa) {
         case KernelIsa::kScalar:
-            return {scalar::lightRects, scalar::eyeSetup, scalar::tallRowCells};
+            return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells};
         case KernelIsa::kSse2:
-            return {sse2::lightRects, sse2::eyeSetup, sse2::tallRowCells};
+            return {sse2::lightRects, sse2::eyeSetup, sse2::rowCells};
         case KernelIsa::kAvx2:
-            return {avx2::lightRects, avx2::eyeSetup, avx2::tallRowCells};
+            return {avx2::lightRects, avx2::eyeSetup, avx2::rowCells};
         case KernelIsa::kAvx512:
-            return {avx512::lightRects, avx512::eyeSetup, avx512::tallRowCells};
+            return {avx512::lightRects, avx512::eyeSetup, avx512::rowCells};
     }
-    return {scalar::lightRects, scalar::eyeSetup, scalar::tallRowCells};
+    return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells};
 #endif
 }
 

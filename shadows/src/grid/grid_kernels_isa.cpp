@@ -27,6 +27,9 @@ namespace gnomon::detail::GNOMON_ISA {
 // Before the rect step, which calls it.
 #include "grid/light_setup_kernel.inl"
 
+// The rows of a grid's rectangle narrowed to its triangle, for the stored rows below and on
+// their own (rowCells).
+#include "grid/row_cells.inl"
 // Before the rect step, which calls it.
 #include "grid/face_rows_kernel.inl"
 
@@ -36,10 +39,10 @@ void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end) {
     lightRectRows<GNOMON_ISA_LANES>(job, begin, end);
 }
 
-void tallRowCells(const FaceTriangle& triangle, std::uint32_t x0, std::uint32_t x1,
-                  std::uint32_t resolution, std::uint32_t first, std::uint32_t count,
-                  std::uint32_t* cells) {
-    tallRowCellsRows<GNOMON_ISA_LANES>(triangle, x0, x1, resolution, first, count, cells);
+void rowCells(const RowTriangle& triangle, std::uint32_t x0, std::uint32_t x1,
+              std::uint32_t resolution, std::uint32_t first, std::uint32_t count,
+              std::uint32_t* cells) {
+    rowCellsRows<GNOMON_ISA_LANES>(triangle, x0, x1, resolution, first, count, cells);
 }
 
 std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end, Box& receivers) {

@@ -129,7 +129,7 @@ bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& schedul
                 for (std::uint32_t y = r.y0; y <= y1; y += kTallRowBatch) {
                     const std::uint32_t n = std::min(kTallRowBatch, y1 + 1u - y);
                     std::uint32_t cells[kTallRowBatch];
-                    kernels.tallRowCells(rows.triangle, r.x0, r.x1, res, y, n, cells);
+                    kernels.rowCells(rows.triangle, r.x0, r.x1, res, y, n, cells);
                     for (std::uint32_t k = 0; k < n; ++k) {
                         const std::uint32_t c0 = cells[k] & 0xFFFFu, c1 = cells[k] >> 16;
                         if (c0 <= c1) sink(face + (y + k) * res + r.x0 + c0, c1 - c0 + 1u);
