@@ -8,7 +8,9 @@
 // light sees from behind (front-face culling), two-sided meshes both sides. Each cell stores a
 // lower bound of the light-space depth (along the light) of its triangles: a point at or above
 // it cannot be blocked. Cells list their triangles upstream first when they are large against
-// the cells (grid/distance_order.h), so a shadow batch can stop early, as a point light's.
+// the cells (grid/distance_order.h), so a shadow batch can stop early, as a point light's. A
+// triangle's rectangle of 64 cells or more lists, per row, only the cells its projection
+// reaches (grid/row_cells.inl).
 
 #include <cstdint>
 #include <span>
