@@ -49,47 +49,75 @@ bool meets(std::uint32_t i, std::uint32_t j, std::uint32_t res, int sx, int sy) 
     return x1 >= -a && y1 >= -a && std::max(x0, -a) + std::max(y0, -a) <= 0.0;
 }
 
-TEST(FaceRows, ListExactlyTheCellsTheTriangleMeets) {
+// The vertices (u, v) of the triangle mirrored by (sx, sy).
+struct Mirrored {
+    float u[3], v[3];
+};
+Mirrored mirrored(int sx, int sy) {
+    const float a = float(kA);
+    return {{-a * sx, a * sx, -a * sx}, {-a * sy, -a * sy, a * sy}};
+}
+
+// Calls check(sx, sy, res, kernels, where) for the four mirror images, three resolutions and
+// every kernel width this CPU runs.
+template <class Check>
+void forEachCase(const std::string& grid, Check&& check) {
     const detail::KernelIsa widest = detail::detectKernelIsa();
     for (int sx : {1, -1})
-        for (int sy : {1, -1}) {
-            const float a = float(kA);
-            const glm::vec3 positions[3] = {
-                {-a * sx, -a * sy, 1.0f}, {a * sx, -a * sy, 1.0f}, {-a * sx, a * sy, 1.0f}};
-            TriangleInput input;
-            input.positions = positions;
-            input.count = 1;  // no flags: open, both sides inserted
-            Light light;
-            light.type = LightType::kPoint;
-            light.position = glm::vec3(0.0f);
+        for (int sy : {1, -1})
             for (std::uint32_t res : {8u, 32u, 200u})
                 for (detail::KernelIsa isa :
                      {detail::KernelIsa::kScalar, detail::KernelIsa::kSse2,
                       detail::KernelIsa::kAvx2, detail::KernelIsa::kAvx512}) {
                     if (isa > widest) continue;
-                    const detail::GridKernels kernels = detail::gridKernelsFor(isa);
-                    SerialScheduler serial;
-                    detail::LightGrid grid;
-                    ASSERT_TRUE(grid.build(input, light, res, serial,
-                                           detail::BinSort::kMaxReferences, &kernels));
                     const std::string where =
-                        "mirror (" + std::to_string(sx) + ", " + std::to_string(sy) +
+                        grid + ", mirror (" + std::to_string(sx) + ", " + std::to_string(sy) +
                         ") resolution " + std::to_string(res) + " " + detail::kernelIsaName(isa);
-                    std::uint64_t expected = 0, wrong = 0;
-                    for (std::uint32_t j = 0; j < res; ++j)
-                        for (std::uint32_t i = 0; i < res; ++i) {
-                            const bool want = meets(i, j, res, sx, sy);
-                            const bool listed = grid.cellTriangles(kPlusZ, j * res + i).size() == 1;
-                            expected += want;
-                            if (want != listed && ++wrong <= 5)
-                                ADD_FAILURE() << where << ": cell (" << i << ", " << j << ") "
-                                              << (want ? "not listed" : "listed");
-                        }
-                    // Only face +z: the triangle lies within |x|, |y| < z.
-                    EXPECT_EQ(grid.references(), expected) << where;
-                    EXPECT_EQ(wrong, 0u) << where;
+                    check(sx, sy, res, detail::gridKernelsFor(isa), where);
                 }
+}
+
+// The grid lists the triangle in exactly the cells it meets (listed(i, j) for column i, row
+// j), and nowhere else (its references).
+template <class Listed>
+void expectExactlyTheCellsMet(const std::string& where, std::uint32_t res, int sx, int sy,
+                              std::uint64_t references, Listed&& listed) {
+    std::uint64_t expected = 0, wrong = 0;
+    for (std::uint32_t j = 0; j < res; ++j)
+        for (std::uint32_t i = 0; i < res; ++i) {
+            const bool want = meets(i, j, res, sx, sy);
+            expected += want;
+            if (want != listed(i, j) && ++wrong <= 5)
+                ADD_FAILURE() << where << ": cell (" << i << ", " << j << ") "
+                              << (want ? "not listed" : "listed");
         }
+    EXPECT_EQ(references, expected) << where;
+    EXPECT_EQ(wrong, 0u) << where;
+}
+
+TEST(FaceRows, ListExactlyTheCellsTheTriangleMeets) {
+    forEachCase("point light", [](int sx, int sy, std::uint32_t res,
+                                  const detail::GridKernels& kernels, const std::string& where) {
+        // On the plane z = 1 face coordinates are (x, y).
+        const Mirrored m = mirrored(sx, sy);
+        const glm::vec3 positions[3] = {
+            {m.u[0], m.v[0], 1.0f}, {m.u[1], m.v[1], 1.0f}, {m.u[2], m.v[2], 1.0f}};
+        TriangleInput input;
+        input.positions = positions;
+        input.count = 1;  // no flags: open, both sides inserted
+        Light light;
+        light.type = LightType::kPoint;
+        light.position = glm::vec3(0.0f);
+        SerialScheduler serial;
+        detail::LightGrid grid;
+        ASSERT_TRUE(
+            grid.build(input, light, res, serial, detail::BinSort::kMaxReferences, &kernels));
+        // Only face +z holds it: the triangle lies within |x|, |y| < z.
+        expectExactlyTheCellsMet(where, res, sx, sy, grid.references(),
+                                 [&](std::uint32_t i, std::uint32_t j) {
+                                     return grid.cellTriangles(kPlusZ, j * res + i).size() == 1;
+                                 });
+    });
 }
 
 // The same triangles on a directional light's grid (grid/directional_grid.cpp), whose rows of
@@ -97,53 +125,33 @@ TEST(FaceRows, ListExactlyTheCellsTheTriangleMeets) {
 // down -y, so the grid's axes are u = -z and v = x (its helper axis is x), and receivers over
 // u, v in [-1, 1] at y = 0 give cell coordinates (u + 1) res / 2, (v + 1) res / 2: the face's.
 TEST(FaceRows, DirectionalGridListsExactlyTheCellsTheTriangleMeets) {
-    const detail::KernelIsa widest = detail::detectKernelIsa();
-    detail::Box receivers;
-    receivers.extend(glm::vec3(-1.0f, 0.0f, -1.0f));
-    receivers.extend(glm::vec3(1.0f, 0.0f, 1.0f));
-    for (int sx : {1, -1})
-        for (int sy : {1, -1}) {
-            // (u, v) = (-a sx, -a sy), (a sx, -a sy), (-a sx, a sy) at y = 1, above the receivers.
-            const float a = float(kA);
-            auto at = [](float u, float v) { return glm::vec3(v, 1.0f, -u); };
-            const glm::vec3 positions[3] = {at(-a * sx, -a * sy), at(a * sx, -a * sy),
-                                            at(-a * sx, a * sy)};
-            TriangleInput input;
-            input.positions = positions;
-            input.count = 1;
-            Light light;
-            light.type = LightType::kDirectional;
-            light.direction = glm::vec3(0.0f, -1.0f, 0.0f);
-            for (std::uint32_t res : {8u, 32u, 200u})
-                for (detail::KernelIsa isa :
-                     {detail::KernelIsa::kScalar, detail::KernelIsa::kSse2,
-                      detail::KernelIsa::kAvx2, detail::KernelIsa::kAvx512}) {
-                    if (isa > widest) continue;
-                    const detail::GridKernels kernels = detail::gridKernelsFor(isa);
-                    SerialScheduler serial;
-                    detail::DirectionalGrid grid;
-                    ASSERT_TRUE(grid.build(input, light, receivers, res, serial,
-                                           detail::BinSort::kMaxReferences, &kernels));
-                    ASSERT_EQ(grid.resolution(), res);
-                    ASSERT_FLOAT_EQ(grid.axisU().z, -1.0f);
-                    ASSERT_FLOAT_EQ(grid.axisV().x, 1.0f);
-                    const std::string where =
-                        "sun, mirror (" + std::to_string(sx) + ", " + std::to_string(sy) +
-                        ") resolution " + std::to_string(res) + " " + detail::kernelIsaName(isa);
-                    std::uint64_t expected = 0, wrong = 0;
-                    for (std::uint32_t j = 0; j < res; ++j)
-                        for (std::uint32_t i = 0; i < res; ++i) {
-                            const bool want = meets(i, j, res, sx, sy);
-                            const bool listed = grid.cellTriangles(j * res + i).size() == 1;
-                            expected += want;
-                            if (want != listed && ++wrong <= 5)
-                                ADD_FAILURE() << where << ": cell (" << i << ", " << j << ") "
-                                              << (want ? "not listed" : "listed");
-                        }
-                    EXPECT_EQ(grid.references(), expected) << where;
-                    EXPECT_EQ(wrong, 0u) << where;
-                }
-        }
+    forEachCase("sun", [](int sx, int sy, std::uint32_t res, const detail::GridKernels& kernels,
+                          const std::string& where) {
+        // At y = 1, above the receivers: u = -z, v = x.
+        const Mirrored m = mirrored(sx, sy);
+        const glm::vec3 positions[3] = {
+            {m.v[0], 1.0f, -m.u[0]}, {m.v[1], 1.0f, -m.u[1]}, {m.v[2], 1.0f, -m.u[2]}};
+        TriangleInput input;
+        input.positions = positions;
+        input.count = 1;
+        Light light;
+        light.type = LightType::kDirectional;
+        light.direction = glm::vec3(0.0f, -1.0f, 0.0f);
+        detail::Box receivers;
+        receivers.extend(glm::vec3(-1.0f, 0.0f, -1.0f));
+        receivers.extend(glm::vec3(1.0f, 0.0f, 1.0f));
+        SerialScheduler serial;
+        detail::DirectionalGrid grid;
+        ASSERT_TRUE(grid.build(input, light, receivers, res, serial,
+                               detail::BinSort::kMaxReferences, &kernels));
+        ASSERT_EQ(grid.resolution(), res);
+        ASSERT_FLOAT_EQ(grid.axisU().z, -1.0f);
+        ASSERT_FLOAT_EQ(grid.axisV().x, 1.0f);
+        expectExactlyTheCellsMet(where, res, sx, sy, grid.references(),
+                                 [&](std::uint32_t i, std::uint32_t j) {
+                                     return grid.cellTriangles(j * res + i).size() == 1;
+                                 });
+    });
 }
 
 }  // namespace
