@@ -5,20 +5,6 @@
 // stored here). The same operations either way, so a tall triangle's rows are what the setup
 // would have stored.
 
-// The light grid's margin for vertices x, y in cells. The rectangle grows by
-// kBoundsGrowth x (extent + |u|) in face units u, which is kBoundsGrowth x res x
-// (1 + |u| / extent) / 2 in cells, at most kBoundsGrowth x (res + |x|) since
-// |x| >= res x (|u| / extent - 1) / 2. Eight times that is four times the growth.
-template <int N>
-typename Simd<N>::F rowsMargin(const typename Simd<N>::F (&x)[3], const typename Simd<N>::F (&y)[3],
-                               std::uint32_t res) {
-    using S = Simd<N>;
-    typename S::F reach = S::splat(0.0f);
-    for (int j = 0; j < 3; ++j)
-        reach = S::maxNum(reach, S::maxNum(S::abs(x[j]), S::abs(y[j])));
-    return (8.0f * kBoundsGrowth) * (float(res) + reach);
-}
-
 // The narrowed rows of the lanes in `narrow` on their face `face`, from the vertices projected
 // onto it (face units) and its rectangle [x0, x1] x [y0, y1]; flags that face's rectangle. Lanes
 // whose projection reaches beyond 2^24 cells keep the whole rectangle: such a triangle spans
@@ -41,7 +27,12 @@ void faceRowsLanes(const LightRectJob& job, std::size_t first, typename Simd<N>:
     }
     narrow &= reach <= 16777216.0f;
     if (!S::any(narrow)) return;
-    const RowTriangleLanes<N> p = rowTriangleLanes<N>(x, y, rowsMargin<N>(x, y, job.resolution));
+    // The rectangle grows by kBoundsGrowth x (extent + |u|) in face units u, which is
+    // kBoundsGrowth x res x (1 + |u| / extent) / 2 in cells, at most kBoundsGrowth x (res + |x|)
+    // since |x| >= res x (|u| / extent - 1) / 2. The margin is eight times that: four times the
+    // growth.
+    const F margin = (8.0f * kBoundsGrowth) * (res + reach);
+    const RowTriangleLanes<N> p = rowTriangleLanes<N>(x, y, margin);
 
     const I rows = y1 - y0 + 1;
     const I tall = I(rows > std::int32_t(FaceRows::kInlineRows)) |
