@@ -27,8 +27,6 @@ constexpr float kDepthRounding = 1e-6f;
 // -0.87 ms; from 4, +1.3 ms on the courtyard.
 constexpr std::uint32_t kNarrowedRows = 0x80000000u;
 constexpr std::uint32_t kNarrowedRowsArea = 64;
-// Rows computed per kernel call.
-constexpr std::uint32_t kRowBatch = 64;
 // The rows' margin in cells, relative to the grid's resolution and the coordinates' reach in
 // cells (as for the light grids, grid/face_rows.h): it covers the rounding of the cell mapping
 // (x - lo) * scale, of the rows' interpolation and of the shadow kernel's edge functions, each a
@@ -212,15 +210,7 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
             std::max((reachU + std::fabs(minU_)) * scaleU_, (reachV + std::fabs(minV_)) * scaleV_);
         if (!(reach <= 16777216.0f)) return false;
         t.margin = kRowsMargin * (float(res) + reach);
-        std::uint32_t cells[kRowBatch];
-        for (std::uint32_t y = r[1]; y <= y1; y += kRowBatch) {
-            const std::uint32_t n = std::min(kRowBatch, y1 + 1u - y);
-            kernels.rowCells(t, r[0], r[2], res, y, n, cells);
-            for (std::uint32_t k = 0; k < n; ++k) {
-                const std::uint32_t first = cells[k] & 0xFFFFu, last = cells[k] >> 16;
-                if (first <= last) sink((y + k) * res + r[0] + first, last - first + 1);
-            }
-        }
+        sinkNarrowedRows(kernels, t, r[0], r[2], r[1], y1, res, 0, sink);
         return true;
     };
     cellMin_.resize(cellCount());

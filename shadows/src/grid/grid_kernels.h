@@ -77,6 +77,26 @@ GNOMON_DECLARE_GRID_KERNELS(avx2)
 GNOMON_DECLARE_GRID_KERNELS(avx512)
 #undef GNOMON_DECLARE_GRID_KERNELS
 
+/// Hands sink(firstCell, count) the runs of rows [y0, y1] of a rectangle of columns [x0, x1]
+/// narrowed to `triangle` (GridKernels::rowCells, 64 rows a call), where column x of row y is
+/// cell rowStart + y * resolution + x.
+template <class Sink>
+void sinkNarrowedRows(const GridKernels& kernels, const RowTriangle& triangle, std::uint32_t x0,
+                      std::uint32_t x1, std::uint32_t y0, std::uint32_t y1,
+                      std::uint32_t resolution, std::uint32_t rowStart, Sink&& sink) {
+    constexpr std::uint32_t kBatch = 64;
+    std::uint32_t cells[kBatch];
+    for (std::uint32_t y = y0; y <= y1; y += kBatch) {
+        const std::uint32_t n = y1 + 1u - y < kBatch ? y1 + 1u - y : kBatch;
+        kernels.rowCells(triangle, x0, x1, resolution, y, n, cells);
+        for (std::uint32_t k = 0; k < n; ++k) {
+            const std::uint32_t first = cells[k] & 0xFFFFu, last = cells[k] >> 16;
+            if (first <= last)
+                sink(rowStart + (y + k) * resolution + x0 + first, last - first + 1u);
+        }
+    }
+}
+
 /// Positions are gathered with 32-bit indices relative to the group's first triangle, so any
 /// triangle count works; the limit is only that of TriangleInput (2^31 - 1).
 inline GridKernels gridKernelsFor(KernelIsa isa) {

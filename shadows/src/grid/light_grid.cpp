@@ -13,8 +13,6 @@ namespace gnomon::detail {
 namespace {
 
 constexpr std::size_t kSetupGrain = 512;
-// Rows of a tall narrowed rectangle computed per kernel call (grid/face_rows.h).
-constexpr std::uint32_t kTallRowBatch = 64;
 // Face coordinates (u, v, depth) of a light-relative vector. For the cube the components are
 // selected, not computed, so a direction on a face edge has |u| == depth exactly.
 glm::vec3 toFace(const LightFace& f, bool cube, std::uint32_t faceIndex, const glm::vec3& q) {
@@ -126,15 +124,7 @@ bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& schedul
                     }
                     continue;
                 }
-                for (std::uint32_t y = r.y0; y <= y1; y += kTallRowBatch) {
-                    const std::uint32_t n = std::min(kTallRowBatch, y1 + 1u - y);
-                    std::uint32_t cells[kTallRowBatch];
-                    kernels.rowCells(rows.triangle, r.x0, r.x1, res, y, n, cells);
-                    for (std::uint32_t k = 0; k < n; ++k) {
-                        const std::uint32_t c0 = cells[k] & 0xFFFFu, c1 = cells[k] >> 16;
-                        if (c0 <= c1) sink(face + (y + k) * res + r.x0 + c0, c1 - c0 + 1u);
-                    }
-                }
+                sinkNarrowedRows(kernels, rows.triangle, r.x0, r.x1, r.y0, y1, res, face, sink);
             }
         },
         // The per-cell lower bound of paper 5.2, as each band of lists is finished. The
