@@ -35,13 +35,17 @@ struct RowTriangle {
 
 /// The narrowed rows of the one face whose rectangle has FaceRect::kNarrowed set.
 struct FaceRows {
-    /// Rectangles at most this many rows high and 255 cells wide store their rows' cells (99.6%
-    /// of the courtyard's narrowed triangles, 86% of Sponza's); others store the projected
-    /// triangle, whose rows the kernel computes as the bin sort asks for them.
-    static constexpr std::uint32_t kInlineRows = 14;
+    /// Rectangles at most this many rows high and 255 cells wide store their rows' cells
+    /// (99.98% of the courtyard's narrowed rectangles are at most 16 rows high, 94.6% of
+    /// Sponza's); others store the projected triangle, whose rows the kernel computes as the bin
+    /// sort asks for them.
+    static constexpr std::uint32_t kInlineRows = 16;
     static constexpr std::uint32_t kInlineWidth = 255;
+    /// Whether a narrowed rectangle of `rows` x `width` cells stores its rows' cells.
+    static constexpr bool storesCells(std::uint32_t rows, std::uint32_t width) {
+        return rows <= kInlineRows && width <= kInlineWidth;
+    }
 
-    std::uint8_t tall = 0;  // whether `triangle` holds the rows instead of `cells`
     union {
         // Per row from the rectangle's first, its cells as offsets [first, last] from the
         // rectangle's x0; first > last where the row has none.

@@ -35,6 +35,7 @@ void faceRowsLanes(const LightRectJob& job, std::size_t first, typename Simd<N>:
     const RowTriangleLanes<N> p = rowTriangleLanes<N>(x, y, margin);
 
     const I rows = y1 - y0 + 1;
+    // FaceRows::storesCells, per lane.
     const I tall = I(rows > std::int32_t(FaceRows::kInlineRows)) |
                    I(x1 - x0 >= std::int32_t(FaceRows::kInlineWidth));
     const I inlined = S::andNot(tall, narrow);
@@ -55,8 +56,7 @@ void faceRowsLanes(const LightRectJob& job, std::size_t first, typename Simd<N>:
         const std::size_t t = first + std::size_t(i);
         job.rects[t * LightGrid::kMaxFaces + S::lane(U(face), i)].y1 |= FaceRect::kNarrowed;
         FaceRows& out = job.faceRows[t];
-        out.tall = S::lane(U(tall), i) ? 1 : 0;
-        if (out.tall) {
+        if (S::lane(U(tall), i)) {
             for (int j = 0; j < 3; ++j) {
                 out.triangle.x[j] = S::lane(x[j], i);
                 out.triangle.y[j] = S::lane(y[j], i);

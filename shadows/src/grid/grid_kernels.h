@@ -32,7 +32,7 @@ struct LightRectJob {
     std::uint32_t* refCount = nullptr;  // per triangle; 0 when it is not inserted
     LightTriangle* setup = nullptr;     // per triangle; written for inserted ones
     float* minDistance = nullptr;       // per triangle; written for inserted ones
-    FaceRows* faceRows = nullptr;       // per triangle; written for every one
+    FaceRows* faceRows = nullptr;       // per triangle; written for narrowed ones
 };
 
 /// The eye grid's setup step (grid/eye_setup_kernel.inl).

@@ -117,7 +117,7 @@ bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& schedul
                     continue;
                 }
                 const FaceRows& rows = faceRows_[i];
-                if (!rows.tall) {
+                if (FaceRows::storesCells(y1 - r.y0 + 1u, r.x1 - r.x0 + 1u)) {
                     for (std::uint32_t y = r.y0; y <= y1; ++y) {
                         const std::uint8_t* c = rows.cells[y - r.y0];
                         if (c[0] <= c[1]) sink(face + y * res + r.x0 + c[0], c[1] - c[0] + 1u);
