@@ -53,9 +53,16 @@ struct GridShape {
 /// The bound for one frame rendered by a fresh ShadowSystem, whose references total
 /// `eyeRefs` in the eye grid and `lightRefs` over all light grids.
 std::size_t gridBound(const GridShape& g, std::size_t eyeRefs, std::size_t lightRefs) {
-    std::size_t bytes = g.triangles * (sizeof(detail::EyeTriangle) + 4 + sizeof(detail::TileSpan)) +
-                        (8 + sizeof(detail::Box)) * g.workers +
-                        binSortBound(g.tiles, eyeRefs, g.triangles);
+    // The distance order (grid/distance_order.h) of a grid: an id per triangle with headroom
+    // and one count per key (the eye grid's when its tiles are depth-ordered, a point, spot or
+    // directional light's when its lists are).
+    const std::size_t order = 4 * (g.triangles + g.triangles / 2) +
+                              4 * ((std::size_t(1) << (32 - detail::kDistanceKeyShift)) + 1);
+    // Eye grid: setup, reference count, tile span and depth bound per triangle.
+    std::size_t bytes =
+        g.triangles * (sizeof(detail::EyeTriangle) + 4 + sizeof(detail::TileSpan) + 4) +
+        (sizeof(detail::EyeSetupCounts) + sizeof(detail::Box)) * g.workers +
+        binSortBound(g.tiles, eyeRefs, g.triangles) + order;
     // Light references are summed over the grids; the per-reference cost is linear, so all of
     // them may be charged to one grid's BinSort (the others get only their fixed part): the one
     // with the most cells, whose bands are widest and so the last to pack (the largest cost).
@@ -70,10 +77,6 @@ std::size_t gridBound(const GridShape& g, std::size_t eyeRefs, std::size_t light
         charged = true;
         return lightRefs;
     };
-    // The distance order (grid/distance_order.h) of a point, spot or directional light's grid:
-    // an id per triangle with headroom and one count per key.
-    const std::size_t order = 4 * (g.triangles + g.triangles / 2) +
-                              4 * ((std::size_t(1) << (32 - detail::kDistanceKeyShift)) + 1);
     for (std::size_t cells : g.lightCells) {
         // Setup, face rectangles, narrowed rows, reference count and the packed distance bound.
         const std::size_t perTriangle = sizeof(detail::LightTriangle) +

@@ -1,7 +1,9 @@
 // Test 3a: the eye grid's tile lists hold every triangle any pixel ray of the tile crosses
-// (not only the nearest; closed triangles only from the front), in ascending order. Grids are
-// built with the widest setup kernel this CPU runs, as frames are, and every kernel width must
-// produce what the one-lane kernel produces.
+// (not only the nearest; closed triangles only from the front), in ascending order or, in a
+// depth-ordered grid, by ascending key of their depth bounds. Grids are built with the widest
+// setup kernel this CPU runs, as frames are, and every kernel width must produce what the
+// one-lane kernel produces. The depth bounds the tile pass culls with are checked against
+// every depth the eye kernel computes.
 
 #include <algorithm>
 #include <cstdio>
@@ -13,6 +15,8 @@
 #include <gtest/gtest.h>
 
 #include "brute_force_tracer.h"
+#include "grid/distance_order.h"
+#include "grid/eye_depth_bound.h"
 #include "grid/eye_grid.h"
 #include "grid/eye_view.h"
 #include "grid/grid_kernels.h"
@@ -84,20 +88,29 @@ TEST_P(EyeGridInvariant, EveryCrossedTriangleIsListedInItsTile) {
                 ASSERT_EQ(grid.tileSize(), tileSize);
                 ASSERT_EQ(grid.tilesX(), (kW + tileSize - 1) / tileSize);
                 ASSERT_EQ(grid.tilesY(), (kH + tileSize - 1) / tileSize);
+                std::vector<std::vector<std::uint32_t>> sorted(grid.tileCount());
                 for (std::uint32_t t = 0; t < grid.tileCount(); ++t) {
                     const auto list = grid.tileTriangles(t);
                     for (std::size_t k = 0; k < list.size(); ++k) {
                         ASSERT_LT(list[k], scene.triangleCount());
-                        if (k > 0) {
-                            ASSERT_LT(list[k - 1], list[k]) << "tile " << t << " not ascending";
+                        if (k == 0) continue;
+                        const std::uint32_t a = list[k - 1], b = list[k];
+                        if (!grid.depthOrdered()) {
+                            ASSERT_LT(a, b) << "tile " << t << " not ascending";
+                            continue;
                         }
+                        const std::uint32_t ka = detail::distanceKey(grid.depthBound(a));
+                        const std::uint32_t kb = detail::distanceKey(grid.depthBound(b));
+                        ASSERT_TRUE(ka < kb || (ka == kb && a < b))
+                            << "tile " << t << " not in depth order at " << k;
                     }
+                    sorted[t].assign(list.begin(), list.end());
+                    std::sort(sorted[t].begin(), sorted[t].end());
                 }
                 std::size_t edgeTies = 0, missing = 0;
                 for (std::uint32_t y = 0; y < kH; ++y)
                     for (std::uint32_t x = 0; x < kW; ++x) {
-                        const auto list =
-                            grid.tileTriangles((y / tileSize) * grid.tilesX() + x / tileSize);
+                        const auto& list = sorted[(y / tileSize) * grid.tilesX() + x / tileSize];
                         for (const reference::Crossing& c : crossed[std::size_t(y) * kW + x]) {
                             if (std::binary_search(list.begin(), list.end(), c.triangle)) continue;
                             if (c.edge < kGridTie) {
@@ -119,6 +132,135 @@ TEST_P(EyeGridInvariant, EveryCrossedTriangleIsListedInItsTile) {
                 EXPECT_EQ(missing, 0u);
             }
         });
+}
+
+// Every depth the eye kernel computes for a listed triangle at a pixel centre of its
+// rectangle, where its plane function is positive, is at least the triangle's depth bound
+// (grid/eye_depth_bound.h): the condition under which culling by the bound is exact. The
+// depths are the one-lane kernel's expression, evaluated at every pixel centre of the
+// rectangle (inside the triangle or not, so many more than its hits), at several tile sizes
+// (the bound is per rectangle, whatever the tiles), with the eye also inside the first
+// triangle's plane (planes near zero: depths far from the geometry's).
+TEST_P(EyeGridInvariant, NoComputedDepthLiesBelowTheDepthBound) {
+    const TestScene scene = generatedScene(GetParam());
+    SerialScheduler serial;
+    std::vector<Camera> views = scene.views;
+    Camera inPlane = scene.views[0];
+    inPlane.eye = scene.positions[0] * 0.5f + scene.positions[1] * 0.5f;
+    inPlane.target = scene.positions[2];
+    views.push_back(inPlane);
+    std::size_t checked = 0, tight = 0;
+    for (Camera cam : views) {
+        cam.width = 161;
+        cam.height = 97;
+        detail::EyeView eyeView;
+        if (!detail::makeEyeView(cam, eyeView)) continue;
+        const detail::GridKernels kernels = detail::gridKernelsFor(detail::detectKernelIsa());
+        detail::EyeGrid grid;
+        grid.build(scene.input(), eyeView, 16, serial, detail::BinSort::kMaxReferences, &kernels);
+        for (std::uint32_t id = 0; id < scene.triangleCount(); ++id) {
+            if (!grid.listed(id)) continue;
+            const detail::EyeTriangle& et = grid.triangle(id);
+            const float bound = grid.depthBound(id);
+            ASSERT_FALSE(bound != bound) << scene.name << " triangle " << id << ": NaN bound";
+            float nearest = INFINITY;
+            for (std::int32_t y = et.y0; y <= et.y1; ++y)
+                for (std::int32_t x = et.x0; x <= et.x1; ++x) {
+                    const float px = float(x) + 0.5f, py = float(y) + 0.5f;
+                    const float plane = detail::eyePlaneAt(et, px, py);
+                    if (!(plane > 0.0f)) continue;
+                    const float t = et.det / plane;
+                    ++checked;
+                    nearest = std::min(nearest, t);
+                    ASSERT_GE(t, bound) << scene.name << " triangle " << id << " pixel (" << x
+                                        << ", " << y << "): depth " << t << " below the bound";
+                }
+            // The bound is of use only when it is close: within 1e-3 of the nearest depth for
+            // triangles not seen nearly edge-on.
+            if (nearest < INFINITY && bound >= 0.999f * nearest) ++tight;
+        }
+    }
+    std::printf(
+        "[eye depth bound] %s: %zu depths checked, %zu triangles with a bound within "
+        "1e-3\n",
+        scene.name.c_str(), checked, tight);
+    EXPECT_GT(checked, 0u);
+    EXPECT_GT(tight, 0u);
+}
+
+// The same for plane functions of random coefficients: constant terms of either sign from
+// 1e-3 to 1e3, slopes from a fraction of an ulp of it per pixel (nearly constant planes, where
+// rounding is all there is) to many times it (planes that cross zero inside the rectangle),
+// rectangles anywhere in a 1920 x 1200 image. Where no term cancels (the plane is at least
+// half the terms' magnitude), the bound must also be within a few ulps of the nearest depth
+// (a loose bound would be exact but cull nothing).
+TEST(EyeDepthBound, HoldsForAnyCoefficients) {
+    std::uint32_t state = 12345;
+    auto next = [&] {
+        state = state * 1664525u + 1013904223u;
+        return float(state >> 8) / float(1u << 24);  // [0, 1)
+    };
+    auto signedMagnitude = [&](float lo, float hi) {
+        const float m = lo * std::pow(hi / lo, next());
+        return next() < 0.5f ? -m : m;
+    };
+    std::size_t checked = 0, tight = 0;
+    for (int trial = 0; trial < 600; ++trial) {
+        detail::EyeTriangle et{};
+        et.c0[3] = signedMagnitude(1e-3f, 1e3f);
+        const float perPixel = std::fabs(et.c0[3]) * signedMagnitude(1e-9f, 1e-1f);
+        et.cx[3] = perPixel * (next() - 0.5f);
+        et.cy[3] = perPixel * (next() - 0.5f);
+        et.det = signedMagnitude(1e-3f, 1e3f);
+        et.det = std::fabs(et.det);
+        const std::int32_t x0 = std::int32_t(next() * 1840.0f), y0 = std::int32_t(next() * 1120.0f);
+        const std::int32_t x1 = x0 + std::int32_t(next() * 80.0f);
+        const std::int32_t y1 = y0 + std::int32_t(next() * 80.0f);
+        const float bound = detail::eyeDepthBound(et, x0, y0, x1, y1);
+        ASSERT_FALSE(bound != bound) << "trial " << trial;
+        float nearest = INFINITY, smallestPlane = INFINITY;
+        for (std::int32_t y = y0; y <= y1; ++y)
+            for (std::int32_t x = x0; x <= x1; ++x) {
+                const float plane = detail::eyePlaneAt(et, float(x) + 0.5f, float(y) + 0.5f);
+                smallestPlane = std::min(smallestPlane, plane);
+                if (!(plane > 0.0f)) continue;
+                const float t = et.det / plane;
+                ++checked;
+                nearest = std::min(nearest, t);
+                ASSERT_GE(t, bound) << "trial " << trial << " pixel (" << x << ", " << y << ")";
+            }
+        // No cancellation: the plane is at least half the terms' magnitude everywhere.
+        const float magnitude = std::fabs(et.c0[3]) + (float(y1) + 0.5f) * std::fabs(et.cy[3]) +
+                                (float(x1) + 0.5f) * std::fabs(et.cx[3]);
+        if (smallestPlane >= 0.5f * magnitude) {
+            EXPECT_GE(bound, (1.0f - 4e-6f) * nearest) << "trial " << trial << ": loose bound";
+            ++tight;
+        }
+    }
+    std::printf(
+        "[eye depth bound] random planes: %zu depths, %zu rectangles checked for a "
+        "close bound\n",
+        checked, tight);
+    EXPECT_GT(checked, 100000u);
+    EXPECT_GT(tight, 100u);
+}
+
+// The scene with deep overdraw is built in depth order at the test resolutions (so the
+// exactness tests of every output run the culling tile pass on it, eye_visibility_test and
+// hard_shadow_test), and the scenes without it keep id order.
+TEST(EyeGridOrder, DeepOverdrawListsNearestFirst) {
+    SerialScheduler serial;
+    for (const std::string& name : generatedSceneNames()) {
+        const TestScene scene = generatedScene(name);
+        Camera cam = scene.views[0];
+        cam.width = 160;
+        cam.height = 120;
+        detail::EyeView eyeView;
+        ASSERT_TRUE(detail::makeEyeView(cam, eyeView));
+        detail::EyeGrid grid;
+        grid.build(scene.input(), eyeView, 64, serial);
+        EXPECT_EQ(grid.depthOrdered(), name == "layers") << name;
+    }
 }
 
 // The receiver box (gathered by the setup step, grown by ReceiverBounds) holds every visible

@@ -21,9 +21,11 @@ namespace {
 
 // Frames 3-7 of the courtyard with `lights`, at 1, 2 and 8 threads, must not allocate. With
 // `ordered`, each frame's light grid must hold 16 or more references per triangle, so it is
-// built and traced in distance order (grid/distance_order.h); `lights` is then one light.
-void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& options,
-                                   bool ordered) {
+// built and traced in distance order (grid/distance_order.h); `lights` is then one light. With
+// `eyeOrdered`, each frame's eye grid must list its tiles nearest first (grid/eye_grid.cpp),
+// which the small image's one-pixel-grown rectangles give.
+void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& options, bool ordered,
+                                   bool eyeOrdered = false) {
     const std::filesystem::path path = sourcePath("assets/courtyard.glb");
     engine::LoadResult loaded = engine::loadScene(path);
     ASSERT_TRUE(loaded.ok) << loaded.error;
@@ -34,8 +36,8 @@ void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& opt
         Camera camera;
         camera.eye = {5.5f, 2.4f, 15.5f};
         camera.target = {-1.0f, 1.8f, -12.0f};
-        camera.width = 333;  // not a multiple of the tile size
-        camera.height = 201;
+        camera.width = eyeOrdered ? 160 : 333;  // not a multiple of the tile size
+        camera.height = eyeOrdered ? 100 : 201;
         std::vector<std::uint8_t> color(camera.width * camera.height * 4);
         std::vector<std::uint8_t> masks(lights.size() * camera.width * camera.height);
         std::vector<float> depth(camera.width * camera.height);
@@ -53,16 +55,21 @@ void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& opt
 
         AllocationCount::begin();
         std::uint64_t fewestRefs = ~std::uint64_t(0);
+        bool eyeAlwaysOrdered = true;
         for (int frame = 3; frame < 8; ++frame) {
             lights[0].position.x = 0.2f * float(frame);  // lights move too
             lights[0].direction.x = 0.3f + 0.01f * float(frame);
             ASSERT_TRUE(loop.runFrame(frame, camera, lights, out, timings).ok());
             fewestRefs = std::min(fewestRefs, timings.module.lightTriangleRefs);
+            eyeAlwaysOrdered &= timings.module.eyeDepthOrdered;
         }
         EXPECT_EQ(AllocationCount::end(), 0u) << "at " << threads << " threads";
         if (ordered) {
             EXPECT_GE(fewestRefs, 16u * loop.triangleCount())
                 << "the light's grid should be distance-ordered";
+        }
+        if (eyeOrdered) {
+            EXPECT_TRUE(eyeAlwaysOrdered) << "the eye grid should be depth-ordered";
         }
         std::printf("[steady state] %u threads: %.1f light references per triangle\n", threads,
                     double(fewestRefs) / double(loop.triangleCount()));
@@ -92,6 +99,14 @@ TEST(SteadyStateFrame, MakesNoHeapAllocationWithDistanceOrderedGrids) {
     sun[0].direction = {0.3f, -1.0f, 0.2f};
     expectNoSteadyStateAllocation(point, options, true);
     expectNoSteadyStateAllocation(sun, options, true);
+}
+
+// The eye grid's distance order and the tile pass's culling reuse their buffers too.
+TEST(SteadyStateFrame, MakesNoHeapAllocationWithADepthOrderedEyeGrid) {
+    if (!kCountsAllocations) GTEST_SKIP() << "sanitizer build: operator new not counted";
+    std::vector<Light> lights(1);
+    lights[0].position = {1.0f, 5.4f, 0.5f};
+    expectNoSteadyStateAllocation(lights, Options{}, false, true);
 }
 
 }  // namespace

@@ -229,6 +229,35 @@ TestScene foliageScene() {
     return s;
 }
 
+// Deep overdraw: large open panels stacked along the view, listed in an order unrelated to
+// their depth, so the eye grid lists its tiles nearest first and the tile pass culls the
+// panels hidden behind nearer ones (trace/eye_tile.cpp). Their rectangles cover the first
+// view's image about 20 times; tilts make neighbouring panels cross, and the second view
+// looks along the stack from the side.
+TestScene layersScene() {
+    TestScene s;
+    s.name = "layers";
+    constexpr int kPanels = 18;
+    for (int k = 0; k < kPanels; ++k) {
+        const int slot = (k * 7) % kPanels;  // 7 is prime to 18: every depth slot once
+        const float z = -6.0f + 0.35f * float(slot);
+        const float sx = 0.9f * std::sin(1.7f * float(k)), sy = 0.6f * std::cos(2.3f * float(k));
+        s.add(transformed(grid({-4.0f, -3.0f, 0.0f}, {8.0f, 0, 0}, {0, 6.0f, 0}, 3, 3),
+                          place({sx, 1.0f + sy, z},
+                                {25.0f * std::sin(0.9f * float(k)),
+                                 30.0f * std::cos(1.3f * float(k)), 10.0f * float(k % 3)})),
+              false);
+    }
+    s.add(transformed(blob(2, 0.2f, 0.7f), place({0.8f, 0.6f, 1.2f}, {}, glm::vec3(0.7f))), true);
+    s.add(grid({-8.0f, -2.5f, -9.0f}, {0, 0, 12}, {16, 0, 0}, 4, 4), false);
+    s.views = {view({0.3f, 1.2f, 6.0f}, {0.0f, 0.9f, -2.0f}, 55.0f),
+               view({5.5f, 2.0f, 3.0f}, {-0.5f, 0.8f, -3.0f}, 60.0f)};
+    s.lights = {pointLight({-2.0f, 4.0f, 4.0f}),
+                spotLight({3.0f, 3.5f, 5.0f}, {-3.0f, -2.5f, -7.0f}, 50.0f),
+                sunLight({0.3f, -0.6f, -1.0f})};
+    return s;
+}
+
 }  // namespace
 
 IndexedMesh icosphere(int level) {
@@ -341,7 +370,7 @@ TriangleInput TestScene::input() const {
 }
 
 std::vector<std::string> generatedSceneNames() {
-    return {"blob", "open_plane", "boxes", "room", "grazing", "cube_edges", "foliage"};
+    return {"blob", "open_plane", "boxes", "room", "grazing", "cube_edges", "foliage", "layers"};
 }
 
 TestScene generatedScene(const std::string& name) {
@@ -352,6 +381,7 @@ TestScene generatedScene(const std::string& name) {
     if (name == "grazing") return grazingScene();
     if (name == "cube_edges") return cubeEdgeScene();
     if (name == "foliage") return foliageScene();
+    if (name == "layers") return layersScene();
     throw std::invalid_argument("unknown test scene: " + name);
 }
 

@@ -71,17 +71,20 @@ struct LightStats {
 
 /// Measurements of one frame. Times are wall-clock milliseconds.
 struct FrameStats {
-    double buildMs = 0.0;                 ///< eye grid and every light grid
-    double eyeMs = 0.0;                   ///< eye rays (share of the tile pass)
-    double shadowMs = 0.0;                ///< shadow rays (share of the tile pass)
-    double shadeMs = 0.0;                 ///< shading and tone mapping (share of the tile pass)
-    double totalMs = 0.0;                 ///< the whole renderFrame call
-    std::uint64_t eyeRays = 0;            ///< one per pixel
-    std::uint64_t shadowQueries = 0;      ///< pixel-light pairs on surfaces
-    std::uint64_t shadowRaysTraced = 0;   ///< queries that needed an any-hit ray
-    std::uint64_t shadowEarlyLit = 0;     ///< queries lit by the cell minimum distance alone
-    std::uint64_t shadowBackFacing = 0;   ///< queries shadowed because the surface faces away
-    std::uint64_t eyeTriangleRefs = 0;    ///< triangle references in the eye grid
+    double buildMs = 0.0;                ///< eye grid and every light grid
+    double eyeMs = 0.0;                  ///< eye rays (share of the tile pass)
+    double shadowMs = 0.0;               ///< shadow rays (share of the tile pass)
+    double shadeMs = 0.0;                ///< shading and tone mapping (share of the tile pass)
+    double totalMs = 0.0;                ///< the whole renderFrame call
+    std::uint64_t eyeRays = 0;           ///< one per pixel
+    std::uint64_t shadowQueries = 0;     ///< pixel-light pairs on surfaces
+    std::uint64_t shadowRaysTraced = 0;  ///< queries that needed an any-hit ray
+    std::uint64_t shadowEarlyLit = 0;    ///< queries lit by the cell minimum distance alone
+    std::uint64_t shadowBackFacing = 0;  ///< queries shadowed because the surface faces away
+    std::uint64_t eyeTriangleRefs = 0;   ///< triangle references in the eye grid
+    /// The eye grid listed its tiles nearest first, and the tile pass culled triangles hidden
+    /// in the tile (deep overdraw: the listed triangles' rectangles cover the image 12 times).
+    bool eyeDepthOrdered = false;
     std::uint64_t lightTriangleRefs = 0;  ///< triangle references in all light grids
     std::uint64_t skippedTriangles = 0;   ///< degenerate or non-finite input triangles
     std::uint64_t alphaTests = 0;         ///< mask lookups by eye rays on alpha-tested triangles

@@ -301,6 +301,7 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     st.eyeRays = std::uint64_t(view_.width) * view_.height;
     st.kernelPath = kernelIsaName(isa_);
     st.eyeTriangleRefs = eyeGrid_.references();
+    st.eyeDepthOrdered = eyeGrid_.depthOrdered();
     st.skippedTriangles = eyeGrid_.skippedTriangles();
     st.gridBytes = eyeGrid_.memoryBytes() + gather_.memoryBytes();
     addLightGridStats(st);

@@ -81,6 +81,8 @@ public:
         return ordered_ ? std::span<const std::uint32_t>(order_) : std::span<const std::uint32_t>();
     }
     bool ordered() const { return ordered_; }
+    /// Not ordered, until the next build.
+    void clear() { ordered_ = false; }
     std::size_t memoryBytes() const {
         return (start_.capacity() + order_.capacity()) * sizeof(std::uint32_t);
     }

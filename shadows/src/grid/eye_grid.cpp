@@ -8,6 +8,14 @@ namespace gnomon::detail {
 namespace {
 
 constexpr std::size_t kSetupGrain = 512;
+// Tiles list their triangles nearest first (grid/distance_order.h) when the listed triangles'
+// pixel rectangles add up to this many times the image; the tile pass then culls (trace/
+// eye_tile.cpp). gnomon-render 1920x1200, 2 threads, interleaved rounds, the same culling
+// against id order: Sponza (rectangles 30 times the image) frame -0.57 ms (eye -1.0, build
+// +0.4 for the order); the courtyard (4.2 times) +0.55 ms (build +0.23, eye +0.23, presumably
+// the setups read out of memory order). 12 lies between the two; no scene between them was
+// measured.
+constexpr double kOrderedDepthComplexity = 12.0;
 
 }  // namespace
 
@@ -22,7 +30,8 @@ bool EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32
     setup_.resize(n);
     refCount_.resize(n);
     tileSpans_.resize(n);
-    workerSkipped_.assign(scheduler.workerCount(), 0);
+    depthBound_.resize(n);
+    workerCounts_.assign(scheduler.workerCount(), EyeSetupCounts{});
     workerBoxes_.assign(scheduler.workerCount(), Box{});
 
     EyeSetupJob job;
@@ -32,30 +41,44 @@ bool EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32
     job.setup = setup_.data();
     job.refCount = refCount_.data();
     job.tileSpans = tileSpans_.data();
+    job.depthBound = depthBound_.data();
     scheduler.parallelFor(n, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t worker) {
         // grid/eye_setup_kernel.inl
-        workerSkipped_[worker] += setupKernels.eyeSetup(job, b, e, workerBoxes_[worker]);
+        const EyeSetupCounts c = setupKernels.eyeSetup(job, b, e, workerBoxes_[worker]);
+        workerCounts_[worker].skipped += c.skipped;
+        workerCounts_[worker].rectPixels += c.rectPixels;
     });
     skipped_ = 0;
-    for (std::uint64_t s : workerSkipped_)
-        skipped_ += s;
+    std::uint64_t rectPixels = 0;
+    for (const EyeSetupCounts& c : workerCounts_) {
+        skipped_ += c.skipped;
+        rectPixels += c.rectPixels;
+    }
     listedBox_ = Box{};
     for (const Box& b : workerBoxes_)
         listedBox_.extend(b);
 
-    return bins_.build(refCount_, tilesX_ * tilesY_, maxReferences, scheduler,
-                       [&](std::size_t i, auto&& sink) {
-                           const TileSpan s = tileSpans_[i];
-                           for (std::uint32_t ty = s.y0; ty <= s.y1; ++ty)
-                               sink(ty * tilesX_ + s.x0, s.x1 - s.x0 + 1u);
-                       });
+    const bool ordered =
+        double(rectPixels) >= kOrderedDepthComplexity * double(view.width) * double(view.height);
+    if (ordered)
+        order_.build(refCount_, depthBound_.data(), 0);
+    else
+        order_.clear();
+    return bins_.build(
+        refCount_, order_.order(), tilesX_ * tilesY_, maxReferences, scheduler,
+        [&](std::size_t i, auto&& sink) {
+            const TileSpan s = tileSpans_[i];
+            for (std::uint32_t ty = s.y0; ty <= s.y1; ++ty)
+                sink(ty * tilesX_ + s.x0, s.x1 - s.x0 + 1u);
+        },
+        [](const BinSort::BandLists&) {});
 }
 
 std::size_t EyeGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(EyeTriangle) + refCount_.capacity() * sizeof(std::uint32_t) +
-           tileSpans_.capacity() * sizeof(TileSpan) +
-           workerSkipped_.capacity() * sizeof(std::uint64_t) +
-           workerBoxes_.capacity() * sizeof(Box) + bins_.memoryBytes();
+           tileSpans_.capacity() * sizeof(TileSpan) + depthBound_.capacity() * sizeof(float) +
+           workerCounts_.capacity() * sizeof(EyeSetupCounts) +
+           workerBoxes_.capacity() * sizeof(Box) + bins_.memoryBytes() + order_.memoryBytes();
 }
 
 }  // namespace gnomon::detail

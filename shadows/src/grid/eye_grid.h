@@ -1,8 +1,11 @@
 #pragma once
-// The eye perspective grid (paper 5.1): screen tiles, no depth splits. Each tile lists, in
-// ascending triangle id, every triangle whose projection (after near-plane clipping) may cover
-// one of the tile's pixel centres. Per listed triangle the build also stores the setup the tile
-// tracer needs: three edge functions that are linear in pixel coordinates, as in a rasterizer.
+// The eye perspective grid (paper 5.1): screen tiles, no depth splits. Each tile lists every
+// triangle whose projection (after near-plane clipping) may cover one of the tile's pixel
+// centres: in ascending triangle id, or nearest first where the view's overdraw is deep, so
+// that the tile pass can stop at the first triangle behind everything the tile holds
+// (trace/eye_tile.cpp). Per listed triangle the build also stores the setup the tile tracer
+// needs, three edge functions that are linear in pixel coordinates as in a rasterizer, and a
+// lower bound of the depths it computes from them (grid/eye_depth_bound.h).
 
 #include <cstdint>
 #include <span>
@@ -14,11 +17,18 @@
 #include "gnomon/task_scheduler.h"
 #include "gnomon/triangle_input.h"
 #include "grid/bin_sort.h"
+#include "grid/distance_order.h"
 #include "grid/eye_view.h"
 
 namespace gnomon::detail {
 
 struct GridKernels;  // grid/grid_kernels.h
+
+/// What the setup of a range of triangles counts (GridKernels::eyeSetup).
+struct EyeSetupCounts {
+    std::uint64_t skipped = 0;     ///< unusable triangles: non-finite or of zero area
+    std::uint64_t rectPixels = 0;  ///< the listed triangles' pixel rectangles, summed
+};
 
 /// Per-triangle setup for eye rays, camera-relative. For the pixel-centre coordinate (px, py)
 /// edge function i is e_i = c0[i] + px * cx[i] + py * cy[i] (i = 3: the plane function); the
@@ -54,10 +64,15 @@ public:
     std::uint32_t tilesX() const { return tilesX_; }
     std::uint32_t tilesY() const { return tilesY_; }
     std::uint32_t tileCount() const { return tilesX_ * tilesY_; }
-    /// Source triangle ids listed in a tile (row-major tile index), ascending.
+    /// Source triangle ids listed in a tile (row-major tile index): ascending, or when
+    /// depthOrdered() by ascending distanceKey of their depth bounds (ids ascending within a key).
     std::span<const std::uint32_t> tileTriangles(std::uint32_t tile) const {
         return bins_.cell(tile);
     }
+    bool depthOrdered() const { return order_.ordered(); }
+    /// At most every depth the eye kernel computes for a listed triangle over its pixel
+    /// rectangle (grid/eye_depth_bound.h).
+    float depthBound(std::uint32_t id) const { return depthBound_[id]; }
     /// True when the triangle is listed in at least one tile this frame.
     bool listed(std::uint32_t id) const { return refCount_[id] != 0; }
     /// Setup of a source triangle; valid only for triangles listed in some tile.
@@ -77,9 +92,11 @@ private:
     std::vector<EyeTriangle> setup_;       // indexed by source triangle id
     std::vector<std::uint32_t> refCount_;  // per source triangle: tiles it is listed in
     std::vector<TileSpan> tileSpans_;      // per source triangle; valid where listed
-    std::vector<std::uint64_t> workerSkipped_;
+    std::vector<float> depthBound_;        // per source triangle; valid where listed
+    std::vector<EyeSetupCounts> workerCounts_;
     std::vector<Box> workerBoxes_;
     Box listedBox_;
+    DistanceOrder order_;
     BinSort bins_;
     std::uint64_t skipped_ = 0;
 };

@@ -11,8 +11,8 @@
 // of its own over every triangle, 0.6 ms of a 1-thread courtyard frame.
 
 template <int N>
-std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_t end,
-                           Box& receivers) {
+EyeSetupCounts eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_t end,
+                            Box& receivers) {
     using S = Simd<N>;
     using F = typename S::F;
     using I = typename S::I;
@@ -40,7 +40,7 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
     F boxMin[3] = {S::splat(INFINITY), S::splat(INFINITY), S::splat(INFINITY)};
     F boxMax[3] = {S::splat(-INFINITY), S::splat(-INFINITY), S::splat(-INFINITY)};
 
-    std::uint64_t skipped = 0;
+    EyeSetupCounts counts;
     for (std::size_t first = begin; first < end; first += N) {
         const int count = end - first < std::size_t(N) ? int(end - first) : N;
         const I valid = lane < count;
@@ -59,7 +59,7 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
         const V3 area = cross(v[1] - v[0], v[2] - v[0]);
         usable &= (I(area.x != 0.0f) | (area.y != 0.0f) | (area.z != 0.0f)) & S::finite(area.x) &
                   S::finite(area.y) & S::finite(area.z);
-        skipped += S::count(S::andNot(usable, valid));
+        counts.skipped += S::count(S::andNot(usable, valid));
 
         const V3 eye{S::splat(view.eye.x), S::splat(view.eye.y), S::splat(view.eye.z)};
         const V3 a = v[0] - eye, b = v[1] - eye, c = v[2] - eye;
@@ -189,6 +189,8 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
             const TileSpan span{std::uint32_t(r.x0) / tile, std::uint32_t(r.y0) / tile,
                                 std::uint32_t(r.x1) / tile, std::uint32_t(r.y1) / tile};
             job.tileSpans[t] = span;
+            job.depthBound[t] = eyeDepthBound(et, r.x0, r.y0, r.x1, r.y1);
+            counts.rectPixels += std::uint64_t(r.x1 - r.x0 + 1) * std::uint64_t(r.y1 - r.y0 + 1);
             job.refCount[t] = (span.x1 - span.x0 + 1u) * (span.y1 - span.y0 + 1u);
         }
 
@@ -243,5 +245,5 @@ std::uint64_t eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size_
         receivers.extend(lo);
         receivers.extend(hi);
     }
-    return skipped;
+    return counts;
 }

@@ -43,6 +43,7 @@ struct EyeSetupJob {
     EyeTriangle* setup = nullptr;       // written for triangles that may be seen
     std::uint32_t* refCount = nullptr;  // tiles per triangle; 0 when it cannot be seen
     TileSpan* tileSpans = nullptr;      // written for triangles listed in some tile
+    float* depthBound = nullptr;        // likewise (grid/eye_depth_bound.h)
 };
 
 struct GridKernels {
@@ -50,10 +51,9 @@ struct GridKernels {
     /// inserted ones (refCount > 0) setup and minDistance.
     void (*lightRects)(const LightRectJob& job, std::size_t begin, std::size_t end);
     /// Triangles [begin, end): refCount and setups, and `receivers` extended by the parts of
-    /// the listed ones inside the frustum of pixel centres; returns how many were unusable
-    /// (non-finite or zero area).
-    std::uint64_t (*eyeSetup)(const EyeSetupJob& job, std::size_t begin, std::size_t end,
-                              Box& receivers);
+    /// the listed ones inside the frustum of pixel centres.
+    EyeSetupCounts (*eyeSetup)(const EyeSetupJob& job, std::size_t begin, std::size_t end,
+                               Box& receivers);
     /// Rows [first, first + count) of a triangle's rectangle of columns [x0, x1] in a grid of
     /// `resolution` rows, narrowed to the triangle (grid/row_cells.inl): cells[k] holds row
     /// first + k's cells as offsets from x0, first | last << 16, first > last where it has none.
@@ -62,14 +62,14 @@ struct GridKernels {
                      std::uint32_t* cells);
 };
 
-#define GNOMON_DECLARE_GRID_KERNELS(isa)                                               \
-    namespace isa {                                                                    \
-    void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end);      \
-    std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end, \
-                           Box& receivers);                                            \
-    void rowCells(const RowTriangle& triangle, std::uint32_t x0, std::uint32_t x1,     \
-                  std::uint32_t resolution, std::uint32_t first, std::uint32_t count,  \
-                  std::uint32_t* cells);                                               \
+#define GNOMON_DECLARE_GRID_KERNELS(isa)                                                \
+    namespace isa {                                                                     \
+    void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end);       \
+    EyeSetupCounts eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end, \
+                            Box& receivers);                                            \
+    void rowCells(const RowTriangle& triangle, std::uint32_t x0, std::uint32_t x1,      \
+                  std::uint32_t resolution, std::uint32_t first, std::uint32_t count,   \
+                  std::uint32_t* cells);                                                \
     }
 GNOMON_DECLARE_GRID_KERNELS(scalar)
 GNOMON_DECLARE_GRID_KERNELS(sse2)

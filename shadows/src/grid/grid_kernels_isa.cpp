@@ -11,6 +11,7 @@
 #include "geometry/frustum_clip.h"
 #include "geometry/min_num.h"
 #include "geometry/plane_rounding.h"
+#include "grid/eye_depth_bound.h"
 #include "grid/eye_pixel_rect.h"
 #include "grid/grid_kernels.h"
 #include "simd/simd_width.h"
@@ -45,7 +46,8 @@ void rowCells(const RowTriangle& triangle, std::uint32_t x0, std::uint32_t x1,
     rowCellsRows<GNOMON_ISA_LANES>(triangle, x0, x1, resolution, first, count, cells);
 }
 
-std::uint64_t eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end, Box& receivers) {
+EyeSetupCounts eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end,
+                        Box& receivers) {
     return eyeSetupRows<GNOMON_ISA_LANES>(job, begin, end, receivers);
 }
 

@@ -64,3 +64,30 @@ void rasterizeRows(const EyeTriangle& et, std::uint32_t id, const TileRect& rect
         }
     }
 }
+
+// The farthest hit the tile's buffers hold (infinity while a pixel has none), the occlusion
+// test's other side (trace/eye_tile.cpp). Rows are `stride` long, a multiple of N, and their
+// columns from w on hold 0 (traceEyeTile), so whole vectors are read. Four maxima in flight:
+// one chain of dependent maxima made the scan cost more than the culling saved.
+template <int N>
+float farthestRows(const float* t, std::uint32_t stride, std::uint32_t h) {
+    using S = Simd<N>;
+    using F = typename S::F;
+    F far[4] = {S::splat(0.0f), S::splat(0.0f), S::splat(0.0f), S::splat(0.0f)};
+    const std::size_t count = std::size_t(stride) * h;
+    std::size_t i = 0;
+    for (; i + 4 * N <= count; i += 4 * N) {
+        for (int k = 0; k < 4; ++k)
+            far[k] = S::max(far[k], S::load(t + i + k * N));
+        // A pixel without a hit so far (the sky of an outdoor view) ends the scan.
+        if (S::any(S::max(S::max(far[0], far[1]), S::max(far[2], far[3])) == INFINITY))
+            return INFINITY;
+    }
+    for (; i < count; i += N)
+        far[0] = S::max(far[0], S::load(t + i));
+    const F all = S::max(S::max(far[0], far[1]), S::max(far[2], far[3]));
+    float m = 0.0f;
+    for (int k = 0; k < N; ++k)
+        m = std::max(m, S::lane(all, k));
+    return m;
+}

@@ -1,9 +1,23 @@
 // Eye rays of one tile in object order, as a tiled Z-buffer would (paper 5.1): for each listed
 // triangle the eye kernel (trace/eye_raster_kernel.inl) tests every pixel centre of its rectangle
-// inside the tile and keeps the nearest hit. Lists are in ascending triangle id and only a
-// strictly nearer hit replaces the current one, so equal distances resolve to the lower id.
+// inside the tile and keeps the nearest hit. Only a strictly nearer hit replaces the current
+// one, so equal distances resolve to the triangle listed first: the lower id, or in a
+// depth-ordered grid the one whose depth bound has the lower key (then the lower id).
 // Alpha-masked triangles take the same kernel with a mask lookup at every nearer hit. The
 // resolve of the hits is a kernel of its own (trace/eye_resolve_kernel.inl).
+//
+// Occlusion culling, in depth-ordered grids (the deep overdraw of grid/eye_grid.cpp): a
+// triangle whose depth bound (grid/eye_depth_bound.h: at most every depth the kernel computes
+// for it) lies beyond the tile's farthest hit cannot be strictly nearer anywhere, so it is
+// skipped, and once a bound's key floor lies beyond it so is the rest of the list. Exact: the
+// hits are those of rasterising every listed triangle. The farthest hit is refreshed every
+// kFarthestInterval rasterised triangles by a scan of the tile that the first pixel without a
+// hit ends. gnomon-render 1920x1200, interleaved rounds, against no culling: Sponza eye -2.5
+// ms of 14.5 at 2 threads (frame -2.2, with +0.53 of build for the order) and -5.1 of 27.6 at
+// 1 thread. In id order the same culling saved 1.5 ms on Sponza and nothing on the courtyard
+// (sky in most tiles), whose scans cost +0.14 ms: grids in id order do not cull. Refreshing
+// every 8 or 16 triangles measured alike, every 4 +0.3 ms on Sponza; a scan with one chain of
+// dependent maxima instead of four cost more than the culling saved.
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +28,11 @@
 #include "trace/tile_tracer.h"
 
 namespace gnomon::detail {
+namespace {
+
+constexpr std::uint32_t kFarthestInterval = 16;
+
+}  // namespace
 
 void traceEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
     const EyeGrid& grid = *frame.eyeGrid;
@@ -21,15 +40,31 @@ void traceEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) 
     const std::uint32_t w = rect.x1 - rect.x0, h = rect.y1 - rect.y0;
     for (std::uint32_t y = 0; y < h; ++y) {
         std::fill_n(s.t.data() + y * stride, w, INFINITY);
+        std::fill_n(s.t.data() + y * stride + w, stride - w, 0.0f);  // read by the scan only
         std::fill_n(s.tri.data() + y * stride, w, kNoTriangle);
     }
     const TriangleInput& in = *frame.triangles;
+    // At least the tile's farthest hit (depths only fall as triangles land); it stays infinite
+    // in a grid in id order.
+    const bool ordered = grid.depthOrdered();
+    float farthest = INFINITY;
+    std::uint32_t sinceFarthest = 0;
     for (const std::uint32_t id : grid.tileTriangles(rect.tile)) {
+        if (ordered) {
+            const float bound = grid.depthBound(id);
+            // Every later entry's bound is at least this one's key floor (grid/distance_order.h).
+            if (distanceFloor(bound) > farthest) break;
+            if (bound > farthest) continue;
+        }
         if (hasAlpha(in, id))
             frame.kernels->eyeRasterAlpha(in, grid.triangle(id), id, rect, stride, s.t.data(),
                                           s.tri.data(), s.alphaTests);
         else
             frame.kernels->eyeRaster(grid.triangle(id), id, rect, stride, s.t.data(), s.tri.data());
+        if (ordered && ++sinceFarthest == kFarthestInterval) {
+            farthest = frame.kernels->eyeFarthest(s.t.data(), stride, h);
+            sinceFarthest = 0;
+        }
     }
 
     frame.kernels->eyeResolve(frame, rect, s);  // trace/eye_resolve_kernel.inl

@@ -19,6 +19,7 @@ namespace gnomon::detail {
     void rasterizeAlphaEyeTriangle(const TriangleInput& in, const EyeTriangle& et,               \
                                    std::uint32_t id, const TileRect& rect, std::uint32_t stride, \
                                    float* t, std::uint32_t* tri, std::uint64_t& lookups);        \
+    float farthestEyeHit(const float* t, std::uint32_t stride, std::uint32_t h);                 \
     void resolveEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s);           \
     void traceLocalShadows(const TileFrame& frame, const TileRect& rect, TileScratch& s,         \
                            std::size_t light, const LightGrid& grid);                            \
@@ -37,9 +38,14 @@ GNOMON_DECLARE_TILE_KERNELS(avx512)
 inline constexpr std::size_t kMaxGatherTriangles = 100'000'000;
 
 inline TileKernels tileKernelsFor(KernelIsa isa) {
-#define GNOMON_TILE_KERNELS(isa)                                                                \
-    TileKernels{isa::rasterizeEyeTriangle, isa::rasterizeAlphaEyeTriangle, isa::resolveEyeTile, \
-                isa::traceLocalShadows,    isa::traceSunShadows,           isa::shadeTile}
+#define GNOMON_TILE_KERNELS(isa)                \
+    TileKernels{isa::rasterizeEyeTriangle,      \
+                isa::rasterizeAlphaEyeTriangle, \
+                isa::farthestEyeHit,            \
+                isa::resolveEyeTile,            \
+                isa::traceLocalShadows,         \
+                isa::traceSunShadows,           \
+                isa::shadeTile}
 #if defined(GNOMON_SCALAR_KERNELS_ONLY)
     (void)isa;
     return GNOMON_TILE_KERNELS(scalar);

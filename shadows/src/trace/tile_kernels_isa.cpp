@@ -41,6 +41,10 @@ void rasterizeAlphaEyeTriangle(const TriangleInput& in, const EyeTriangle& et, s
     rasterizeRows<GNOMON_ISA_LANES, true>(et, id, rect, stride, t, tri, &in, &lookups);
 }
 
+float farthestEyeHit(const float* t, std::uint32_t stride, std::uint32_t h) {
+    return farthestRows<GNOMON_ISA_LANES>(t, stride, h);
+}
+
 void resolveEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
     resolveRows<GNOMON_ISA_LANES>(frame, rect, s);
 }

@@ -79,6 +79,9 @@ struct TileKernels {
     void (*eyeRasterAlpha)(const TriangleInput& in, const EyeTriangle& et, std::uint32_t id,
                            const TileRect& rect, std::uint32_t stride, float* t, std::uint32_t* tri,
                            std::uint64_t& lookups) = nullptr;
+    /// The farthest depth in the tile's hit buffer t (h rows `stride` long, 0 past the tile's
+    /// width): infinity while a pixel has no hit.
+    float (*eyeFarthest)(const float* t, std::uint32_t stride, std::uint32_t h) = nullptr;
     /// Barycentrics, point, normal and error bound of every hit of the tile, and the depth and
     /// triangle-id outputs (trace/eye_resolve_kernel.inl).
     void (*eyeResolve)(const TileFrame& frame, const TileRect& rect, TileScratch& s) = nullptr;
