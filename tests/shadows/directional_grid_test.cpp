@@ -5,6 +5,7 @@
 // within kGridTie of a triangle's edge may be missing (float footprint) and are counted.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -117,6 +118,91 @@ TEST_P(DirectionalGridInvariant, ListsCoverRaysAndBoundDepths) {
         }
     }
     EXPECT_GT(checkedLights, 0u);
+}
+
+// A cell boundary through a vertex: the edge tests (the kernel's expression, per SunTriangle)
+// accept points a few ulps outside a triangle where an edge is long against the ulp that
+// separates the point from the vertex, and such a point beyond the vertex's side of the
+// rectangle lies in the next cell, which must list the triangle too. A sun straight down makes
+// the plane coordinates the world's (pu = -z, pv = x, exactly), and 16 cells over a 16-wide
+// receiver box put the cell boundaries on the integers, where every vertex lies.
+TEST(DirectionalGridRounding, ListsThePointsTheEdgeTestsAcceptAroundVertices) {
+    TestScene scene;
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> coordinate(1, 15);
+    IndexedMesh mesh;
+    for (int i = 0; i < 300; ++i) {
+        const float y = 2.0f + 0.01f * float(i);
+        glm::vec3 v[3];
+        do {  // not edge-on to the sun (the grid does not list those)
+            for (glm::vec3& p : v)
+                p = {float(coordinate(rng)), y, -float(coordinate(rng))};  // pv = x, pu = -z
+        } while ((v[1].x - v[0].x) * (v[2].z - v[0].z) == (v[1].z - v[0].z) * (v[2].x - v[0].x));
+        for (const glm::vec3& p : v) {
+            mesh.positions.push_back(p);
+            mesh.indices.push_back(std::uint32_t(mesh.positions.size() - 1));
+        }
+    }
+    scene.add(mesh, false);
+    Light sun;
+    sun.type = LightType::kDirectional;
+    sun.direction = {0.0f, -1.0f, 0.0f};
+    detail::Box receivers;
+    receivers.extend({0.0f, 0.0f, -16.0f});
+    receivers.extend({16.0f, 1.0f, 0.0f});
+    SerialScheduler serial;
+    const detail::GridKernels kernels = detail::gridKernelsFor(detail::detectKernelIsa());
+    detail::DirectionalGrid grid;
+    ASSERT_TRUE(grid.build(scene.input(), sun, receivers, 16, serial,
+                           detail::BinSort::kMaxReferences, &kernels));
+    ASSERT_EQ(grid.resolution(), 16u);
+    ASSERT_EQ(grid.scaleU(), 1.0f);
+    ASSERT_EQ(grid.scaleV(), 1.0f);
+
+    std::size_t accepted = 0, outside = 0, missing = 0;
+    for (std::uint32_t id = 0; id < scene.triangleCount(); ++id) {
+        const detail::SunTriangle& t = grid.triangle(id);
+        float lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+        for (int v = 0; v < 3; ++v) {
+            const glm::vec3& p = scene.positions[3 * id + v];
+            const float c[2] = {grid.projectU(p), grid.projectV(p)};
+            for (int a = 0; a < 2; ++a) {
+                lo[a] = std::min(lo[a], c[a]);
+                hi[a] = std::max(hi[a], c[a]);
+            }
+        }
+        for (int v = 0; v < 3; ++v) {
+            const glm::vec3& corner = scene.positions[3 * id + v];
+            for (int du = -3; du <= 3; ++du)
+                for (int dv = -3; dv <= 3; ++dv) {
+                    // A point below the triangle, its plane coordinates |du|, |dv| ulps away.
+                    glm::vec3 p(corner.x, 0.5f, corner.z);
+                    for (int k = 0; k < std::abs(dv); ++k)
+                        p.x = std::nextafter(p.x, dv > 0 ? INFINITY : -INFINITY);
+                    for (int k = 0; k < std::abs(du); ++k)
+                        p.z = std::nextafter(p.z, du > 0 ? -INFINITY : INFINITY);
+                    const float pu = grid.projectU(p), pv = grid.projectV(p);
+                    bool inside = true;
+                    for (int e = 0; e < 3; ++e)
+                        inside &= t.du[e] * (pv - t.bv[e]) - t.dv[e] * (pu - t.bu[e]) >= 0.0f;
+                    if (!inside) continue;
+                    ++accepted;
+                    outside += pu < lo[0] || pu > hi[0] || pv < lo[1] || pv > hi[1];
+                    const auto list = grid.cellTriangles(grid.locate(pu, pv));
+                    if (std::find(list.begin(), list.end(), id) != list.end()) continue;
+                    if (++missing <= 5)
+                        ADD_FAILURE() << "triangle " << id << " vertex " << v << " offset (" << du
+                                      << ", " << dv << ") ulps: accepted at (" << pu << ", " << pv
+                                      << ") but not listed in cell " << grid.locate(pu, pv);
+                }
+        }
+    }
+    std::printf(
+        "[directional grid] rounding at vertices: %zu points accepted, %zu of them "
+        "outside their triangle's rectangle of vertices, %zu missing\n",
+        accepted, outside, missing);
+    EXPECT_GT(outside, 0u) << "the edge tests should accept points beyond a vertex";
+    EXPECT_EQ(missing, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Generated, DirectionalGridInvariant,

@@ -11,6 +11,7 @@
 #include "geometry/plane_rounding.h"
 #include "geometry/triangle_setup.h"
 #include "grid/grid_kernels.h"
+#include "grid/light_face_rect.h"
 
 namespace gnomon::detail {
 namespace {
@@ -115,6 +116,7 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
                                   TaskScheduler& scheduler, const GridKernels& kernels) {
     const std::size_t n = input.count;
     const std::uint32_t res = resolution_;
+    const float extentU = maxU - minU_, extentV = maxV - minV_;
     scheduler.parallelFor(n, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t) {
         for (std::size_t i = b; i < e; ++i) {
             refCount_[i] = 0;
@@ -137,10 +139,23 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
             }
             // Entirely downstream of every receiver: it can shadow nothing visible.
             if (depth > maxDepth) continue;
-            const float loU = std::fmin(pu[0], std::fmin(pu[1], pu[2]));
-            const float hiU = std::fmax(pu[0], std::fmax(pu[1], pu[2]));
-            const float loV = std::fmin(pv[0], std::fmin(pv[1], pv[2]));
-            const float hiV = std::fmax(pv[0], std::fmax(pv[1], pv[2]));
+            // Grown as the cube's rectangles are (grid/light_face_rect.h): the kernel's edge
+            // tests accept points a few ulps outside the triangle (a long edge's products
+            // round away the ulp that separates them from a vertex), and where a cell boundary
+            // passes between such a point and the vertex its cell must list the triangle too
+            // (tests/shadows/directional_grid_test.cpp, DirectionalGridRounding).
+            const float loU =
+                std::fmin(pu[0], std::fmin(pu[1], pu[2])) -
+                kBoundsGrowth * (extentU + std::fabs(pu[0]) + std::fabs(pu[1]) + std::fabs(pu[2]));
+            const float hiU =
+                std::fmax(pu[0], std::fmax(pu[1], pu[2])) +
+                kBoundsGrowth * (extentU + std::fabs(pu[0]) + std::fabs(pu[1]) + std::fabs(pu[2]));
+            const float loV =
+                std::fmin(pv[0], std::fmin(pv[1], pv[2])) -
+                kBoundsGrowth * (extentV + std::fabs(pv[0]) + std::fabs(pv[1]) + std::fabs(pv[2]));
+            const float hiV =
+                std::fmax(pv[0], std::fmax(pv[1], pv[2])) +
+                kBoundsGrowth * (extentV + std::fabs(pv[0]) + std::fabs(pv[1]) + std::fabs(pv[2]));
             if (hiU < minU_ || hiV < minV_ || loU > maxU || loV > maxV) continue;
             const float area =
                 (pu[1] - pu[0]) * (pv[2] - pv[0]) - (pv[1] - pv[0]) * (pu[2] - pu[0]);
