@@ -34,6 +34,14 @@ constexpr std::uint32_t kNarrowedRowsArea = 64;
 // few ulps of those magnitudes.
 constexpr float kRowsMargin = 8e-5f;
 
+// The range of three coordinates grown by kBoundsGrowth relative to `extent` and their sizes.
+void grownRange(const float (&c)[3], float extent, float& lo, float& hi) {
+    const float growth =
+        kBoundsGrowth * (extent + std::fabs(c[0]) + std::fabs(c[1]) + std::fabs(c[2]));
+    lo = std::fmin(c[0], std::fmin(c[1], c[2])) - growth;
+    hi = std::fmax(c[0], std::fmax(c[1], c[2])) + growth;
+}
+
 bool lexLess(float au, float av, float bu, float bv) {
     return au != bu ? au < bu : av < bv;
 }
@@ -144,18 +152,9 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
             // round away the ulp that separates them from a vertex), and where a cell boundary
             // passes between such a point and the vertex its cell must list the triangle too
             // (tests/shadows/directional_grid_test.cpp, DirectionalGridRounding).
-            const float loU =
-                std::fmin(pu[0], std::fmin(pu[1], pu[2])) -
-                kBoundsGrowth * (extentU + std::fabs(pu[0]) + std::fabs(pu[1]) + std::fabs(pu[2]));
-            const float hiU =
-                std::fmax(pu[0], std::fmax(pu[1], pu[2])) +
-                kBoundsGrowth * (extentU + std::fabs(pu[0]) + std::fabs(pu[1]) + std::fabs(pu[2]));
-            const float loV =
-                std::fmin(pv[0], std::fmin(pv[1], pv[2])) -
-                kBoundsGrowth * (extentV + std::fabs(pv[0]) + std::fabs(pv[1]) + std::fabs(pv[2]));
-            const float hiV =
-                std::fmax(pv[0], std::fmax(pv[1], pv[2])) +
-                kBoundsGrowth * (extentV + std::fabs(pv[0]) + std::fabs(pv[1]) + std::fabs(pv[2]));
+            float loU, hiU, loV, hiV;
+            grownRange(pu, extentU, loU, hiU);
+            grownRange(pv, extentV, loV, hiV);
             if (hiU < minU_ || hiV < minV_ || loU > maxU || loV > maxV) continue;
             const float area =
                 (pu[1] - pu[0]) * (pv[2] - pv[0]) - (pv[1] - pv[0]) * (pu[2] - pu[0]);
