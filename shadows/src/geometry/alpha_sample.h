@@ -34,7 +34,9 @@ inline bool alphaSolidAt(const TriangleInput& in, std::uint32_t id, float w0, fl
     const float s = w0 + w1 + w2;
     if (!(s != 0.0f)) return true;
     const glm::vec2* uv = in.uvs + 3 * std::size_t(id);
-    const glm::vec2 t = (w0 / s) * uv[0] + (w1 / s) * uv[1] + (w2 / s) * uv[2];
+    const float inv = 1.0f / s;  // one division, not one per weight (trace/alpha_lanes.inl)
+    const glm::vec2 t((w0 * uv[0].x + w1 * uv[1].x + w2 * uv[2].x) * inv,
+                      (w0 * uv[0].y + w1 * uv[1].y + w2 * uv[2].y) * inv);
     return alphaSolid(in.alphaMasks[in.alphaMask[id]], t);
 }
 

@@ -37,11 +37,13 @@ __attribute__((always_inline)) inline typename Simd<N>::I alphaSolidLanes(
     const AlphaMask& mask = *tri.mask;
     const glm::vec2 uv[3] = {tri.uv[0], tri.uv[1], tri.uv[2]};
 
-    // alphaSolidAt's operations in its order: s = (w0 + w1) + w2, then (w0 / s) * uv[0] + ...
+    // alphaSolidAt's operations in its order: s = (w0 + w1) + w2, then the weighted sum of the
+    // uvs times 1 / s. (Three divisions, w_i / s, were 0.3 ms of the courtyard's 13 ms of eye
+    // rays at 1 thread, and 0.15 of its shadow rays.)
     const F s = (w0 + w1) + w2;
-    const F a0 = w0 / s, a1 = w1 / s, a2 = w2 / s;
-    const F u = (a0 * uv[0].x + a1 * uv[1].x) + a2 * uv[2].x;
-    const F v = (a0 * uv[0].y + a1 * uv[1].y) + a2 * uv[2].y;
+    const F inv = 1.0f / s;
+    const F u = ((w0 * uv[0].x + w1 * uv[1].x) + w2 * uv[2].x) * inv;
+    const F v = ((w0 * uv[0].y + w1 * uv[1].y) + w2 * uv[2].y) * inv;
     // Solid without a lookup: s == 0, or a non-finite coordinate (NaN s included).
     const I lookup = test & (s != 0.0f) & S::finite(u) & S::finite(v);
     I solid = S::andNot(lookup, test);
