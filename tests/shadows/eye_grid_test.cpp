@@ -16,8 +16,8 @@
 
 #include "brute_force_tracer.h"
 #include "grid/distance_order.h"
-#include "grid/eye_depth_bound.h"
 #include "grid/eye_grid.h"
+#include "grid/eye_rect_bounds.h"
 #include "grid/eye_view.h"
 #include "grid/grid_kernels.h"
 #include "grid/receiver_bounds.h"
@@ -136,7 +136,7 @@ TEST_P(EyeGridInvariant, EveryCrossedTriangleIsListedInItsTile) {
 
 // Every depth the eye kernel computes for a listed triangle at a pixel centre of its
 // rectangle, where its plane function is positive, is at least the triangle's depth bound
-// (grid/eye_depth_bound.h): the condition under which culling by the bound is exact. The
+// (grid/eye_rect_bounds.h): the condition under which culling by the bound is exact. The
 // depths are the one-lane kernel's expression, evaluated at every pixel centre of the
 // rectangle (inside the triangle or not, so many more than its hits), at several tile sizes
 // (the bound is per rectangle, whatever the tiles), with the eye also inside the first
@@ -191,10 +191,11 @@ TEST_P(EyeGridInvariant, NoComputedDepthLiesBelowTheDepthBound) {
 // The same for plane functions of random coefficients: constant terms of either sign from
 // 1e-3 to 1e3, slopes from a fraction of an ulp of it per pixel (nearly constant planes, where
 // rounding is all there is) to many times it (planes that cross zero inside the rectangle),
-// rectangles anywhere in a 1920 x 1200 image. Where no term cancels (the plane is at least
-// half the terms' magnitude), the bound must also be within a few ulps of the nearest depth
-// (a loose bound would be exact but cull nothing).
-TEST(EyeDepthBound, HoldsForAnyCoefficients) {
+// rectangles anywhere in a 1920 x 1200 image. Edge functions of the same kind check the edge
+// test: an edge excludes the rectangle exactly when no pixel centre passes it. Where no term
+// cancels (the plane is at least half the terms' magnitude), the bound must also be within a few
+// ulps of the nearest depth (a loose bound would be exact but cull nothing).
+TEST(EyeRectBounds, HoldForAnyCoefficients) {
     std::uint32_t state = 12345;
     auto next = [&] {
         state = state * 1664525u + 1013904223u;
@@ -204,7 +205,7 @@ TEST(EyeDepthBound, HoldsForAnyCoefficients) {
         const float m = lo * std::pow(hi / lo, next());
         return next() < 0.5f ? -m : m;
     };
-    std::size_t checked = 0, tight = 0;
+    std::size_t checked = 0, tight = 0, exclusions = 0;
     for (int trial = 0; trial < 600; ++trial) {
         detail::EyeTriangle et{};
         et.c0[3] = signedMagnitude(1e-3f, 1e3f);
@@ -216,11 +217,31 @@ TEST(EyeDepthBound, HoldsForAnyCoefficients) {
         const std::int32_t x0 = std::int32_t(next() * 1840.0f), y0 = std::int32_t(next() * 1120.0f);
         const std::int32_t x1 = x0 + std::int32_t(next() * 80.0f);
         const std::int32_t y1 = y0 + std::int32_t(next() * 80.0f);
+        for (int k = 0; k < 3; ++k) {  // edges of the same kind
+            // Mostly positive, so that rectangles where every edge passes somewhere occur too.
+            et.c0[k] = std::fabs(signedMagnitude(1e-3f, 1e3f)) * (next() < 0.8f ? 1.0f : -1.0f);
+            const float edgeSlope = std::fabs(et.c0[k]) * signedMagnitude(1e-9f, 1e-1f);
+            et.cx[k] = edgeSlope * (next() - 0.5f);
+            et.cy[k] = edgeSlope * (next() - 0.5f);
+        }
         const float bound = detail::eyeDepthBound(et, x0, y0, x1, y1);
         ASSERT_FALSE(bound != bound) << "trial " << trial;
+        // An excluding edge is negative at every pixel centre (checked below), and one that
+        // does not exclude is not: its largest value is at the corner its slopes pick.
+        const bool excluded = detail::eyeEdgeExcludes(et, x0, y0, x1, y1);
+        bool someEdgePasses[3] = {false, false, false};
+        bool anyPixelPasses = false;
         float nearest = INFINITY, smallestPlane = INFINITY;
         for (std::int32_t y = y0; y <= y1; ++y)
             for (std::int32_t x = x0; x <= x1; ++x) {
+                bool passes = true;
+                for (int k = 0; k < 3; ++k) {
+                    const bool edge =
+                        detail::eyeLinearAt(et, k, float(x) + 0.5f, float(y) + 0.5f) >= 0.0f;
+                    someEdgePasses[k] |= edge;
+                    passes &= edge;
+                }
+                anyPixelPasses |= passes;
                 const float plane = detail::eyePlaneAt(et, float(x) + 0.5f, float(y) + 0.5f);
                 smallestPlane = std::min(smallestPlane, plane);
                 if (!(plane > 0.0f)) continue;
@@ -229,6 +250,10 @@ TEST(EyeDepthBound, HoldsForAnyCoefficients) {
                 nearest = std::min(nearest, t);
                 ASSERT_GE(t, bound) << "trial " << trial << " pixel (" << x << ", " << y << ")";
             }
+        ASSERT_FALSE(excluded && anyPixelPasses) << "trial " << trial << ": a pixel passes";
+        ASSERT_EQ(excluded, !(someEdgePasses[0] && someEdgePasses[1] && someEdgePasses[2]))
+            << "trial " << trial;
+        exclusions += excluded;
         // No cancellation: the plane is at least half the terms' magnitude everywhere.
         const float magnitude = std::fabs(et.c0[3]) + (float(y1) + 0.5f) * std::fabs(et.cy[3]) +
                                 (float(x1) + 0.5f) * std::fabs(et.cx[3]);
@@ -238,11 +263,30 @@ TEST(EyeDepthBound, HoldsForAnyCoefficients) {
         }
     }
     std::printf(
-        "[eye depth bound] random planes: %zu depths, %zu rectangles checked for a "
-        "close bound\n",
-        checked, tight);
+        "[eye rect bounds] random planes: %zu depths, %zu rectangles checked for a "
+        "close bound, %zu excluded by an edge\n",
+        checked, tight, exclusions);
     EXPECT_GT(checked, 100000u);
     EXPECT_GT(tight, 100u);
+    EXPECT_GT(exclusions, 100u);
+    EXPECT_LT(exclusions, 500u);  // 600 rectangles
+}
+
+// Hand-computed: an edge through the pixel centres of column 40 (e0 = px - 40.5, exact) passes
+// there and nowhere left of it (e >= 0 passes, as in the kernel), so it excludes columns 10-39
+// and not 10-40.
+TEST(EyeRectBounds, AnEdgeThroughAPixelCentreDoesNotExcludeIt) {
+    detail::EyeTriangle et{};
+    et.c0[0] = -40.5f;
+    et.cx[0] = 1.0f;
+    et.c0[1] = et.c0[2] = 1.0f;
+    EXPECT_EQ(detail::eyeLinearAt(et, 0, 40.5f, 7.5f), 0.0f);
+    EXPECT_FALSE(detail::eyeEdgeExcludes(et, 10, 5, 40, 9));
+    EXPECT_TRUE(detail::eyeEdgeExcludes(et, 10, 5, 39, 9));
+    et.cx[0] = -1.0f;  // the mirror image: passes at column 40 and to its left
+    et.c0[0] = 40.5f;
+    EXPECT_FALSE(detail::eyeEdgeExcludes(et, 40, 5, 60, 9));
+    EXPECT_TRUE(detail::eyeEdgeExcludes(et, 41, 5, 60, 9));
 }
 
 // The scene with deep overdraw is built in depth order at the test resolutions (so the

@@ -5,7 +5,7 @@
 // that the tile pass can stop at the first triangle behind everything the tile holds
 // (trace/eye_tile.cpp). Per listed triangle the build also stores the setup the tile tracer
 // needs, three edge functions that are linear in pixel coordinates as in a rasterizer, and a
-// lower bound of the depths it computes from them (grid/eye_depth_bound.h).
+// lower bound of the depths it computes from them (grid/eye_rect_bounds.h).
 
 #include <cstdint>
 #include <span>
@@ -71,7 +71,7 @@ public:
     }
     bool depthOrdered() const { return order_.ordered(); }
     /// At most every depth the eye kernel computes for a listed triangle over its pixel
-    /// rectangle (grid/eye_depth_bound.h).
+    /// rectangle (grid/eye_rect_bounds.h).
     float depthBound(std::uint32_t id) const { return depthBound_[id]; }
     /// True when the triangle is listed in at least one tile this frame.
     bool listed(std::uint32_t id) const { return refCount_[id] != 0; }

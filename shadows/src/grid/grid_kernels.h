@@ -43,7 +43,7 @@ struct EyeSetupJob {
     EyeTriangle* setup = nullptr;       // written for triangles that may be seen
     std::uint32_t* refCount = nullptr;  // tiles per triangle; 0 when it cannot be seen
     TileSpan* tileSpans = nullptr;      // written for triangles listed in some tile
-    float* depthBound = nullptr;        // likewise (grid/eye_depth_bound.h)
+    float* depthBound = nullptr;        // likewise (grid/eye_rect_bounds.h)
 };
 
 struct GridKernels {

@@ -11,7 +11,7 @@
 #include "geometry/frustum_clip.h"
 #include "geometry/min_num.h"
 #include "geometry/plane_rounding.h"
-#include "grid/eye_depth_bound.h"
+#include "grid/eye_rect_bounds.h"
 #include "grid/eye_pixel_rect.h"
 #include "grid/grid_kernels.h"
 #include "simd/simd_width.h"

@@ -7,7 +7,7 @@
 // resolve of the hits is a kernel of its own (trace/eye_resolve_kernel.inl).
 //
 // Occlusion culling, in depth-ordered grids (the deep overdraw of grid/eye_grid.cpp): a
-// triangle whose depth bound (grid/eye_depth_bound.h: at most every depth the kernel computes
+// triangle whose depth bound (grid/eye_rect_bounds.h: at most every depth the kernel computes
 // for it) lies beyond the tile's farthest hit cannot be strictly nearer anywhere, so it is
 // skipped, and once a bound's key floor lies beyond it so is the rest of the list. Exact: the
 // hits are those of rasterising every listed triangle. The farthest hit is refreshed every
@@ -18,6 +18,14 @@
 // (sky in most tiles), whose scans cost +0.14 ms: grids in id order do not cull. Refreshing
 // every 8 or 16 triangles measured alike, every 4 +0.3 ms on Sponza; a scan with one chain of
 // dependent maxima instead of four cost more than the culling saved.
+//
+// Tiles a triangle's rectangle reaches but the triangle misses: listed by its rectangle, a large
+// triangle is rasterised row by row over tiles it does not touch, where every lane fails an
+// edge. On Sponza such pairs were 15% of those rasterised and 42% of their vector rows. One
+// edge excluding the tile's part of the rectangle (grid/eye_rect_bounds.h, exact) skips them:
+// eye -2.6 ms at 2 threads (frame -2.7). Asked of every triangle reaching beyond the tile, the
+// test cost the courtyard +0.19 ms of eye rays; of rectangles wider plus taller than a tile
+// only, nothing measurable.
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +33,7 @@
 #include <glm/geometric.hpp>
 
 #include "geometry/alpha_sample.h"
+#include "grid/eye_rect_bounds.h"
 #include "trace/tile_tracer.h"
 
 namespace gnomon::detail {
@@ -44,6 +53,10 @@ void traceEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) 
         std::fill_n(s.tri.data() + y * stride, w, kNoTriangle);
     }
     const TriangleInput& in = *frame.triangles;
+    // The tile's pixels, inclusive, as the triangles' rectangles are.
+    const std::int32_t x0 = std::int32_t(rect.x0), y0 = std::int32_t(rect.y0);
+    const std::int32_t x1 = std::int32_t(rect.x1) - 1, y1 = std::int32_t(rect.y1) - 1;
+    const std::int32_t tileSize = std::int32_t(grid.tileSize());
     // At least the tile's farthest hit (depths only fall as triangles land); it stays infinite
     // in a grid in id order.
     const bool ordered = grid.depthOrdered();
@@ -56,11 +69,19 @@ void traceEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) 
             if (distanceFloor(bound) > farthest) break;
             if (bound > farthest) continue;
         }
+        const EyeTriangle& et = grid.triangle(id);
+        // A triangle whose rectangle reaches beyond the tile may miss it: skipped when one of
+        // its edges excludes the tile's part of the rectangle. Asked only of rectangles wider
+        // plus taller than a tile, which can reach tiles far from the triangle.
+        if (et.x1 - et.x0 + et.y1 - et.y0 >= tileSize &&
+            eyeEdgeExcludes(et, std::max(et.x0, x0), std::max(et.y0, y0), std::min(et.x1, x1),
+                            std::min(et.y1, y1)))
+            continue;
         if (hasAlpha(in, id))
-            frame.kernels->eyeRasterAlpha(in, grid.triangle(id), id, rect, stride, s.t.data(),
-                                          s.tri.data(), s.alphaTests);
+            frame.kernels->eyeRasterAlpha(in, et, id, rect, stride, s.t.data(), s.tri.data(),
+                                          s.alphaTests);
         else
-            frame.kernels->eyeRaster(grid.triangle(id), id, rect, stride, s.t.data(), s.tri.data());
+            frame.kernels->eyeRaster(et, id, rect, stride, s.t.data(), s.tri.data());
         if (ordered && ++sinceFarthest == kFarthestInterval) {
             farthest = frame.kernels->eyeFarthest(s.t.data(), stride, h);
             sinceFarthest = 0;
