@@ -24,6 +24,7 @@
 #include "simd/kernel_isa.h"
 #include "test_scenes.h"
 #include "tie_policy.h"
+#include "trace/tile_kernels.h"
 
 namespace gnomon::testing {
 namespace {
@@ -137,10 +138,10 @@ TEST_P(EyeGridInvariant, EveryCrossedTriangleIsListedInItsTile) {
 // Every depth the eye kernel computes for a listed triangle at a pixel centre of its
 // rectangle, where its plane function is positive, is at least the triangle's depth bound
 // (grid/eye_rect_bounds.h): the condition under which culling by the bound is exact. The
-// depths are the one-lane kernel's expression, evaluated at every pixel centre of the
-// rectangle (inside the triangle or not, so many more than its hits), at several tile sizes
-// (the bound is per rectangle, whatever the tiles), with the eye also inside the first
-// triangle's plane (planes near zero: depths far from the geometry's).
+// depths are the kernel's expression evaluated at every pixel centre of the rectangle (inside
+// the triangle or not, so many more than its hits), and the depths the widest raster kernel
+// writes for its hits; with the eye also inside the first triangle's plane (planes near zero:
+// depths far from the geometry's).
 TEST_P(EyeGridInvariant, NoComputedDepthLiesBelowTheDepthBound) {
     const TestScene scene = generatedScene(GetParam());
     SerialScheduler serial;
@@ -149,7 +150,8 @@ TEST_P(EyeGridInvariant, NoComputedDepthLiesBelowTheDepthBound) {
     inPlane.eye = scene.positions[0] * 0.5f + scene.positions[1] * 0.5f;
     inPlane.target = scene.positions[2];
     views.push_back(inPlane);
-    std::size_t checked = 0, tight = 0;
+    std::size_t checked = 0, tight = 0, rasterised = 0;
+    const detail::TileKernels tiles = detail::tileKernelsFor(detail::detectKernelIsa());
     for (Camera cam : views) {
         cam.width = 161;
         cam.height = 97;
@@ -158,6 +160,11 @@ TEST_P(EyeGridInvariant, NoComputedDepthLiesBelowTheDepthBound) {
         const detail::GridKernels kernels = detail::gridKernelsFor(detail::detectKernelIsa());
         detail::EyeGrid grid;
         grid.build(scene.input(), eyeView, 16, serial, detail::BinSort::kMaxReferences, &kernels);
+        // The whole image as one tile, rows padded to whole vectors, for the raster kernel.
+        const detail::TileRect whole{0, 0, 0, cam.width, cam.height};
+        const std::uint32_t stride = (cam.width + 15u) & ~15u;
+        std::vector<float> depth(std::size_t(stride) * cam.height, INFINITY);
+        std::vector<std::uint32_t> hitIds(depth.size(), kNoTriangle);
         for (std::uint32_t id = 0; id < scene.triangleCount(); ++id) {
             if (!grid.listed(id)) continue;
             const detail::EyeTriangle& et = grid.triangle(id);
@@ -175,16 +182,30 @@ TEST_P(EyeGridInvariant, NoComputedDepthLiesBelowTheDepthBound) {
                     ASSERT_GE(t, bound) << scene.name << " triangle " << id << " pixel (" << x
                                         << ", " << y << "): depth " << t << " below the bound";
                 }
+            // And the depths the eye kernel itself writes, this CPU's widest, for its hits.
+            for (std::int32_t y = et.y0; y <= et.y1; ++y)
+                std::fill_n(depth.data() + std::size_t(y) * stride + std::size_t(et.x0),
+                            et.x1 - et.x0 + 1, INFINITY);
+            tiles.eyeRaster(et, id, whole, stride, depth.data(), hitIds.data());
+            for (std::int32_t y = et.y0; y <= et.y1; ++y)
+                for (std::int32_t x = et.x0; x <= et.x1; ++x) {
+                    const float t = depth[std::size_t(y) * stride + std::size_t(x)];
+                    if (t == INFINITY) continue;
+                    ++rasterised;
+                    ASSERT_GE(t, bound) << scene.name << " triangle " << id << " pixel (" << x
+                                        << ", " << y << "): kernel depth below the bound";
+                }
             // The bound is of use only when it is close: within 1e-3 of the nearest depth for
             // triangles not seen nearly edge-on.
             if (nearest < INFINITY && bound >= 0.999f * nearest) ++tight;
         }
     }
     std::printf(
-        "[eye depth bound] %s: %zu depths checked, %zu triangles with a bound within "
-        "1e-3\n",
-        scene.name.c_str(), checked, tight);
+        "[eye depth bound] %s: %zu depths checked, %zu of the kernel's hits, %zu triangles "
+        "with a bound within 1e-3\n",
+        scene.name.c_str(), checked, rasterised, tight);
     EXPECT_GT(checked, 0u);
+    EXPECT_GT(rasterised, 0u);
     EXPECT_GT(tight, 0u);
 }
 
