@@ -379,9 +379,9 @@ TEST_P(EyeGridInvariant, TheReceiverBoxHoldsEveryVisibleHit) {
 }
 
 // The SIMD setup (grid/eye_setup_kernel.inl) against its one-lane instance: the same tile
-// lists and setups, bit for bit, and the same count of unusable triangles. The views include
-// eyes close to surfaces, so triangles crossing the near plane (the lanes handed to the scalar
-// clip) occur; a second pass puts the eye inside the scene's first triangle's plane.
+// lists, setups and depth bounds, bit for bit, and the same count of unusable triangles. The views
+// include eyes close to surfaces, so triangles crossing the near plane (the lanes handed to the
+// scalar clip) occur; a second pass puts the eye inside the scene's first triangle's plane.
 TEST_P(EyeGridInvariant, EveryKernelWidthBuildsTheSameGrid) {
     const TestScene scene = generatedScene(GetParam());
     SerialScheduler serial;
@@ -420,11 +420,15 @@ TEST_P(EyeGridInvariant, EveryKernelWidthBuildsTheSameGrid) {
                 const auto a = ref.tileTriangles(t), b = got.tileTriangles(t);
                 ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()))
                     << where << " tile " << t;
-                for (std::uint32_t id : a)
+                for (std::uint32_t id : a) {
                     ASSERT_EQ(std::memcmp(&ref.triangle(id), &got.triangle(id),
                                           sizeof(detail::EyeTriangle)),
                               0)
                         << where << " triangle " << id;
+                    // The culling bound too: it orders the lists of a depth-ordered grid.
+                    const float rb = ref.depthBound(id), gb = got.depthBound(id);
+                    ASSERT_EQ(std::memcmp(&rb, &gb, sizeof rb), 0) << where << " bound " << id;
+                }
             }
         }
     }
