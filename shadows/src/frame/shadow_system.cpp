@@ -191,23 +191,36 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
     const bool hard = options.shadows != ShadowMode::kOff && shadowsRead;
     const std::size_t lightCount = input.lights.size();
 
-    // Build: the eye grid, where its triangles can be seen (the receivers), which lights
-    // reach them, then one grid per traced light. Each build is itself parallel over triangles.
-    if (!eyeGrid_.build(triangles, view_, options.eyeTileSize, scheduler, options.maxGridReferences,
-                        &gridKernels_))
+    // Build: the eye grid's setups, where its triangles can be seen (the receivers), which
+    // lights reach them; then the eye grid's tile lists and one grid per traced light, run
+    // concurrently (nothing a light grid reads is written by the lists). Each build is itself
+    // parallel over triangles, so the serial steps and tails of one overlap the others' work.
+    // gnomon-render 1920x1200, 2 threads, interleaved rounds, against the two in sequence:
+    // Sponza build -0.39 ms (its tile lists are depth-ordered, with a serial order step), the
+    // courtyard -0.04 ms (noise). The eye grid's error, when both fail, is the one reported.
+    eyeGrid_.setup(triangles, view_, options.eyeTileSize, scheduler, &gridKernels_);
+    receivers_.build(eyeGrid_, view_);
+    planLights(input.lights, receivers_.box(), hard, options.maxShadowedLights, plans_, planOrder_);
+    soft_.plan(input.lights, plans_, options);  // area lights in soft mode: their own grids
+    bool eyeBinned = false;
+    RenderResult lightResult;
+    scheduler.parallelFor(2, 1, [&](std::size_t b, std::size_t e, std::uint32_t) {
+        for (std::size_t k = b; k < e; ++k) {
+            if (k == 0)
+                eyeBinned = eyeGrid_.bin(scheduler, options.maxGridReferences);
+            else
+                lightResult = buildLightGrids(triangles, input.lights, receivers_.box(), scheduler);
+        }
+    });
+    if (!eyeBinned)
         return {Status::kOutOfMemory, "the eye grid would hold " +
                                           std::to_string(eyeGrid_.references()) +
                                           " triangle references, over options.maxGridReferences (" +
                                           std::to_string(options.maxGridReferences) +
                                           "); raise it or options.eyeTileSize"};
-    receivers_.build(eyeGrid_, view_);
-    planLights(input.lights, receivers_.box(), hard, options.maxShadowedLights, plans_, planOrder_);
-    soft_.plan(input.lights, plans_, options);  // area lights in soft mode: their own grids
-    if (RenderResult r = buildLightGrids(triangles, input.lights, receivers_.box(), scheduler);
-        !r.ok())
-        return r;
-    else if (!r.message.empty())
-        result.message += (result.message.empty() ? "" : "; ") + r.message;
+    if (!lightResult.ok()) return lightResult;
+    if (!lightResult.message.empty())
+        result.message += (result.message.empty() ? "" : "; ") + lightResult.message;
     if (std::string e = soft_.build(triangles, input.lights, plans_, receivers_.box(), options,
                                     view_, scheduler, lightStats_);
         !e.empty())

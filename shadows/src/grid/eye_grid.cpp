@@ -22,6 +22,12 @@ constexpr double kOrderedDepthComplexity = 12.0;
 bool EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32_t tileSize,
                     TaskScheduler& scheduler, std::uint64_t maxReferences,
                     const GridKernels* kernels) {
+    setup(input, view, tileSize, scheduler, kernels);
+    return bin(scheduler, maxReferences);
+}
+
+void EyeGrid::setup(const TriangleInput& input, const EyeView& view, std::uint32_t tileSize,
+                    TaskScheduler& scheduler, const GridKernels* kernels) {
     const GridKernels setupKernels = kernels ? *kernels : gridKernelsFor(KernelIsa::kScalar);
     tileSize_ = std::max<std::uint32_t>(1, tileSize);
     tilesX_ = (view.width + tileSize_ - 1) / tileSize_;
@@ -57,10 +63,12 @@ bool EyeGrid::build(const TriangleInput& input, const EyeView& view, std::uint32
     listedBox_ = Box{};
     for (const Box& b : workerBoxes_)
         listedBox_.extend(b);
-
-    const bool ordered =
+    deepOverdraw_ =
         double(rectPixels) >= kOrderedDepthComplexity * double(view.width) * double(view.height);
-    if (ordered)
+}
+
+bool EyeGrid::bin(TaskScheduler& scheduler, std::uint64_t maxReferences) {
+    if (deepOverdraw_)
         order_.build(refCount_, depthBound_.data(), 0);
     else
         order_.clear();

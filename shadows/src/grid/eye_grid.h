@@ -59,6 +59,13 @@ public:
     bool build(const TriangleInput& triangles, const EyeView& view, std::uint32_t tileSize,
                TaskScheduler& scheduler, std::uint64_t maxReferences = BinSort::kMaxReferences,
                const GridKernels* kernels = nullptr);
+    /// build() in its two steps, for a frame that runs other work between them: setup() makes
+    /// the per-triangle setups, skippedTriangles() and listedBox() (all a light plan needs);
+    /// bin() then makes the tile lists, reading only what setup() wrote, so it may run
+    /// concurrently with anything that only reads the setups or the box.
+    void setup(const TriangleInput& triangles, const EyeView& view, std::uint32_t tileSize,
+               TaskScheduler& scheduler, const GridKernels* kernels = nullptr);
+    bool bin(TaskScheduler& scheduler, std::uint64_t maxReferences = BinSort::kMaxReferences);
 
     std::uint32_t tileSize() const { return tileSize_; }
     std::uint32_t tilesX() const { return tilesX_; }
@@ -96,6 +103,7 @@ private:
     std::vector<EyeSetupCounts> workerCounts_;
     std::vector<Box> workerBoxes_;
     Box listedBox_;
+    bool deepOverdraw_ = false;  // setup(): the tiles are to be listed nearest first
     DistanceOrder order_;
     BinSort bins_;
     std::uint64_t skipped_ = 0;
