@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -40,14 +41,30 @@ constexpr std::size_t kMaxRenderedTriangles = 20000;
     std::abort();
 }
 
+// The file each input is written to for the loader, in a directory of this process's own that
+// goes when the run ends (every CI run left one behind in /tmp).
+class ScratchFile {
+public:
+    ScratchFile()
+        : dir_(fs::temp_directory_path() / ("gnomon_fuzz_" + std::to_string(::getpid()))),
+          file_(dir_ / (std::string("scene") + GNOMON_FUZZ_EXTENSION)) {
+        fs::create_directories(dir_);
+    }
+    ~ScratchFile() {
+        std::error_code ignored;
+        fs::remove_all(dir_, ignored);
+    }
+    ScratchFile(const ScratchFile&) = delete;
+    ScratchFile& operator=(const ScratchFile&) = delete;
+    const fs::path& path() const { return file_; }
+
+private:
+    fs::path dir_, file_;
+};
+
 const fs::path& scratchFile() {
-    static const fs::path file = [] {
-        const fs::path dir =
-            fs::temp_directory_path() / ("gnomon_fuzz_" + std::to_string(::getpid()));
-        fs::create_directories(dir);
-        return dir / (std::string("scene") + GNOMON_FUZZ_EXTENSION);
-    }();
-    return file;
+    static const ScratchFile file;
+    return file.path();
 }
 
 void checkScene(const engine::Scene& scene) {
