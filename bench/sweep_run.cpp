@@ -62,6 +62,7 @@ void runSetting(const BenchOptions& options, const BenchScene& scene, engine::Jo
                 std::span<const gnomon::Light> lights, SweepParameter p, SweepSetting& setting) {
     gnomon::Options o;
     field(o, p) = setting.value;
+    o.adaptLightResolution = false;  // the sweep measures the resolutions it names
     GnomonSide side(scene, jobs, o, lights);
     std::vector<PhaseTimes> frames;
     if (!runTraced(side, Mode::kHard, options.warmupFrames, frames, setting.error)) return;

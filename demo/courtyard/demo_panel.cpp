@@ -125,18 +125,22 @@ void sizeText(const gnomon::Light& light, char* out, std::size_t n) {
     }
 }
 
-// Grid resolution of the light under the options in effect.
-void gridText(const gnomon::Light& light, const gnomon::Options& o, char* out, std::size_t n) {
+// Grid resolution of the light under the options in effect: the one its grid was built at
+// this frame when known (a point or spot grid may be built coarser than asked,
+// Options::adaptLightResolution).
+void gridText(const gnomon::Light& light, const gnomon::Options& o, const gnomon::LightStats* ls,
+              char* out, std::size_t n) {
+    const bool built = ls && ls->resolution > 0;
     if (o.shadows == gnomon::ShadowMode::kOff) {
         std::snprintf(out, n, "-");
     } else if (o.shadows == gnomon::ShadowMode::kSoft && isArea(light)) {
         std::snprintf(out, n, "%u^2 x %u", o.softGridResolution, o.softGridSlices);
     } else if (light.type == gnomon::LightType::kSpot) {
-        std::snprintf(out, n, "%u^2", o.spotResolution);
+        std::snprintf(out, n, "%u^2", built ? ls->resolution : o.spotResolution);
     } else if (light.type == gnomon::LightType::kDirectional) {
         std::snprintf(out, n, "%u^2", o.directionalResolution);
     } else {
-        std::snprintf(out, n, "6 x %u^2", o.cubeFaceResolution);
+        std::snprintf(out, n, "6 x %u^2", built ? ls->resolution : o.cubeFaceResolution);
     }
 }
 
@@ -305,7 +309,7 @@ void lightsSection(PanelModel& model) {
         const gnomon::Light& l = light.current;
         char size[32], grid[32], cells[16], refs[16];
         sizeText(l, size, sizeof size);
-        gridText(l, model.options, grid, sizeof grid);
+        gridText(l, model.options, ls, grid, sizeof grid);
 
         ImGui::Checkbox("##on", &light.enabled);
         ImGui::SameLine();

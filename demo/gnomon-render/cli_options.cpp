@@ -17,7 +17,7 @@ struct RawOptions {
     std::string scene, width, height, eye, target, up, fov, shadows, samples, threads, frames, time;
     std::string tileSize, cubeResolution, spotResolution, closure;
     std::string softResolution, softSlices, softSeed;
-    bool denoise = false, temporal = false, softRegularGrid = false;
+    bool denoise = false, temporal = false, softRegularGrid = false, fixedLightRes = false;
     std::vector<std::string> lights;
     std::string outColor, outDepth, outMask;
     bool json = false;
@@ -141,6 +141,7 @@ std::string convert(const RawOptions& raw, const FlagReader& flags, RenderOption
     }
     out.json = raw.json;
     out.denoise = raw.denoise;
+    out.fixedLightRes = raw.fixedLightRes;
     out.temporal = raw.temporal;
     out.softRegularGrid = raw.softRegularGrid;
     return {};
@@ -183,11 +184,15 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
     app.add_option("--tile-size", raw.tileSize,
                    withDefault("eye grid tile edge in pixels, 4..512", defaults.eyeTileSize));
     app.add_option("--light-res", raw.cubeResolution,
-                   withDefault("cells per cube-face edge of point-light grids, 1..4096",
+                   withDefault("cells per cube-face edge of point-light grids, 1..4096, at most "
+                               "(see --fixed-light-res)",
                                defaults.cubeFaceResolution));
-    app.add_option(
-        "--spot-res", raw.spotResolution,
-        withDefault("cells per edge of spot-light grids, 1..4096", defaults.spotResolution));
+    app.add_option("--spot-res", raw.spotResolution,
+                   withDefault("cells per edge of spot-light grids, 1..4096, at most",
+                               defaults.spotResolution));
+    app.add_flag("--fixed-light-res", raw.fixedLightRes,
+                 "build point and spot grids at exactly --light-res / --spot-res (default: down "
+                 "to half of it where the triangles are large against the cells)");
     app.add_option("--soft-res", raw.softResolution,
                    withDefault("cells per face edge of area-light soft-shadow grids, 1..4096",
                                defaults.softGridResolution));

@@ -39,8 +39,9 @@ struct RenderOptions {
     std::optional<std::uint32_t> softResolution;  ///< cells per face edge of area-light grids
     std::optional<std::uint32_t> softSlices;      ///< depth slices of area-light grids
     std::optional<std::uint32_t> softSeed;        ///< soft-shadow sample scramble seed
-    bool denoise = false;                         ///< edge-aware filter of the soft visibility
-    bool temporal = false;                        ///< accumulate soft visibility over still frames
+    bool fixedLightRes = false;    ///< point and spot grids at exactly the given resolutions
+    bool denoise = false;          ///< edge-aware filter of the soft visibility
+    bool temporal = false;         ///< accumulate soft visibility over still frames
     bool softRegularGrid = false;  ///< measure the same rays in a regular grid (paper Table 5)
     /// Which meshes count as closed: the edge-manifold check (auto) or forced for all.
     engine::ClosureOverride closure = engine::ClosureOverride::kAuto;

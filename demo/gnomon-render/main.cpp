@@ -157,6 +157,7 @@ int run(int argc, char** argv) {
     if (options.tileSize) moduleOptions.eyeTileSize = *options.tileSize;
     if (options.cubeResolution) moduleOptions.cubeFaceResolution = *options.cubeResolution;
     if (options.spotResolution) moduleOptions.spotResolution = *options.spotResolution;
+    moduleOptions.adaptLightResolution = !options.fixedLightRes;
     engine::FrameLoop loop(scene, jobs, moduleOptions);
     // --time: every frame shows the same pose, so the outputs do not depend on --frames.
     loop.playAnimations = options.timeSeconds.has_value();

@@ -256,14 +256,40 @@ TEST_F(GnomonRenderCli, JsonLastLineHasEveryRequiredKey) {
     EXPECT_EQ(j["shadows"], "hard");
     EXPECT_EQ(j["eye_rays"], 64 * 48);
     EXPECT_EQ(j["skipped_triangles"], 0);
-    // The default point light's cube at the default cells per face: 14 triangles are far inside
-    // the reference budget, so nothing is halved.
-    EXPECT_EQ(j["light_resolutions"], nlohmann::json::array({Options{}.cubeFaceResolution}));
+    // The default point light's cube, asked for at the default cells per face. Its 14 large
+    // triangles, each over hundreds of cells, make frames after the first build it coarser, down
+    // to half (Options::adaptLightResolution); they are far inside the reference budget, so the
+    // budget halves nothing.
+    ASSERT_EQ(j["light_resolutions"].size(), 1u);
+    const std::uint32_t used = j["light_resolutions"][0].get<std::uint32_t>();
+    EXPECT_LT(used, Options{}.cubeFaceResolution);
+    EXPECT_GE(used, Options{}.cubeFaceResolution / 2);
     for (const char* key : {"build_ms", "eye_ms", "shadow_ms", "shade_ms", "frame_ms"}) {
         EXPECT_GE(j[key].get<double>(), 0.0) << key;
     }
     if (!j["fps"].is_null()) {
         EXPECT_NEAR(j["fps"].get<double>(), 1000.0 / j["frame_ms"].get<double>(), 1e-6);
+    }
+}
+
+// --fixed-light-res builds exactly the asked resolution on every frame; without it the same
+// scene's later frames build a coarser cube (the test above).
+TEST_F(GnomonRenderCli, FixedLightResBuildsTheAskedResolutionEveryFrame) {
+    for (const bool fixed : {true, false}) {
+        std::vector<std::string> args = {
+            "--scene", kScene.string(), "--width", "64",    "--height", "48", "--frames",
+            "3",       "--light-res",   "130",     "--json"};
+        if (fixed) args.push_back("--fixed-light-res");
+        const ProcessResult r = run(args);
+        ASSERT_EQ(r.exitStatus, 0) << r.err;
+        const nlohmann::json j = nlohmann::json::parse(r.outLines().back());
+        EXPECT_EQ(j["light_grid_resolution"], 130);
+        ASSERT_EQ(j["light_resolutions"].size(), 1u);
+        const std::uint32_t used = j["light_resolutions"][0].get<std::uint32_t>();
+        if (fixed)
+            EXPECT_EQ(used, 130u);
+        else
+            EXPECT_LT(used, 130u);
     }
 }
 

@@ -24,8 +24,11 @@ namespace {
 // built and traced in distance order (grid/distance_order.h); `lights` is then one light. With
 // `eyeOrdered`, each frame's eye grid must list its tiles nearest first (grid/eye_grid.cpp),
 // which the small image's one-pixel-grown rectangles give.
+// With `adaptedBelow` > 0, the first light's grid must be built below that resolution in
+// every counted frame (Options::adaptLightResolution: the buffers of the coarser grid are
+// reused as well).
 void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& options, bool ordered,
-                                   bool eyeOrdered = false) {
+                                   bool eyeOrdered = false, std::uint32_t adaptedBelow = 0) {
     const std::filesystem::path path = sourcePath("assets/courtyard.glb");
     engine::LoadResult loaded = engine::loadScene(path);
     ASSERT_TRUE(loaded.ok) << loaded.error;
@@ -56,12 +59,15 @@ void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& opt
         AllocationCount::begin();
         std::uint64_t fewestRefs = ~std::uint64_t(0);
         bool eyeAlwaysOrdered = true;
+        std::uint32_t finest = 0;
         for (int frame = 3; frame < 8; ++frame) {
             lights[0].position.x = 0.2f * float(frame);  // lights move too
             lights[0].direction.x = 0.3f + 0.01f * float(frame);
             ASSERT_TRUE(loop.runFrame(frame, camera, lights, out, timings).ok());
             fewestRefs = std::min(fewestRefs, timings.module.lightTriangleRefs);
             eyeAlwaysOrdered &= timings.module.eyeDepthOrdered;
+            if (!timings.module.lights.empty())
+                finest = std::max(finest, timings.module.lights[0].resolution);
         }
         EXPECT_EQ(AllocationCount::end(), 0u) << "at " << threads << " threads";
         if (ordered) {
@@ -70,6 +76,10 @@ void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& opt
         }
         if (eyeOrdered) {
             EXPECT_TRUE(eyeAlwaysOrdered) << "the eye grid should be depth-ordered";
+        }
+        if (adaptedBelow > 0) {
+            EXPECT_GT(finest, 0u);
+            EXPECT_LT(finest, adaptedBelow) << "the light's grid should have been built coarser";
         }
         std::printf("[steady state] %u threads: %.1f light references per triangle\n", threads,
                     double(fewestRefs) / double(loop.triangleCount()));
@@ -91,6 +101,7 @@ TEST(SteadyStateFrame, MakesNoHeapAllocation) {
 TEST(SteadyStateFrame, MakesNoHeapAllocationWithDistanceOrderedGrids) {
     if (!kCountsAllocations) GTEST_SKIP() << "sanitizer build: operator new not counted";
     Options options;
+    options.adaptLightResolution = false;  // an adapted cube would drop below the order's 16
     options.cubeFaceResolution = 400;
     options.directionalResolution = 1024;
     std::vector<Light> point(1), sun(1);
@@ -99,6 +110,18 @@ TEST(SteadyStateFrame, MakesNoHeapAllocationWithDistanceOrderedGrids) {
     sun[0].direction = {0.3f, -1.0f, 0.2f};
     expectNoSteadyStateAllocation(point, options, true);
     expectNoSteadyStateAllocation(sun, options, true);
+}
+
+// A cube asked for at 400 cells per face is built coarser after the first frame (the
+// courtyard's triangles then cover ~80 cells each); the lights move every frame, so its
+// resolution may move too, and still nothing is allocated.
+TEST(SteadyStateFrame, MakesNoHeapAllocationWhileTheCubeResolutionAdapts) {
+    if (!kCountsAllocations) GTEST_SKIP() << "sanitizer build: operator new not counted";
+    Options options;
+    options.cubeFaceResolution = 400;
+    std::vector<Light> point(1);
+    point[0].position = {1.0f, 5.4f, 0.5f};
+    expectNoSteadyStateAllocation(point, options, false, false, 400);
 }
 
 // The eye grid's distance order and the tile pass's culling reuse their buffers too.

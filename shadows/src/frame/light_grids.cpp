@@ -39,6 +39,7 @@ RenderResult ShadowSystemImpl::buildLightGrids(const TriangleInput& triangles,
     if (sunGrids_.size() < sunGridsUsed_) sunGrids_.resize(sunGridsUsed_);
     if (lightGrids_.size() < lightGridsUsed_) lightGrids_.resize(lightGridsUsed_);
     if (gridBuilt_.size() < lightCount) gridBuilt_.resize(lightCount);
+    if (plannedResolution_.size() < lightCount) plannedResolution_.resize(lightCount);
 
     // Built concurrently: each build is itself a parallelFor, run nested inside the outer one,
     // so the serial steps of one grid overlap the parallel steps of the others.
@@ -54,16 +55,19 @@ RenderResult ShadowSystemImpl::buildLightGrids(const TriangleInput& triangles,
                     DirectionalGrid& g = sunGrids_[plans_[i].grid];
                     gridBuilt_[i] = g.build(triangles, l, receivers, options.directionalResolution,
                                             scheduler, budget, &gridKernels_);
+                    plannedResolution_[i] = options.directionalResolution;
                     ls.cells = g.cellCount();
                     ls.resolution = g.resolution();
                     ls.triangleRefs = g.references();
                     ls.gridBytes = g.memoryBytes();
                 } else {
                     LightGrid& g = lightGrids_[plans_[i].grid];
-                    gridBuilt_[i] = g.build(triangles, l,
-                                            l.type == LightType::kPoint ? options.cubeFaceResolution
-                                                                        : options.spotResolution,
-                                            scheduler, budget, &gridKernels_);
+                    gridBuilt_[i] =
+                        g.build(triangles, l,
+                                l.type == LightType::kPoint ? options.cubeFaceResolution
+                                                            : options.spotResolution,
+                                scheduler, budget, &gridKernels_, options.adaptLightResolution);
+                    plannedResolution_[i] = g.plannedResolution();
                     ls.cells = g.faceCount() * g.cellsPerFace();
                     ls.resolution = g.resolution();
                     ls.triangleRefs = g.references();
@@ -77,11 +81,7 @@ RenderResult ShadowSystemImpl::buildLightGrids(const TriangleInput& triangles,
     // Notes and errors are written here, after the builds: strings only when there is news.
     RenderResult result;
     for (const std::uint32_t i : tracedLights_) {
-        const Light& l = lights[i];
-        const std::uint32_t requested = l.type == LightType::kDirectional
-                                            ? options.directionalResolution
-                                        : l.type == LightType::kPoint ? options.cubeFaceResolution
-                                                                      : options.spotResolution;
+        const std::uint32_t planned = plannedResolution_[i];
         const std::string name = "lights[" + std::to_string(i) + "]";
         if (!gridBuilt_[i])
             return {Status::kOutOfMemory, name + ": its shadow grid would hold " +
@@ -89,10 +89,10 @@ RenderResult ShadowSystemImpl::buildLightGrids(const TriangleInput& triangles,
                                               " triangle references even at resolution 1, over "
                                               "options.maxGridReferences (" +
                                               std::to_string(budget) + ")"};
-        if (lightStats_[i].resolution < requested)
+        if (lightStats_[i].resolution < planned)
             result.message +=
                 std::string(result.message.empty() ? "" : "; ") + name +
-                ": shadow grid resolution reduced from " + std::to_string(requested) + " to " +
+                ": shadow grid resolution reduced from " + std::to_string(planned) + " to " +
                 std::to_string(lightStats_[i].resolution) +
                 " to keep its triangle references within options.maxGridReferences (" +
                 std::to_string(budget) + ")";

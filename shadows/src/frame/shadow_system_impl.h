@@ -72,6 +72,8 @@ private:
     std::vector<std::uint32_t> eyeTileTriangles_;  // FrameStats::eyeTileTriangles
     std::vector<std::uint32_t> tracedLights_;
     std::vector<char> gridBuilt_;  // per light: its grid fit the budget (written by its build)
+    // Per light: the resolution its build started at (the requested or the adapted one).
+    std::vector<std::uint32_t> plannedResolution_;
     std::vector<std::uint32_t> planOrder_;
     std::vector<LightGrid> lightGrids_;  // grown, never shrunk: kept warm across frames
     std::vector<DirectionalGrid> sunGrids_;

@@ -81,6 +81,8 @@ public:
         return ordered_ ? std::span<const std::uint32_t>(order_) : std::span<const std::uint32_t>();
     }
     bool ordered() const { return ordered_; }
+    /// The last build's references per triangle with any (0 when none had one).
+    double referencesPerTriangle() const { return referencesPerTriangle_; }
     /// Not ordered, until the next build.
     void clear() { ordered_ = false; }
     std::size_t memoryBytes() const {
@@ -92,6 +94,7 @@ private:
     std::vector<std::uint32_t> start_;  // kKeys + 1: counts, then cursors
     std::vector<std::uint32_t> order_;
     bool ordered_ = false;
+    double referencesPerTriangle_ = 0.0;
 };
 
 }  // namespace gnomon::detail

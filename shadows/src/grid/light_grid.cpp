@@ -13,6 +13,21 @@ namespace gnomon::detail {
 namespace {
 
 constexpr std::size_t kSetupGrain = 512;
+
+// Adapted resolutions (Options::adaptLightResolution). A triangle larger than a cell is listed
+// in every cell of its rectangle, so the references to build grow with the square of the
+// resolution, while a ray's list hardly shortens once its cell lies inside the large triangles.
+// gnomon-render 1920x1200, 2 threads, one point light, interleaved rounds, frame ms at 150 /
+// 120 / 100 / 90 / 75 cells: Sponza (44.7 rectangle cells per inserted triangle at 150; 21.7
+// at 100) 35.9 / 34.3 / 33.7 / 33.6 / 34.0; the courtyard (11.4 at 150) 23.3 at 150, 23.0 at
+// 120 (noise), 24.7 at 190; the 69k bunny (1.5 at 150) +5.0 ms at 100. So a grid is built at
+// the resolution where its triangles cover about kTargetCellsPerTriangle cells each, assuming
+// the square law from its last build, never finer than asked nor coarser than half of it: the
+// courtyard and the bunny keep 150, Sponza settles at 100. Outputs do not depend on the
+// resolution (a cell lists every triangle that can block a ray in it; tested).
+constexpr double kTargetCellsPerTriangle = 20.0;
+// Changes below this fraction are not made: no rebuild at a new size for noise.
+constexpr double kResolutionDeadband = 0.05;
 // Face coordinates (u, v, depth) of a light-relative vector. For the cube the components are
 // selected, not computed, so a direction on a face edge has |u| == depth exactly.
 glm::vec3 toFace(const LightFace& f, bool cube, std::uint32_t faceIndex, const glm::vec3& q) {
@@ -26,11 +41,22 @@ glm::vec3 toFace(const LightFace& f, bool cube, std::uint32_t faceIndex, const g
 
 }  // namespace
 
+std::uint32_t LightGrid::chooseResolution(std::uint32_t requested) const {
+    if (lastResolution_ == 0 || !(lastCellsPerTriangle_ > 0.0)) return requested;
+    const double ideal =
+        double(lastResolution_) * std::sqrt(kTargetCellsPerTriangle / lastCellsPerTriangle_);
+    const double low = std::ceil(double(requested) / 2.0), high = double(requested);
+    const double wanted = std::clamp(std::round(ideal), low, high);
+    const double last = std::clamp(double(lastResolution_), low, high);
+    return std::uint32_t(std::fabs(wanted - last) < kResolutionDeadband * last ? last : wanted);
+}
+
 bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint32_t resolution,
                       TaskScheduler& scheduler, std::uint64_t maxReferences,
-                      const GridKernels* kernels) {
+                      const GridKernels* kernels, bool adapt) {
     const GridKernels setupKernels = kernels ? *kernels : gridKernelsFor(KernelIsa::kScalar);
     requested_ = std::clamp<std::uint32_t>(resolution, 1, 4096);
+    planned_ = adapt ? chooseResolution(requested_) : requested_;
     position_ = light.position;
     const bool cube = light.type == LightType::kPoint;
     if (cube) {
@@ -62,12 +88,16 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
     refCount_.resize(n);
     // Over the budget, the grid is rebuilt at half the resolution: references of triangles
     // larger than a cell fall with the square of it, and a coarser grid is still exact.
-    for (resolution_ = requested_;; resolution_ /= 2) {
+    for (resolution_ = planned_;; resolution_ /= 2) {
         setupTriangles(input, cube, scheduler, setupKernels);
         if (binTriangles(maxReferences, scheduler, setupKernels)) break;
-        if (resolution_ == 1) return false;
+        if (resolution_ == 1) {
+            lastResolution_ = 0;
+            return false;
+        }
     }
-
+    lastResolution_ = resolution_;
+    lastCellsPerTriangle_ = order_.referencesPerTriangle();
     return true;
 }
 

@@ -72,14 +72,19 @@ public:
     /// references would exceed `maxReferences` it is halved (resolution() tells what was
     /// built). Returns false, leaving a grid that must not be queried, when even one cell per
     /// face holds too many. `kernels` picks the ISA of the setup step (null: the scalar one).
+    /// With `adapt`, `resolution` is an upper bound: the grid is built at the resolution its
+    /// last build's triangles suggest, at least half of it (plannedResolution()).
     bool build(const TriangleInput& triangles, const Light& light, std::uint32_t resolution,
                TaskScheduler& scheduler, std::uint64_t maxReferences = BinSort::kMaxReferences,
-               const GridKernels* kernels = nullptr);
+               const GridKernels* kernels = nullptr, bool adapt = false);
 
     std::uint32_t faceCount() const { return faceCount_; }
     std::uint32_t resolution() const { return resolution_; }
-    /// The resolution asked for (clamped to [1, 4096]); above resolution() when over budget.
+    /// The resolution asked for (clamped to [1, 4096]).
     std::uint32_t requestedResolution() const { return requested_; }
+    /// The resolution the build started at: the requested one, or the adapted one; above
+    /// resolution() when the references were over budget.
+    std::uint32_t plannedResolution() const { return planned_; }
     const glm::vec3& position() const { return position_; }
     const LightFace& face(std::uint32_t f) const { return faces_[f]; }
     float extent() const { return extent_; }
@@ -123,7 +128,13 @@ private:
     bool binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler,
                       const GridKernels& kernels);
 
-    std::uint32_t faceCount_ = 0, resolution_ = 0, requested_ = 0;
+    // The resolution to build at, given the upper bound and the last build (see the .cpp).
+    std::uint32_t chooseResolution(std::uint32_t requested) const;
+
+    std::uint32_t faceCount_ = 0, resolution_ = 0, requested_ = 0, planned_ = 0;
+    // The last build's resolution and rectangle cells per inserted triangle (0: none yet).
+    std::uint32_t lastResolution_ = 0;
+    double lastCellsPerTriangle_ = 0.0;
     float extent_ = 1.0f;  // tan of the half-angle a face covers
     SpotCone cone_;        // spot lights only
     glm::vec3 position_{0.0f};
