@@ -246,6 +246,59 @@ TEST(Exactness, GrazingShadowRayFindsAnOccluderJustAboveItsSurface) {
     EXPECT_EQ(m.masks[i], kShadowed);
 }
 
+// A huge receiver seen near its small vertex (fuzz_grid_trace found it:
+// tests/fuzz_corpus/grid_trace/huge_receiver_point_in_plane). Pixel (4, 11) of a 12x12 frame
+// from the origin sees triangle 1, (12, 5, 7), (0, 0, -1/8), (-1/8, -1/8, 109/8), 0.0014 away,
+// with weight 0.99 on its small vertex (0, 0, -1/8); the light is at (0, 1/8, 0). Triangle 0,
+// (0, 0, 0), (89/8, -1/8, -1/8), (-1/8, -1/8, -1/8), lies across the segment 3.3e-4 of its length
+// from the point, and the segment misses its edge from (0, 0, 0) to (89/8, -1/8, -1/8) by 6.5e-7
+// (0.68 ulp of 11.125; rationals on the float inputs): lit. The resolve's point was
+// b0 v0 + b1 v1 + b2 v2 with b0 = 1 - b1 - b2, 1.7e-6 off the exact point within the plane (b1's
+// rounding times the 14.8-long edge), on the occluder's side of that edge: shadowed. Below, the
+// miss is recomputed in double: the point from the pixel ray, the crossing of triangle 0's plane,
+// and the sign of the edge function there.
+TEST(Exactness, HugeReceiverSeenNearItsSmallVertexKeepsItsPoint) {
+    TestScene s;
+    s.positions = {{0.0f, 0.0f, 0.0f},  {11.125f, -0.125f, -0.125f}, {-0.125f, -0.125f, -0.125f},
+                   {12.0f, 5.0f, 7.0f}, {0.0f, 0.0f, -0.125f},       {-0.125f, -0.125f, 13.625f}};
+    s.flags = {0, 0};
+    const std::vector<Light> lights = {pointLight({0.0f, 0.125f, 0.0f})};
+    Camera cam = view({0.0f, 0.0f, 0.0f}, {0.25f, 0.0f, 0.0f}, 5.0f);
+    cam.width = cam.height = 12;
+    Options o;
+    o.eyeTileSize = 4;
+    o.cubeFaceResolution = 12;
+
+    const std::optional<reference::PixelCamera> pc = reference::makePixelCamera(cam);
+    ASSERT_TRUE(pc);
+    auto vertex = [&](int tri, int k) { return glm::dvec3(s.positions[3 * tri + k]); };
+    const glm::dvec3 n1 = glm::cross(vertex(1, 1) - vertex(1, 0), vertex(1, 2) - vertex(1, 0));
+    const glm::dvec3 d = pc->direction(4, 11);
+    const glm::dvec3 p = pc->eye + (glm::dot(vertex(1, 0) - pc->eye, n1) / glm::dot(d, n1)) * d;
+    const glm::dvec3 a = vertex(0, 0), b = vertex(0, 1), c = vertex(0, 2);
+    const glm::dvec3 n0 = glm::cross(b - a, c - a);
+    const glm::dvec3 toLight = glm::dvec3(lights[0].position) - p;
+    const double along = glm::dot(a - p, n0) / glm::dot(toLight, n0);
+    const glm::dvec3 x = p + along * toLight;
+    // Signed distance from the edge's line within the plane, positive on the triangle's side.
+    const double miss =
+        glm::dot(glm::cross(b - a, x - a), n0) / glm::length(n0) / glm::length(b - a);
+    const double inside =
+        glm::dot(glm::cross(c - b, x - b), n0) * glm::dot(glm::cross(a - c, x - c), n0);
+    EXPECT_GT(along, 1e-4);  // well between the point and the light,
+    EXPECT_LT(along, 1e-3);
+    EXPECT_GT(inside, 0.0);  // inside the two other edges,
+    EXPECT_LT(miss, -5e-7);  // and outside this one by 6.5e-7
+    EXPECT_GT(miss, -8e-7);
+
+    SerialScheduler serial;
+    const ModuleFrame m = renderWithModule(s.input(), cam, lights, o, serial);
+    ASSERT_TRUE(m.result.ok()) << m.result.message;
+    const std::size_t i = 11 * cam.width + 4;
+    ASSERT_EQ(m.ids[i], 1u);
+    EXPECT_EQ(m.masks[i], kLit);
+}
+
 // Many lights at once, each with its own grid: ranged point lights (some reaching nothing
 // visible), spots and a sun, against the reference; then a budget of two shadowed lights.
 TEST(Exactness, ManyLightsWithRangesAndABudget) {

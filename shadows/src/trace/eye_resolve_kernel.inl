@@ -72,21 +72,39 @@ void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
             F e[4];
             for (int i = 0; i < 4; ++i)
                 e[i] = (setupField(kC0 + i) + py * setupField(kCy + i)) + px * setupField(kCx + i);
+            // The point from the vertex of the largest weight, v_k + (b_i (v_i - v_k) + b_j
+            // (v_j - v_k)), with every weight from its own edge function. It lies on the plane
+            // for any weights, so their errors only move it within the plane, by those of the
+            // two small weights times their edges. The form b0 v0 + b1 v1 + b2 v2 with
+            // b0 = 1 - b1 - b2 moved a point 1.7e-6 within a 14.8-long triangle near its small
+            // vertex (an ulp of 1 in b1, times the edge), across an occluder's shadow edge that
+            // the exact point misses (tests/fuzz_corpus/grid_trace/huge_receiver_point_in_plane);
+            // b0 from its own edge function in that form broke translation invariance instead
+            // (the weights then miss a sum of 1, moving the point by that times the vertices).
             const F inv = 1.0f / e[3];
-            const F b1 = e[1] * inv, b2 = e[2] * inv;
-            const F b0 = (1.0f - b1) - b2;
-            const F ab0 = S::abs(b0), ab1 = S::abs(b1), ab2 = S::abs(b2);
+            const F b0 = e[0] * inv, b1 = e[1] * inv, b2 = e[2] * inv;
+            const I base1 = (b1 > b0) & (b1 >= b2);
+            const I base2 = S::andNot(base1, b2 > b0);
+            const I base0 = S::andNot(base1 | base2, lane == lane);
+            // The two other vertices: a is v1 when the base is v0, else v0; b is v1 when the
+            // base is v2, else v2.
+            const F wa = base0 ? b1 : b0, wb = base2 ? b1 : b2;
+            const F awa = S::abs(wa), awb = S::abs(wb);
             F error = S::splat(0.0f);
             float* pointOut[3] = {s.pointX.data(), s.pointY.data(), s.pointZ.data()};
             float* normalOut[3] = {s.normalX.data(), s.normalY.data(), s.normalZ.data()};
             for (int c = 0; c < 3; ++c) {
                 const F v0 = vertexField(c), v1 = vertexField(3 + c), v2 = vertexField(6 + c);
-                S::store(pointOut[c] + p, (b0 * v0 + b1 * v1) + b2 * v2);
+                const F vk = base1 ? v1 : (base2 ? v2 : v0);
+                const F da = (base0 ? v1 : v0) - vk, db = (base2 ? v1 : v2) - vk;
+                S::store(pointOut[c] + p, vk + (wa * da + wb * db));
                 const F n = setupField(kNormal + c);
                 S::store(normalOut[c] + p, n);
-                // interpolationError(): gamma(7) (|b0| |v0| + |b1| |v1| + |b2| |v2|) . |n|
+                // Off the plane only rounding moves it (PBRT 3.9's model): the differences,
+                // products and their sum, gamma(3) of |b_a| |d_a| + |b_b| |d_b|, and the last
+                // sum, gamma(1) of |v_k| plus that sum; bounded with one gamma more of each.
                 const F bound =
-                    gamma(7) * ((ab0 * S::abs(v0) + ab1 * S::abs(v1)) + ab2 * S::abs(v2));
+                    gamma(2) * S::abs(vk) + gamma(5) * (awa * S::abs(da) + awb * S::abs(db));
                 error = c == 0 ? S::abs(n) * bound : error + S::abs(n) * bound;
             }
             S::store(s.bary1.data() + p, b1);
