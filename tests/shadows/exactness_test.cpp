@@ -191,6 +191,31 @@ TEST(Exactness, OccluderPlaneNearTheLightShadowsEverythingBeyondIt) {
     EXPECT_LE(t.tieFraction(), kMaxTieFraction) << t.summary();
 }
 
+// The grids of fuzz_grid_trace's small frames (4-pixel tiles, cube faces of 12 cells), which
+// the hand-checked cases it found keep.
+Options fuzzFrameOptions() {
+    Options o;
+    o.eyeTileSize = 4;
+    o.cubeFaceResolution = 12;
+    return o;
+}
+
+// Vertex k of triangle tri, in double.
+glm::dvec3 vertexOf(const TestScene& s, int tri, int k) {
+    return glm::dvec3(s.positions[3 * std::size_t(tri) + std::size_t(k)]);
+}
+
+// The module's frame at pixel (x, y) sees triangle `tri`, with this mask value for light 0.
+void expectModulePixel(const TestScene& s, const Camera& cam, const std::vector<Light>& lights,
+                       std::uint32_t x, std::uint32_t y, std::uint32_t tri, std::uint8_t mask) {
+    SerialScheduler serial;
+    const ModuleFrame m = renderWithModule(s.input(), cam, lights, fuzzFrameOptions(), serial);
+    ASSERT_TRUE(m.result.ok()) << m.result.message;
+    const std::size_t i = std::size_t(y) * cam.width + x;
+    ASSERT_EQ(m.ids[i], tri);
+    EXPECT_EQ(m.masks[i], mask);
+}
+
 // A grazing shadow ray and an occluder just above the surface (fuzz_grid_trace found it:
 // tests/fuzz_corpus/grid_trace/false_light_near_shared_vertex). Pixel (2, 5) sees triangle 1
 // at P ~ (-0.1136, -0.1135, -0.1248), 0.016 from the vertex (-1/8, -1/8, -1/8) it shares with
@@ -210,14 +235,11 @@ TEST(Exactness, GrazingShadowRayFindsAnOccluderJustAboveItsSurface) {
     const std::vector<Light> lights = {pointLight({5.75f, -9.375f, 0.0f})};
     Camera cam = view({-0.125f, -0.125f, 0.0f}, {0.0f, -0.125f, -0.125f}, 110.0f);
     cam.width = cam.height = 12;
-    Options o;
-    o.eyeTileSize = 4;
-    o.cubeFaceResolution = 12;
 
     // The expectation, from the pixel ray (CONTRACT.md) and the two triangles only.
     const std::optional<reference::PixelCamera> pc = reference::makePixelCamera(cam);
     ASSERT_TRUE(pc);
-    auto vertex = [&](int tri, int k) { return glm::dvec3(s.positions[3 * tri + k]); };
+    auto vertex = [&](int tri, int k) { return vertexOf(s, tri, k); };
     auto plane = [&](int tri) {
         return glm::cross(vertex(tri, 1) - vertex(tri, 0), vertex(tri, 2) - vertex(tri, 0));
     };
@@ -238,12 +260,7 @@ TEST(Exactness, GrazingShadowRayFindsAnOccluderJustAboveItsSurface) {
     EXPECT_GT(std::abs(glm::dot(p - a, n2)), 1e-4);      // and P far beyond its plane
     EXPECT_LT(std::abs(glm::dot(glm::normalize(n1), glm::normalize(toLight))), 0.03);  // grazing
 
-    SerialScheduler serial;
-    const ModuleFrame m = renderWithModule(s.input(), cam, lights, o, serial);
-    ASSERT_TRUE(m.result.ok()) << m.result.message;
-    const std::size_t i = 5 * cam.width + 2;
-    ASSERT_EQ(m.ids[i], 1u);
-    EXPECT_EQ(m.masks[i], kShadowed);
+    expectModulePixel(s, cam, lights, 2, 5, 1, kShadowed);
 }
 
 // A huge receiver seen near its small vertex (fuzz_grid_trace found it:
@@ -265,13 +282,10 @@ TEST(Exactness, HugeReceiverSeenNearItsSmallVertexKeepsItsPoint) {
     const std::vector<Light> lights = {pointLight({0.0f, 0.125f, 0.0f})};
     Camera cam = view({0.0f, 0.0f, 0.0f}, {0.25f, 0.0f, 0.0f}, 5.0f);
     cam.width = cam.height = 12;
-    Options o;
-    o.eyeTileSize = 4;
-    o.cubeFaceResolution = 12;
 
     const std::optional<reference::PixelCamera> pc = reference::makePixelCamera(cam);
     ASSERT_TRUE(pc);
-    auto vertex = [&](int tri, int k) { return glm::dvec3(s.positions[3 * tri + k]); };
+    auto vertex = [&](int tri, int k) { return vertexOf(s, tri, k); };
     const glm::dvec3 n1 = glm::cross(vertex(1, 1) - vertex(1, 0), vertex(1, 2) - vertex(1, 0));
     const glm::dvec3 d = pc->direction(4, 11);
     const glm::dvec3 p = pc->eye + (glm::dot(vertex(1, 0) - pc->eye, n1) / glm::dot(d, n1)) * d;
@@ -291,12 +305,7 @@ TEST(Exactness, HugeReceiverSeenNearItsSmallVertexKeepsItsPoint) {
     EXPECT_LT(miss, -5e-7);  // and outside this one by 6.5e-7
     EXPECT_GT(miss, -8e-7);
 
-    SerialScheduler serial;
-    const ModuleFrame m = renderWithModule(s.input(), cam, lights, o, serial);
-    ASSERT_TRUE(m.result.ok()) << m.result.message;
-    const std::size_t i = 11 * cam.width + 4;
-    ASSERT_EQ(m.ids[i], 1u);
-    EXPECT_EQ(m.masks[i], kLit);
+    expectModulePixel(s, cam, lights, 4, 11, 1, kLit);
 }
 
 // Many lights at once, each with its own grid: ranged point lights (some reaching nothing

@@ -24,7 +24,8 @@ constexpr std::size_t kSetupGrain = 512;
 // the resolution where its triangles cover about kTargetCellsPerTriangle cells each, assuming
 // the square law from its last build, never finer than asked nor coarser than half of it: the
 // courtyard and the bunny keep 150, Sponza settles at 100. Outputs do not depend on the
-// resolution (a cell lists every triangle that can block a ray in it; tested).
+// resolution: a cell lists every triangle that can block a ray in it at any resolution
+// (light_grid_test), and adaptive_resolution_test compares every frame with the reference.
 constexpr double kTargetCellsPerTriangle = 20.0;
 // Changes below this fraction are not made: no rebuild at a new size for noise.
 constexpr double kResolutionDeadband = 0.05;
