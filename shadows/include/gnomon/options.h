@@ -42,7 +42,7 @@ struct Options {
     /// When set, cubeFaceResolution and spotResolution are upper bounds: a light's grid is
     /// built coarser, down to half, where its triangles are large against the cells (each
     /// listed in ~20 or more cells at its last build; grid/light_grid.cpp has the measurements:
-    /// Sponza's cube settles at 100, frame -2.2 ms at 2 threads; the courtyard and the bunny
+    /// Sponza's cube settles at 100, frame -1.65 ms at 2 threads; the courtyard and the bunny
     /// keep 150). Shadows do not depend on the resolution; LightStats::resolution tells the one
     /// built. Off: exactly the resolutions asked for (as `gnomon-bench --sweep-defaults` needs).
     bool adaptLightResolution = true;
