@@ -58,21 +58,8 @@ FrameRun renderFrames(const TestScene& scene, const Options& options, int frames
     const reference::Frame ref = reference::renderFrame(tris, cam, scene.lights);
     ShadowSystem system(options);
     SerialScheduler serial;
-    const std::size_t n = std::size_t(width) * height;
     for (int f = 0; f < frames; ++f) {
-        ModuleFrame m;
-        m.ids.assign(n, 0);
-        m.depth.assign(n, 0.0f);
-        m.masks.assign(scene.lights.size() * n, 77);
-        FrameInput input;
-        input.triangles = scene.input();
-        input.camera = cam;
-        input.lights = scene.lights;
-        FrameOutput out;
-        out.triangleIds = m.ids.data();
-        out.depth = m.depth.data();
-        out.masks = m.masks.data();
-        m.result = system.renderFrame(input, serial, out, &m.stats);
+        const ModuleFrame m = renderWithModule(system, scene.input(), cam, scene.lights, serial);
         EXPECT_TRUE(m.result.ok()) << m.result.message;
         EXPECT_EQ(m.result.message.find("reduced"), std::string::npos)
             << "an adapted resolution is not a budget reduction: " << m.result.message;

@@ -42,13 +42,19 @@ std::string describeEye(const reference::EyeHit& h) {
 ModuleFrame renderWithModule(const TriangleInput& triangles, const Camera& camera,
                              std::span<const Light> lights, const Options& options,
                              TaskScheduler& scheduler, ModuleOutputs outputs) {
+    ShadowSystem system(options);
+    return renderWithModule(system, triangles, camera, lights, scheduler, outputs);
+}
+
+ModuleFrame renderWithModule(ShadowSystem& system, const TriangleInput& triangles,
+                             const Camera& camera, std::span<const Light> lights,
+                             TaskScheduler& scheduler, ModuleOutputs outputs) {
     ModuleFrame f;
     const std::size_t n = std::size_t(camera.width) * camera.height;
     f.ids.assign(n, 0xdeadbeefu);
     f.depth.assign(n, -1.0f);
     f.masks.assign(lights.size() * n, 77);
     f.color.assign(4 * n, 0);
-    ShadowSystem system(options);
     FrameInput input;
     input.triangles = triangles;
     input.camera = camera;

@@ -30,6 +30,11 @@ enum class ModuleOutputs { kAll, kVisibility };
 ModuleFrame renderWithModule(const TriangleInput& triangles, const Camera& camera,
                              std::span<const Light> lights, const Options& options,
                              TaskScheduler& scheduler, ModuleOutputs outputs = ModuleOutputs::kAll);
+/// The same frame rendered by `system`, which keeps what it keeps between frames (the tone
+/// range, adapted light grid resolutions): for tests of a sequence of frames.
+ModuleFrame renderWithModule(ShadowSystem& system, const TriangleInput& triangles,
+                             const Camera& camera, std::span<const Light> lights,
+                             TaskScheduler& scheduler, ModuleOutputs outputs = ModuleOutputs::kAll);
 
 /// Counts of one comparison: mismatches are split into those at reference ties (allowed) and
 /// those beyond (failures, each described in `beyond`).
