@@ -5,8 +5,16 @@
 // resolve and shade kernels' cost on the courtyard (the instruction after each gather took
 // 6-8% of the shade kernel's samples, perf at 1 thread). Every lane gets the same value as the
 // gather would give it, so results are bit for bit the same.
+//
+// kMaxGroups distinct triangles are broadcast, more are gathered: the best count is the
+// kernel's. Courtyard 1920x1200, 16 lanes, non-empty vectors: 48% hold one triangle, 26% two,
+// 12% three, 5% four, 9% more. Interleaved rounds against 4: the shade kernel at 2 / 3 / 6 / 8
+// groups +0.29 / +0.15 / +0.76 / +0.68 ms at 1 thread; the resolve at 1 +2.2 ms, at 2 -0.54
+// (1 thread) and -0.32 (2 threads), Sponza -0.21 (2 threads). Each group costs a compare and
+// a bit scan per vector, and a select per field; the resolve reads 21 fields, the shade 18
+// but often none (flat attributes, shade/shade_kernel.inl).
 
-template <int N>
+template <int N, int kMaxGroups>
 class LaneGroups {
     using S = Simd<N>;
     using F = typename S::F;
@@ -14,9 +22,6 @@ class LaneGroups {
     using U = typename S::U;
 
 public:
-    /// Up to this many distinct triangles are broadcast; more are gathered.
-    static constexpr int kMaxGroups = 4;
-
     /// `ids` of the lanes in `active`; the other lanes take the first active lane's id (0 when
     /// none is active), so they cost nothing and read valid data.
     LaneGroups(U ids, I active) {

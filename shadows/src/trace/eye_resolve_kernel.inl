@@ -5,9 +5,9 @@
 // eye + t * d would), the eye-facing normal, the point's error bound (geometry/hit_offset.h),
 // and the depth and triangle-id outputs (only those in a visibility frame, TileFrame::shadows
 // false). N pixels of a row at a time; a pixel's triangle data is loaded once per distinct
-// triangle of the N pixels (simd/lane_groups.inl): one in the common case, as a visible
-// triangle of the courtyard at 1920x1200 covers ~80 pixels. Every lane runs the scalar expression's
-// IEEE operations in the same order, so all widths agree bit for bit.
+// triangle of the N pixels when they hold one or two (simd/lane_groups.inl), else gathered.
+// Every lane runs the scalar expression's IEEE operations in the same order, so all widths
+// agree bit for bit.
 
 template <int N>
 void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
@@ -64,8 +64,9 @@ void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
             if (out.triangleIds) S::storeFirst(out.triangleIds + o, ids, count);
             if (!frame.shadows) continue;  // a visibility frame: no query or shading reads more
 
-            // Lanes without a hit read another lane's triangle and are never used.
-            const LaneGroups<N> tris(ids, hit);  // simd/lane_groups.inl
+            // Lanes without a hit read another lane's triangle and are never used. Two groups,
+            // then a gather: measured best here (simd/lane_groups.inl).
+            const LaneGroups<N, 2> tris(ids, hit);
             auto setupField = [&](int k) { return tris.field(setup, kSetupFloats, k); };
             auto vertexField = [&](int k) { return tris.field(positions, 9, k); };
 
