@@ -13,8 +13,13 @@
 // (1 thread) and -0.32 (2 threads), Sponza -0.21 (2 threads). Each group costs a compare and
 // a bit scan per vector, and a select per field; the resolve reads 21 fields, the shade 18
 // but often none (flat attributes, shade/shade_kernel.inl).
+//
+// kEveryGroup: field() selects from all kMaxGroups groups whether used or not (the unused read
+// the first group's triangle), so it does not branch on how many there are. Resolve at 2
+// groups -0.17 ms (1 thread); the shade at 2 / 3 / 4 groups +0.45 / +0.34 / +0.41, as most of
+// its vectors hold one triangle.
 
-template <int N, int kMaxGroups>
+template <int N, int kMaxGroups, bool kEveryGroup = false>
 class LaneGroups {
     using S = Simd<N>;
     using F = typename S::F;
@@ -39,7 +44,12 @@ public:
             match_[groups_] = match;
             ++groups_;
             rest = S::andNot(match, rest);
-            if (!S::any(rest)) return;
+            if (!S::any(rest)) {
+                // The groups not used read the first one's triangle and no lane selects it.
+                for (int g = groups_; g < kMaxGroups; ++g)
+                    id_[g] = id_[0];
+                return;
+            }
         }
         gather_ = true;
     }
@@ -53,7 +63,7 @@ public:
     F field(const float* base, int stride, int k) const {
         if (gather_) return S::gather(base + k, ids_ * stride);
         F v = S::splat(base[std::size_t(id_[0]) * std::size_t(stride) + std::size_t(k)]);
-        for (int g = 1; g < groups_; ++g)
+        for (int g = 1; g < (kEveryGroup ? kMaxGroups : groups_); ++g)
             v = match_[g]
                     ? S::splat(base[std::size_t(id_[g]) * std::size_t(stride) + std::size_t(k)])
                     : v;

@@ -65,8 +65,8 @@ void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
             if (!frame.shadows) continue;  // a visibility frame: no query or shading reads more
 
             // Lanes without a hit read another lane's triangle and are never used. Two groups,
-            // then a gather: measured best here (simd/lane_groups.inl).
-            const LaneGroups<N, 2> tris(ids, hit);
+            // both always selected, then a gather: measured best here (simd/lane_groups.inl).
+            const LaneGroups<N, 2, true> tris(ids, hit);
             auto setupField = [&](int k) { return tris.field(setup, kSetupFloats, k); };
             auto vertexField = [&](int k) { return tris.field(positions, 9, k); };
 
