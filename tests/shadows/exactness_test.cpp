@@ -308,6 +308,67 @@ TEST(Exactness, HugeReceiverSeenNearItsSmallVertexKeepsItsPoint) {
     expectModulePixel(s, cam, lights, 4, 11, 1, kLit);
 }
 
+// A sun grazing the receiver, and an occluder edge its ray passes 5.8e-6 from (fuzz_grid_trace
+// found it: tests/fuzz_corpus/grid_trace/sun_grazing_false_light and sun_grazing_false_shadow).
+// Pixel (4, 10) of a 12x12 frame from the origin sees triangle 1, (-1/8, -5/4, -1/8),
+// (-1/8, -1/8, -1/8), (1/8, 0, 0), at P ~ (0.1223, -0.0040, -0.0013); the sun travels along
+// (0, 89/8, -1/8), 0.58 degrees above triangle 1's plane. Two occluders lie on either side of
+// the edge from (-8, 8, 0) to (8, -8, 0): (-8, 8, 0), (8, -8, 0), (2, -1, -8) below it and
+// (-8, 8, 2), (-8, 8, 0), (8, -8, 0) above it. The ray from P towards the sun crosses their
+// planes 0.118 from P and passes inside the first, outside the second, 5.8e-6 from the edge
+// (rationals on the float inputs; recomputed below in double): shadowed by the first, lit with
+// the second. Triangle 0 makes the receivers 12 wide, so the shading point's offset is 1.1e-5;
+// the sun kernel took its move along the normal (0.92 of it, the light being that low) into the
+// ray's projection too, shifting the ray across the edge: lit with the first, shadowed with the
+// second. The ray is now the line through P, the move along the normal only a second start the
+// occluder must be upstream of.
+TEST(Exactness, SunGrazingASurfaceKeepsItsRayOnTheExactSideOfAnEdge) {
+    const std::vector<glm::vec3> receivers = {
+        {0.0f, 8.125f, 4.875f},     {10.875f, 0.0f, 4.0f},       {12.125f, 0.0f, 0.0f},
+        {-0.125f, -1.25f, -0.125f}, {-0.125f, -0.125f, -0.125f}, {0.125f, 0.0f, 0.0f}};
+    const std::vector<glm::vec3> occluders[2] = {
+        {{-8.0f, 8.0f, 0.0f}, {8.0f, -8.0f, 0.0f}, {2.0f, -1.0f, -8.0f}},
+        {{-8.0f, 8.0f, 2.0f}, {-8.0f, 8.0f, 0.0f}, {8.0f, -8.0f, 0.0f}}};
+    const std::vector<Light> lights = {sunLight({0.0f, 11.125f, -0.125f})};
+    Camera cam = view({0.0f, 0.0f, 0.0f}, {0.25f, 0.0f, 0.0f}, 5.0f);
+    cam.width = cam.height = 12;
+    const std::optional<reference::PixelCamera> pc = reference::makePixelCamera(cam);
+    ASSERT_TRUE(pc);
+    for (int k = 0; k < 2; ++k) {
+        SCOPED_TRACE(k == 0 ? "occluder below the edge" : "occluder above the edge");
+        TestScene s;
+        s.positions = receivers;
+        s.positions.insert(s.positions.end(), occluders[k].begin(), occluders[k].end());
+        s.flags = {0, 0, 0};
+        auto vertex = [&](int tri, int i) { return vertexOf(s, tri, i); };
+        const glm::dvec3 n1 = glm::cross(vertex(1, 1) - vertex(1, 0), vertex(1, 2) - vertex(1, 0));
+        const glm::dvec3 d = pc->direction(4, 10);
+        const glm::dvec3 p = pc->eye + (glm::dot(vertex(1, 0) - pc->eye, n1) / glm::dot(d, n1)) * d;
+        const glm::dvec3 toSun = -glm::normalize(glm::dvec3(lights[0].direction));
+        // The edge from (-8, 8, 0) to (8, -8, 0) and the occluder's third vertex.
+        const glm::dvec3 a(-8.0, 8.0, 0.0), b(8.0, -8.0, 0.0), c = vertex(2, k == 0 ? 2 : 0);
+        const glm::dvec3 n2 = glm::cross(vertex(2, 1) - vertex(2, 0), vertex(2, 2) - vertex(2, 0));
+        const double along = glm::dot(a - p, n2) / glm::dot(toSun, n2);
+        const glm::dvec3 x = p + along * toSun;  // where the ray crosses the occluder's plane
+        // The ray's distance from the plane through the edge along the sun (the reference's
+        // margin), positive on the occluder's side; and the crossing inside the other two edges.
+        const glm::dvec3 m = glm::normalize(glm::cross(b - a, toSun));
+        const double side = glm::dot(m, c - a) > 0.0 ? 1.0 : -1.0;
+        const double miss = side * glm::dot(m, p - a);
+        const double area = glm::dot(glm::cross(b - a, c - a), n2);
+        EXPECT_GT(along, 0.1);  // between P and the sun, well beyond kEndTie,
+        EXPECT_LT(along, 0.2);
+        EXPECT_GT(glm::dot(glm::cross(c - b, x - b), n2) * area, 0.0);  // inside the others,
+        EXPECT_GT(glm::dot(glm::cross(a - c, x - c), n2) * area, 0.0);
+        EXPECT_GT(std::abs(miss), 5.5e-6);  // 5.8e-6 from the edge
+        EXPECT_LT(std::abs(miss), 6e-6);
+        EXPECT_EQ(miss > 0.0, k == 0);  // inside the first occluder, outside the second
+        EXPECT_LT(std::abs(glm::dot(glm::normalize(n1), toSun)), 0.011);  // grazing
+
+        expectModulePixel(s, cam, lights, 4, 10, 1, k == 0 ? kShadowed : kLit);
+    }
+}
+
 // Many lights at once, each with its own grid: ranged point lights (some reaching nothing
 // visible), spots and a sun, against the reference; then a budget of two shadowed lights.
 TEST(Exactness, ManyLightsWithRangesAndABudget) {

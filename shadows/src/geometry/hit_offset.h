@@ -59,7 +59,10 @@ inline float hitOffset(float pointError, float pointScale, float testScale) {
 /// (tests/fuzz_corpus/grid_trace/false_light_near_shared_vertex). The move along the normal
 /// shifts the ray sideways instead, by up to the offset, which for a sun (offset relative to
 /// the receivers' extent) can exceed the reference's edge tie: at 4 the fuzzer found such
-/// false shadows under suns 7-14 degrees above a surface, at 8 none in the same inputs.
+/// false shadows under suns 7-14 degrees above a surface, at 8 none in the same inputs, and
+/// at 8 it found them (and false light) under suns 0.17-0.58 degrees above one
+/// (grid_trace/sun_grazing_*). So the sun kernel now traces the line through p from p +
+/// along * toLight, and asks an occluder to be upstream of this function's start as well.
 inline constexpr float kMaxAlongRay = 8.0f;
 
 /// The shadow ray's start: p moved off its plane (unit normal n, on the light's side) by at

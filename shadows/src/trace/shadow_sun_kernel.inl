@@ -15,6 +15,9 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
     using U = typename S::U;
     const F x = batchLanes<N>(b.ray[0]), y = batchLanes<N>(b.ray[1]), z = batchLanes<N>(b.ray[2]);
     const F pu = batchLanes<N>(b.ray[3]), pv = batchLanes<N>(b.ray[4]);
+    // The start moved along the normal too (shadowRayStart's start), for the upstream test only.
+    const F xs = batchLanes<N>(b.ray[5]), ys = batchLanes<N>(b.ray[6]),
+            zs = batchLanes<N>(b.ray[7]);
     const U exclude = batchLanes<N>(b.exclude);
     const I active = S::laneIndex() < std::int32_t(b.count);
     I blocked = active & 0;
@@ -41,11 +44,14 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
         const F e0 = t.du[0] * (pv - t.bv[0]) - t.dv[0] * (pu - t.bu[0]);
         const F e1 = t.du[1] * (pv - t.bv[1]) - t.dv[1] * (pu - t.bu[1]);
         const F e2 = t.du[2] * (pv - t.bv[2]) - t.dv[2] * (pu - t.bu[2]);
-        // Upstream of the ray's start: normal . (p - v0) > slack.
+        // Upstream of the ray's start, normal . (p - v0) > slack, and of the start moved along
+        // the normal too.
         const F up =
             (t.normal.x * (x - t.v0.x) + t.normal.y * (y - t.v0.y)) + t.normal.z * (z - t.v0.z);
-        I hit =
-            active & (exclude != id) & (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) & (up > t.slack);
+        const F upMoved =
+            (t.normal.x * (xs - t.v0.x) + t.normal.y * (ys - t.v0.y)) + t.normal.z * (zs - t.v0.z);
+        I hit = active & (exclude != id) & (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) &
+                (up > t.slack) & (upMoved > t.slack);
         if (!S::any(hit)) continue;
         if (hasAlpha(in, id)) hit = alphaBlockedLanes<N>(in, id, e0, e1, e2, hit, blocked);
         blocked |= hit;
@@ -77,7 +83,7 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
     const int width = int(rect.x1 - rect.x0), h = int(rect.y1 - rect.y0);
     std::uint8_t* lit = s.lit.data() + l * tilePixels;
     const I lane = S::laneIndex();
-    ShadowBatches<N, 5> batches;
+    ShadowBatches<N, 8> batches;
     const QueryRecorder rec(frame, rect, stride, l);  // debug outputs (trace/shadow_query_kind.h)
     auto test = [&](auto& b) { testSunBatch<N>(grid, in, b, lit, rec); };
     // DirectionalGrid's cellCoord: (x - lo) * scale, clamped to [0, res - 1].
@@ -112,7 +118,7 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
             backFacing += S::count(S::andNot(open, surface));
             value = surface ? S::splat(kShadowed) : value;
             I trace = lane & 0, cell = lane & 0, early = lane & 0;
-            F x = S::splat(0.0f), yy = x, z = x, pu = x, pv = x;
+            F x = S::splat(0.0f), yy = x, z = x, pu = x, pv = x, xs = x, ys = x, zs = x;
             if (S::any(open)) {
                 // hitOffset(pointError, maxAbs(point), testScale) with the query's share of the
                 // test rounding only (kQueryRounding), then shadowRayStart to -w.
@@ -124,9 +130,23 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
                 const F cosine = (nx * tx + ny * ty) + nz * tz;
                 const F along = S::min(d / cosine, kMaxAlongRay * d);
                 const F normal = S::max(S::splat(0.0f), d - along * cosine);
-                x = (px + along * tx) + normal * nx;
-                yy = (py + along * ty) + normal * ny;
-                z = (pz + along * tz) + normal * nz;
+                // The ray is the line through the point, starting at the point moved along it
+                // (x, yy, z); an occluder must also lie upstream of shadowRayStart's start, that
+                // moved along the normal too (xs, ys, zs), which keeps the triangles in the
+                // point's plane out as before. Moving the ray itself along the normal shifted it
+                // sideways by up to d, which for a sun is relative to the receivers' extent:
+                // 1.1e-5 at a sun 0.17-0.58 degrees above the surface, across occluder edges the
+                // exact ray passes 5.8e-6 and 1.1e-5 from (grid_trace/sun_grazing_*). The
+                // upstream test from the moved start alone mixed two lines (a grazing neighbour
+                // crossed behind the point shadowed it: the blob's hard-shadow comparison); the
+                // moved start's clearance as a slack on the first test alone skipped an occluder
+                // near-parallel to the light ("layers", adaptive_resolution_test).
+                x = px + along * tx;
+                yy = py + along * ty;
+                z = pz + along * tz;
+                xs = x + normal * nx;
+                ys = yy + normal * ny;
+                zs = z + normal * nz;
                 pu = (gu.x * x + gu.y * yy) + gu.z * z;
                 pv = (gv.x * x + gv.y * yy) + gv.z * z;
                 cell =
@@ -145,7 +165,7 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
                     rec, p, count, surface, S::andNot(open, surface), early, trace,
                     [&](int i) { return grid.cellTriangles(S::lane(U(cell), i)).size(); });
             if (S::any(trace)) {
-                const F ray[5] = {x, yy, z, pu, pv};
+                const F ray[8] = {x, yy, z, pu, pv, xs, ys, zs};
                 batches.addLanes(trace, U(cell), ray, ids, p, test);
             }
         }
