@@ -36,27 +36,41 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
         }
     }
     const std::span<const std::uint32_t> ids = grid.cellTriangles(b.cell);
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-        const std::uint32_t id = ids[k];
-        if (k + 4 < ids.size()) __builtin_prefetch(&grid.triangle(ids[k + 4]));
-        const SunTriangle& t = grid.triangle(id);
-        if (ordered && deepest <= t.listDepth) break;
-        const F e0 = t.du[0] * (pv - t.bv[0]) - t.dv[0] * (pu - t.bu[0]);
-        const F e1 = t.du[1] * (pv - t.bv[1]) - t.dv[1] * (pu - t.bu[1]);
-        const F e2 = t.du[2] * (pv - t.bv[2]) - t.dv[2] * (pu - t.bu[2]);
-        // Upstream of the ray's start, normal . (p - v0) > slack, and of the start moved along
-        // the normal too.
-        const F up =
-            (t.normal.x * (x - t.v0.x) + t.normal.y * (y - t.v0.y)) + t.normal.z * (z - t.v0.z);
-        const F upMoved =
-            (t.normal.x * (xs - t.v0.x) + t.normal.y * (ys - t.v0.y)) + t.normal.z * (zs - t.v0.z);
-        I hit = active & (exclude != id) & (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) &
-                (up > t.slack) & (upMoved > t.slack);
-        if (!S::any(hit)) continue;
-        if (hasAlpha(in, id)) hit = alphaBlockedLanes<N>(in, id, e0, e1, e2, hit, blocked);
-        blocked |= hit;
-        if (S::all(blocked == active)) break;  // every ray of the batch is blocked
-    }
+    // The second start equals the first where the light is over ~7 degrees above the surface
+    // (no move along the normal, hit_offset.h), and then its upstream test is the first's,
+    // bit for bit: a batch without a moved lane skips it (it was +1.0 ms of a 1-thread
+    // courtyard frame's 13.8 under a sun 66 degrees high).
+    const bool moved = S::any(active & (I(xs != x) | I(ys != y) | I(zs != z)));
+    auto walk = [&](auto movedStarts) {
+        for (std::size_t k = 0; k < ids.size(); ++k) {
+            const std::uint32_t id = ids[k];
+            if (k + 4 < ids.size()) __builtin_prefetch(&grid.triangle(ids[k + 4]));
+            const SunTriangle& t = grid.triangle(id);
+            if (ordered && deepest <= t.listDepth) break;
+            const F e0 = t.du[0] * (pv - t.bv[0]) - t.dv[0] * (pu - t.bu[0]);
+            const F e1 = t.du[1] * (pv - t.bv[1]) - t.dv[1] * (pu - t.bu[1]);
+            const F e2 = t.du[2] * (pv - t.bv[2]) - t.dv[2] * (pu - t.bu[2]);
+            // Upstream of the ray's start, normal . (p - v0) > slack, and of the start moved
+            // along the normal too.
+            const F up =
+                (t.normal.x * (x - t.v0.x) + t.normal.y * (y - t.v0.y)) + t.normal.z * (z - t.v0.z);
+            I hit = active & (exclude != id) & (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) &
+                    (up > t.slack);
+            if constexpr (decltype(movedStarts)::value) {
+                const F upMoved = (t.normal.x * (xs - t.v0.x) + t.normal.y * (ys - t.v0.y)) +
+                                  t.normal.z * (zs - t.v0.z);
+                hit &= upMoved > t.slack;
+            }
+            if (!S::any(hit)) continue;
+            if (hasAlpha(in, id)) hit = alphaBlockedLanes<N>(in, id, e0, e1, e2, hit, blocked);
+            blocked |= hit;
+            if (S::all(blocked == active)) break;  // every ray of the batch is blocked
+        }
+    };
+    if (moved)
+        walk(std::true_type{});
+    else
+        walk(std::false_type{});
     finishBatch<N>(b, blocked, lit, rec, ids.size());
 }
 
