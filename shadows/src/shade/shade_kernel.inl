@@ -51,8 +51,9 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                 continue;
             }
             // Lanes without a surface read another lane's data and are never used. The corner
-            // attributes are loaded once per distinct triangle of the N pixels, as in the
-            // resolve step (simd/lane_groups.inl): the same values, so the same bits.
+            // attributes are loaded once per distinct triangle of the N pixels while they hold
+            // up to four, else gathered (simd/lane_groups.inl: the count measured best here):
+            // the same values, so the same bits.
             const LaneGroups<N, 4> tris(ids, surface);
             auto corner = [&](const float* attribute, int k) {
                 return tris.field(attribute, 9, k);

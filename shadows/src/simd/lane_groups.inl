@@ -16,8 +16,8 @@
 //
 // kEveryGroup: field() selects from all kMaxGroups groups whether used or not (the unused read
 // the first group's triangle), so it does not branch on how many there are. Resolve at 2
-// groups -0.17 ms (1 thread); the shade at 2 / 3 / 4 groups +0.45 / +0.34 / +0.41, as most of
-// its vectors hold one triangle.
+// groups -0.17 to -0.26 ms (1 thread, two runs); the shade at 2 / 3 / 4 groups +0.45 / +0.34 /
+// +0.41, as most of its vectors hold one triangle.
 
 template <int N, int kMaxGroups, bool kEveryGroup = false>
 class LaneGroups {

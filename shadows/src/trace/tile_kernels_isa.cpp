@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "geometry/alpha_sample.h"
 #include "geometry/hit_offset.h"
