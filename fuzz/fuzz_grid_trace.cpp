@@ -126,6 +126,27 @@ bool grazesJustBehind(const View& view, std::uint32_t hitTriangle, const Ray& ra
     return false;
 }
 
+// A sun's edge test against an occluder crossed upstream of the point, closer to the ray than
+// the module's rounding of that test can decide (kSunEdgeRounding x the occluder's largest
+// coordinate, on top of the shadow tie, both absolute): a tie the reference does not name (its
+// sun margins are relative to the scene, its tie to the point). The pixel takes its answer.
+bool sunEdgeWithinRounding(const reference::ParallelView& view, const reference::Triangles& tris,
+                           std::uint32_t hitTriangle, const glm::dvec3& p, double tie) {
+    for (std::size_t k = 0; k < view.size(); ++k) {
+        if (k == hitTriangle) continue;
+        const reference::LineTest t = view.test(k, p);
+        if (!(t.t > 0.0 && t.t < 1.0)) continue;  // crossed between the light and p only
+        double maxAbs = 0.0;
+        for (int v = 0; v < 3; ++v) {
+            const glm::dvec3 a = glm::abs(tris.vertex(k, v));
+            maxAbs = std::max(maxAbs, std::max(a.x, std::max(a.y, a.z)));
+        }
+        if (std::abs(t.edge) * view.scale() < tie * view.scale() + kSunEdgeRounding * maxAbs)
+            return true;
+    }
+    return false;
+}
+
 void excuseUnnamedShadowTies(const TestScene& scene, const reference::Frame& ref,
                              std::span<const Light> lights, ModuleFrame& m) {
     const reference::Triangles tris = reference::toDouble(scene.input());
@@ -147,7 +168,12 @@ void excuseUnnamedShadowTies(const TestScene& scene, const reference::Frame& ref
             const bool grazes = sun ? grazesJustBehind(fromSun, h.triangle, h.point, tie)
                                     : grazesJustBehind(fromPoint, h.triangle,
                                                        h.point - glm::dvec3(light.position), tie);
-            if (grazes) m.masks[l * n + i] = want;
+            // The sun's tie as shadowTieKind takes it (no light position).
+            const double sunTie =
+                kShadowTie * shadowUncertainty(h, sh, ref.camera.eye, glm::dvec3(0.0));
+            if (grazes ||
+                (sun && sunEdgeWithinRounding(fromSun, tris, h.triangle, h.point, sunTie)))
+                m.masks[l * n + i] = want;
         }
     }
 }

@@ -38,6 +38,20 @@ inline constexpr double kShadowTie = 2e-6;
 /// wider than its plane's distance from the light is placed only to ~eps x that ratio:
 /// OriginView::crossingCondition), so this one constant serves every occluder.
 inline constexpr double kEndTie = 1e-5;
+/// A sun's edge tests run on coordinates projected onto its light plane
+/// (shadows/src/trace/shadow_sun_kernel.inl: du (pv - bv) - dv (pu - bu), float), so their
+/// rounding grows with the occluder's own coordinates, which the point's uncertainty above does
+/// not see (a point light's has |L|, and its edge planes pass through the light). The module's
+/// bound, as a distance across the edge: the projections of the vertices (gamma(3) of their
+/// coordinates, twice), the differences pv - bv, pu - bu (half an ulp of the vertices' each)
+/// and the two products and their difference (gamma(2) of the products over the edge's
+/// length), about 7 eps of the largest vertex coordinate; 8 here. Measured: an edge from
+/// (-8, 33/4, 0) to (8, -8, 0) passed 8.7e-7 from the exact ray (lit), and the module's edge
+/// function came out exactly 0 (its products, 130.0034, are 1.5e-5 apart per ulp), i.e. inside
+/// (fuzz_grid_trace, tests/fuzz_corpus/README.md). 8 eps x 8.25 = 3.9e-6 still leaves the
+/// fuzzer the 5.8e-6 and 1.09e-5 margins of the sun_grazing_* seeds (the sideways-moved ray).
+/// Applied in fuzz/fuzz_grid_trace.cpp to a sun's occluders crossed upstream of the point.
+inline constexpr double kSunEdgeRounding = 8.0 * 0x1p-24;
 /// Alpha tests within this many texels of a texel boundary: the module interpolates texture
 /// coordinates in float (~1e-7 relative, i.e. 1e-4 texel on a 1024 texture), the reference in
 /// double.
