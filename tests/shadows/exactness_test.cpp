@@ -369,6 +369,53 @@ TEST(Exactness, SunGrazingASurfaceKeepsItsRayOnTheExactSideOfAnEdge) {
     }
 }
 
+// A huge receiver under a spot light half a unit away, and an occluder crossing the segment
+// 2.7e-5 from the point (fuzz_grid_trace found it:
+// tests/fuzz_corpus/grid_trace/spot_huge_receiver_skipped_occluder). Pixel (5, 6) of a 12x12
+// frame from (0, 3, 5) sees triangle 0, (0, 85/8, 0), (-8, -7/8, 63/8), (8, 0, -8), at
+// P ~ (0.0490, 0.4811, -0.1059), weights 0.08, 0.46, 0.46; the spot at the origin is 4.9
+// degrees above its plane (cos 0.086). Triangle 1, (-1/8, 0, 8), (-1, 0, -1), (1, 1, -1), lies
+// across the segment 5.4e-5 of its length (2.7e-5) from P, well inside (weights 0.10, 0.42,
+// 0.48), and P lies 2.2e-5 beyond its plane (rationals on the float inputs; recomputed below in
+// double): shadowed. The receiver's vertices make the point's error bound 4.3e-6 (its actual
+// error is 8.6e-7), so its offset d is 4.9e-6, and at that angle the start moved kMaxAlongRay d
+// = 3.9e-5 along the ray, past the crossing: the module said lit. The move along the ray is
+// now at most kStartSkip (7.6e-6) of the segment, the rest along the normal.
+TEST(Exactness, SpotOverAHugeReceiverFindsAnOccluderItsOffsetSkipped) {
+    TestScene s;
+    s.positions = {{0.0f, 10.625f, 0.0f}, {-8.0f, -0.875f, 7.875f}, {8.0f, 0.0f, -8.0f},
+                   {-0.125f, 0.0f, 8.0f}, {-1.0f, 0.0f, -1.0f},     {1.0f, 1.0f, -1.0f}};
+    s.flags = {0, 0};
+    const std::vector<Light> lights = {spotLight({0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, 170.0f)};
+    Camera cam = view({0.0f, 3.0f, 5.0f}, {0.25f, 0.75f, 0.0f}, 47.0f);
+    cam.width = cam.height = 12;
+
+    const std::optional<reference::PixelCamera> pc = reference::makePixelCamera(cam);
+    ASSERT_TRUE(pc);
+    auto vertex = [&](int tri, int k) { return vertexOf(s, tri, k); };
+    const glm::dvec3 n0 = glm::cross(vertex(0, 1) - vertex(0, 0), vertex(0, 2) - vertex(0, 0));
+    const glm::dvec3 d = pc->direction(5, 6);
+    const glm::dvec3 p = pc->eye + (glm::dot(vertex(0, 0) - pc->eye, n0) / glm::dot(d, n0)) * d;
+    const glm::dvec3 a = vertex(1, 0), b = vertex(1, 1), c = vertex(1, 2);
+    const glm::dvec3 n1 = glm::normalize(glm::cross(b - a, c - a));
+    const glm::dvec3 toLight = glm::dvec3(lights[0].position) - p;
+    const double along = glm::dot(a - p, n1) / glm::dot(toLight, n1);  // fraction of the segment
+    const glm::dvec3 x = p + along * toLight;
+    const double area = glm::dot(glm::cross(b - a, c - a), n1);
+    const glm::dvec3 w(glm::dot(glm::cross(b - x, c - x), n1) / area,
+                       glm::dot(glm::cross(c - x, a - x), n1) / area,
+                       glm::dot(glm::cross(a - x, b - x), n1) / area);
+    EXPECT_GT(along * glm::length(toLight), 2.5e-5);  // between P and the light, 2.7e-5 from P,
+    EXPECT_LT(along * glm::length(toLight), 2.8e-5);
+    EXPECT_GT(along, 5e-5);                              // beyond kEndTie,
+    EXPECT_GT(std::min(w.x, std::min(w.y, w.z)), 0.05);  // inside triangle 1,
+    EXPECT_GT(std::abs(glm::dot(p - a, n1)), 2e-5);      // P beyond its plane by 2.2e-5,
+    EXPECT_GT(p.x / glm::length(p), 0.0871558);          // inside the cone (cos 85 degrees),
+    EXPECT_LT(std::abs(glm::dot(glm::normalize(n0), glm::normalize(toLight))), 0.09);  // grazing
+
+    expectModulePixel(s, cam, lights, 5, 6, 0, kShadowed);
+}
+
 // Many lights at once, each with its own grid: ranged point lights (some reaching nothing
 // visible), spots and a sun, against the reference; then a budget of two shadowed lights.
 TEST(Exactness, ManyLightsWithRangesAndABudget) {

@@ -65,6 +65,17 @@ inline float hitOffset(float pointError, float pointScale, float testScale) {
 /// along * toLight, and asks an occluder to be upstream of this function's start as well.
 inline constexpr float kMaxAlongRay = 8.0f;
 
+/// The point-light kernel's move along the ray is also at most this fraction of the segment
+/// |q| (trace/shadow_local_kernel.inl), the rest of the clearance taken along the normal as at
+/// grazing light. kMaxAlongRay offsets stay within it while d is mostly the query's share (8 x
+/// kQueryRounding x the max-norm of q), and it is inside the reference's end tie (1e-5). A point
+/// with a large error bound does not: a huge receiver 0.5 from a spot (4.3e-6 of its 4.9e-6
+/// offset the point's bound) moved 3.9e-5 along a grazing ray, 7.9e-5 of the segment, past an
+/// occluder crossed 2.7e-5 from it that it lies 2.2e-5 beyond
+/// (tests/fuzz_corpus/grid_trace/spot_huge_receiver_skipped_occluder). The courtyard, Sponza
+/// and the bunny under their bench lights never reach the cap (outputs byte-identical).
+inline constexpr float kStartSkip = 7.6e-6f;
+
 /// The shadow ray's start: p moved off its plane (unit normal n, on the light's side) by at
 /// least `d`. The move is along the ray towards the light (unit `toLight`), so the ray keeps
 /// the exact direction from p and no occluder edge near it changes side (a move along the

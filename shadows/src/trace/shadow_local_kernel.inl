@@ -146,7 +146,9 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
                 const F len = S::sqrt(len2);
                 const F tx = -qx0 / len, ty = -qy0 / len, tz = -qz0 / len;
                 const F cosine = (nx * tx + ny * ty) + nz * tz;
-                const F along = S::min(d / cosine, kMaxAlongRay * d);
+                // Along the ray at most kMaxAlongRay offsets and kStartSkip of the segment
+                // (geometry/hit_offset.h), the rest along the normal.
+                const F along = S::min(S::min(d / cosine, kMaxAlongRay * d), kStartSkip * len);
                 const F normal = S::max(S::splat(0.0f), d - along * cosine);
                 qx = ((px + along * tx) + normal * nx) - lp.x;
                 qy = ((py + along * ty) + normal * ny) - lp.y;
