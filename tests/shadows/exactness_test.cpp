@@ -205,6 +205,19 @@ glm::dvec3 vertexOf(const TestScene& s, int tri, int k) {
     return glm::dvec3(s.positions[3 * std::size_t(tri) + std::size_t(k)]);
 }
 
+// Triangle tri's plane normal (v1 - v0) x (v2 - v0), unnormalised, in double.
+glm::dvec3 planeOf(const TestScene& s, int tri) {
+    const glm::dvec3 v0 = vertexOf(s, tri, 0);
+    return glm::cross(vertexOf(s, tri, 1) - v0, vertexOf(s, tri, 2) - v0);
+}
+
+// Where pixel (x, y)'s ray (CONTRACT.md) meets triangle tri's plane, in double.
+glm::dvec3 pixelOnPlane(const reference::PixelCamera& pc, const TestScene& s, int tri, int x,
+                        int y) {
+    const glm::dvec3 n = planeOf(s, tri), d = pc.direction(x, y);
+    return pc.eye + (glm::dot(vertexOf(s, tri, 0) - pc.eye, n) / glm::dot(d, n)) * d;
+}
+
 // The module's frame at pixel (x, y) sees triangle `tri`, with this mask value for light 0.
 void expectModulePixel(const TestScene& s, const Camera& cam, const std::vector<Light>& lights,
                        std::uint32_t x, std::uint32_t y, std::uint32_t tri, std::uint8_t mask) {
@@ -240,12 +253,8 @@ TEST(Exactness, GrazingShadowRayFindsAnOccluderJustAboveItsSurface) {
     const std::optional<reference::PixelCamera> pc = reference::makePixelCamera(cam);
     ASSERT_TRUE(pc);
     auto vertex = [&](int tri, int k) { return vertexOf(s, tri, k); };
-    auto plane = [&](int tri) {
-        return glm::cross(vertex(tri, 1) - vertex(tri, 0), vertex(tri, 2) - vertex(tri, 0));
-    };
-    const glm::dvec3 d = pc->direction(2, 5), n1 = plane(1), n2 = glm::normalize(plane(2));
-    const glm::dvec3 p =
-        pc->eye + (glm::dot(vertex(1, 0) - pc->eye, n1) / glm::dot(d, n1)) * d;  // on triangle 1
+    const glm::dvec3 n1 = planeOf(s, 1), n2 = glm::normalize(planeOf(s, 2));
+    const glm::dvec3 p = pixelOnPlane(*pc, s, 1, 2, 5);  // on triangle 1
     const glm::dvec3 toLight = glm::dvec3(lights[0].position) - p;
     const double along = glm::dot(vertex(2, 0) - p, n2) / glm::dot(toLight, n2);
     const glm::dvec3 x = p + along * toLight;  // where the segment crosses triangle 2's plane
@@ -286,9 +295,7 @@ TEST(Exactness, HugeReceiverSeenNearItsSmallVertexKeepsItsPoint) {
     const std::optional<reference::PixelCamera> pc = reference::makePixelCamera(cam);
     ASSERT_TRUE(pc);
     auto vertex = [&](int tri, int k) { return vertexOf(s, tri, k); };
-    const glm::dvec3 n1 = glm::cross(vertex(1, 1) - vertex(1, 0), vertex(1, 2) - vertex(1, 0));
-    const glm::dvec3 d = pc->direction(4, 11);
-    const glm::dvec3 p = pc->eye + (glm::dot(vertex(1, 0) - pc->eye, n1) / glm::dot(d, n1)) * d;
+    const glm::dvec3 p = pixelOnPlane(*pc, s, 1, 4, 11);
     const glm::dvec3 a = vertex(0, 0), b = vertex(0, 1), c = vertex(0, 2);
     const glm::dvec3 n0 = glm::cross(b - a, c - a);
     const glm::dvec3 toLight = glm::dvec3(lights[0].position) - p;
@@ -341,13 +348,12 @@ TEST(Exactness, SunGrazingASurfaceKeepsItsRayOnTheExactSideOfAnEdge) {
         s.positions.insert(s.positions.end(), occluders[k].begin(), occluders[k].end());
         s.flags = {0, 0, 0};
         auto vertex = [&](int tri, int i) { return vertexOf(s, tri, i); };
-        const glm::dvec3 n1 = glm::cross(vertex(1, 1) - vertex(1, 0), vertex(1, 2) - vertex(1, 0));
-        const glm::dvec3 d = pc->direction(4, 10);
-        const glm::dvec3 p = pc->eye + (glm::dot(vertex(1, 0) - pc->eye, n1) / glm::dot(d, n1)) * d;
+        const glm::dvec3 n1 = planeOf(s, 1);
+        const glm::dvec3 p = pixelOnPlane(*pc, s, 1, 4, 10);
         const glm::dvec3 toSun = -glm::normalize(glm::dvec3(lights[0].direction));
         // The edge from (-8, 8, 0) to (8, -8, 0) and the occluder's third vertex.
         const glm::dvec3 a(-8.0, 8.0, 0.0), b(8.0, -8.0, 0.0), c = vertex(2, k == 0 ? 2 : 0);
-        const glm::dvec3 n2 = glm::cross(vertex(2, 1) - vertex(2, 0), vertex(2, 2) - vertex(2, 0));
+        const glm::dvec3 n2 = planeOf(s, 2);
         const double along = glm::dot(a - p, n2) / glm::dot(toSun, n2);
         const glm::dvec3 x = p + along * toSun;  // where the ray crosses the occluder's plane
         // The ray's distance from the plane through the edge along the sun (the reference's
@@ -393,9 +399,8 @@ TEST(Exactness, SpotOverAHugeReceiverFindsAnOccluderItsOffsetSkipped) {
     const std::optional<reference::PixelCamera> pc = reference::makePixelCamera(cam);
     ASSERT_TRUE(pc);
     auto vertex = [&](int tri, int k) { return vertexOf(s, tri, k); };
-    const glm::dvec3 n0 = glm::cross(vertex(0, 1) - vertex(0, 0), vertex(0, 2) - vertex(0, 0));
-    const glm::dvec3 d = pc->direction(5, 6);
-    const glm::dvec3 p = pc->eye + (glm::dot(vertex(0, 0) - pc->eye, n0) / glm::dot(d, n0)) * d;
+    const glm::dvec3 n0 = planeOf(s, 0);
+    const glm::dvec3 p = pixelOnPlane(*pc, s, 0, 5, 6);
     const glm::dvec3 a = vertex(1, 0), b = vertex(1, 1), c = vertex(1, 2);
     const glm::dvec3 n1 = glm::normalize(glm::cross(b - a, c - a));
     const glm::dvec3 toLight = glm::dvec3(lights[0].position) - p;
