@@ -6,28 +6,11 @@
 // itself is excluded by id. Error analysis in the style of Pharr, Jakob and Humphreys,
 // Physically Based Rendering, 3rd ed., 3.9: gamma(n) = n eps / (1 - n eps), eps = 2^-24.
 
-#include <cmath>
-
-#include <glm/geometric.hpp>
-#include <glm/vec2.hpp>
-#include <glm/vec3.hpp>
-
 namespace gnomon::detail {
 
 inline constexpr float kUnitRoundoff = 0.5f * 1.1920929e-7f;  // 2^-24
 inline constexpr float gamma(int n) {
     return float(n) * kUnitRoundoff / (1.0f - float(n) * kUnitRoundoff);
-}
-
-/// Bound of the distance, along the unit normal n, between the float point
-/// b0 v0 + b1 v1 + b2 v2 (b0 = 1 - b1 - b2) and the triangle's plane. The barycentrics' own
-/// errors move the point within the plane, except that their sum may miss 1 by a few ulps,
-/// which gamma(7) covers (PBRT 3.9.4's bound for this interpolation).
-inline float interpolationError(const glm::vec3& n, const glm::vec2& b, const glm::vec3& v0,
-                                const glm::vec3& v1, const glm::vec3& v2) {
-    const float b0 = std::fabs(1.0f - b.x - b.y), b1 = std::fabs(b.x), b2 = std::fabs(b.y);
-    const glm::vec3 e = gamma(7) * (b0 * glm::abs(v0) + b1 * glm::abs(v1) + b2 * glm::abs(v2));
-    return std::fabs(n.x) * e.x + std::fabs(n.y) * e.y + std::fabs(n.z) * e.z;
 }
 
 /// Relative rounding of an occlusion test (light-relative differences and dot products of
@@ -76,18 +59,14 @@ inline constexpr float kMaxAlongRay = 8.0f;
 /// and the bunny under their bench lights never reach the cap (outputs byte-identical).
 inline constexpr float kStartSkip = 7.6e-6f;
 
-/// The shadow ray's start: p moved off its plane (unit normal n, on the light's side) by at
-/// least `d`. The move is along the ray towards the light (unit `toLight`), so the ray keeps
-/// the exact direction from p and no occluder edge near it changes side (a move along the
-/// normal turns the ray by d / distance, which flipped rays passing 1e-6 rad from an edge
-/// against Embree and the reference); only at grazing light, where that move would skip a
-/// long stretch of the ray, is part of the clearance taken along the normal.
-inline glm::vec3 shadowRayStart(const glm::vec3& p, const glm::vec3& n, const glm::vec3& toLight,
-                                float d) {
-    const float cosine = glm::dot(n, toLight);  // > 0: the surface faces the light
-    const float along = std::fmin(d / cosine, kMaxAlongRay * d);
-    const float normal = std::fmax(0.0f, d - along * cosine);
-    return p + along * toLight + normal * n;
-}
+// The shadow ray's start (the hard kernels, trace/shadow_local_kernel.inl and
+// shadow_sun_kernel.inl): p moved off its plane (unit normal n, on the light's side) by at least
+// d. The move is along the ray towards the light (unit t), along = min(d / (n . t),
+// kMaxAlongRay d), and for a point light at most kStartSkip |q|, so the ray keeps the exact
+// direction from p and no occluder edge near it changes side (a move along the normal turns the
+// ray by d / distance, which flipped rays passing 1e-6 rad from an edge against Embree and the
+// reference). Only where that move would skip a long stretch of the ray is the rest of the
+// clearance, max(0, d - along (n . t)), taken along the normal; a sun's ray keeps the line
+// through p and uses that start only for its upstream test.
 
 }  // namespace gnomon::detail

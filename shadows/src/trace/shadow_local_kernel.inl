@@ -137,7 +137,7 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
             F qx = S::splat(0.0f), qy = qx, qz = qx;
             if (S::any(open)) {
                 // hitOffset(pointError, maxAbs(point), maxAbs(q0)) with the query's share of the
-                // test rounding only (kQueryRounding), then shadowRayStart.
+                // test rounding only (kQueryRounding), then the start of geometry/hit_offset.h.
                 const F pointScale = S::max(S::abs(px), S::max(S::abs(py), S::abs(pz)));
                 const F testScale = S::max(S::abs(qx0), S::max(S::abs(qy0), S::abs(qz0)));
                 const F d =

@@ -15,7 +15,8 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
     using U = typename S::U;
     const F x = batchLanes<N>(b.ray[0]), y = batchLanes<N>(b.ray[1]), z = batchLanes<N>(b.ray[2]);
     const F pu = batchLanes<N>(b.ray[3]), pv = batchLanes<N>(b.ray[4]);
-    // The start moved along the normal too (shadowRayStart's start), for the upstream test only.
+    // The start moved along the normal too (the start rule of geometry/hit_offset.h), for the
+    // upstream test only.
     const F xs = batchLanes<N>(b.ray[5]), ys = batchLanes<N>(b.ray[6]),
             zs = batchLanes<N>(b.ray[7]);
     const U exclude = batchLanes<N>(b.exclude);
@@ -135,7 +136,8 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
             F x = S::splat(0.0f), yy = x, z = x, pu = x, pv = x, xs = x, ys = x, zs = x;
             if (S::any(open)) {
                 // hitOffset(pointError, maxAbs(point), testScale) with the query's share of the
-                // test rounding only (kQueryRounding), then shadowRayStart to -w.
+                // test rounding only (kQueryRounding), then the start of geometry/hit_offset.h
+                // towards -w.
                 const F pointScale = S::max(S::abs(px), S::max(S::abs(py), S::abs(pz)));
                 const F d =
                     (S::load(s.pointError.data() + p) + (4.0f * kUnitRoundoff) * pointScale) +
@@ -145,7 +147,7 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
                 const F along = S::min(d / cosine, kMaxAlongRay * d);
                 const F normal = S::max(S::splat(0.0f), d - along * cosine);
                 // The ray is the line through the point, starting at the point moved along it
-                // (x, yy, z); an occluder must also lie upstream of shadowRayStart's start, that
+                // (x, yy, z); an occluder must also lie upstream of hit_offset.h's full start, that
                 // moved along the normal too (xs, ys, zs), which keeps the triangles in the
                 // point's plane out as before. Moving the ray itself along the normal shifted it
                 // sideways by up to d, which for a sun is relative to the receivers' extent:

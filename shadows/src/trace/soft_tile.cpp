@@ -2,8 +2,8 @@
 // the pixel's stratified sample set (trace/area_sampling.h) that lie in front of the surface
 // are traced in packets from the light to the surface point, moved off its surface by its
 // error bound (geometry/hit_offset.h) along the normal: every ray of a packet ends at that one
-// point, so the hard path's move along each ray (shadowRayStart) does not apply, and the turn
-// of a ray by the offset only moves its sample within the light, which is random anyway.
+// point, so the hard path's move along each ray (geometry/hit_offset.h) does not apply, and the
+// turn of a ray by the offset only moves its sample within the light, which is random anyway.
 // Samples behind the surface count as not visible. The visible fraction is
 // (unblocked samples) / N, unweighted by angle (CONTRACT.md).
 
