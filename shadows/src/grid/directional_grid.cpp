@@ -12,6 +12,7 @@
 #include "geometry/triangle_setup.h"
 #include "grid/grid_kernels.h"
 #include "grid/light_face_rect.h"
+#include "grid/prefetch_for_write.h"
 
 namespace gnomon::detail {
 namespace {
@@ -127,6 +128,14 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
     const float extentU = maxU - minU_, extentV = maxV - minV_;
     scheduler.parallelFor(n, kSetupGrain, [&](std::size_t b, std::size_t e, std::uint32_t) {
         for (std::size_t i = b; i < e; ++i) {
+            // The outputs kSetupWriteAhead triangles on (grid/prefetch_for_write.h).
+            if (i + kSetupWriteAhead < e) {
+                const std::size_t a = i + kSetupWriteAhead;
+                prefetchForWrite(setup_.data() + a, sizeof(SunTriangle));
+                prefetchForWrite(rect_.data() + 4 * a, 4 * sizeof(std::uint32_t));
+                prefetchForWrite(refCount_.data() + a, sizeof(std::uint32_t));
+                prefetchForWrite(minDepth_.data() + a, sizeof(float));
+            }
             refCount_[i] = 0;
             if (empty_) continue;
             const glm::vec3* v = input.positions + 3 * i;

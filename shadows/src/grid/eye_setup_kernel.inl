@@ -43,6 +43,14 @@ EyeSetupCounts eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size
     EyeSetupCounts counts;
     for (std::size_t first = begin; first < end; first += N) {
         const int count = end - first < std::size_t(N) ? int(end - first) : N;
+        // The outputs of the triangles kSetupWriteAhead on (grid/prefetch_for_write.h).
+        if (first + kSetupWriteAhead < end) {
+            const std::size_t t = first + kSetupWriteAhead, k = std::min<std::size_t>(N, end - t);
+            prefetchForWrite(job.setup + t, k * sizeof(EyeTriangle));
+            prefetchForWrite(job.refCount + t, k * sizeof(std::uint32_t));
+            prefetchForWrite(job.tileSpans + t, k * sizeof(TileSpan));
+            prefetchForWrite(job.depthBound + t, k * sizeof(float));
+        }
         const I valid = lane < count;
         // Lanes past the end read the group's first triangle again and are never stored.
         const I index = valid ? gatherIndex : lane & 0;

@@ -18,6 +18,11 @@
 
 namespace gnomon::detail {
 
+/// How many triangles ahead the setup steps prefetch their outputs for writing
+/// (grid/prefetch_for_write.h): 16 and 32 measured the same (light grid setup 1.57 / 1.59 ms,
+/// eye grid setup 0.52 / 0.54, courtyard 1920x1200, 2 threads).
+inline constexpr std::size_t kSetupWriteAhead = 16;
+
 /// One light grid's setup step: which triangles it keeps (usable, not culled), the cell
 /// rectangle each covers on each face (grid/light_rect_kernel.inl), and the any-hit setup of
 /// those that cover some cell (grid/light_setup_kernel.inl).

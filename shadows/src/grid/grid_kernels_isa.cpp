@@ -1,5 +1,6 @@
 // Compiled once per ISA, as trace/tile_kernels_isa.cpp is (shadows/CMakeLists.txt).
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -11,9 +12,10 @@
 #include "geometry/frustum_clip.h"
 #include "geometry/min_num.h"
 #include "geometry/plane_rounding.h"
-#include "grid/eye_rect_bounds.h"
 #include "grid/eye_pixel_rect.h"
+#include "grid/eye_rect_bounds.h"
 #include "grid/grid_kernels.h"
+#include "grid/prefetch_for_write.h"
 #include "simd/simd_width.h"
 
 #ifndef GNOMON_ISA

@@ -33,6 +33,16 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
 
     for (std::size_t first = begin; first < end; first += N) {
         const int count = end - first < std::size_t(N) ? int(end - first) : N;
+        // The outputs of the triangles kSetupWriteAhead on (grid/prefetch_for_write.h).
+        if (first + kSetupWriteAhead < end) {
+            const std::size_t t = first + kSetupWriteAhead, k = std::min<std::size_t>(N, end - t);
+            prefetchForWrite(job.setup + t, k * sizeof(LightTriangle));
+            prefetchForWrite(job.rects + t * LightGrid::kMaxFaces,
+                             k * LightGrid::kMaxFaces * sizeof(FaceRect));
+            prefetchForWrite(job.faceRows + t, k * sizeof(FaceRows));
+            prefetchForWrite(job.minDistance + t, k * sizeof(float));
+            prefetchForWrite(job.refCount + t, k * sizeof(std::uint32_t));
+        }
         const I valid = lane < count;
         // Lanes past the end read the group's first triangle again and are never stored.
         const I index = valid ? gatherIndex : lane & 0;
