@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <string>
 
@@ -203,6 +204,57 @@ TEST(DirectionalGridRounding, ListsThePointsTheEdgeTestsAcceptAroundVertices) {
         accepted, outside, missing);
     EXPECT_GT(outside, 0u) << "the edge tests should accept points beyond a vertex";
     EXPECT_EQ(missing, 0u);
+}
+
+// The SIMD setup (grid/sun_setup_kernel.inl) against its one-lane instance, which is the scalar
+// build: the same cells, lists, depth bounds and setups, bit for bit, at resolutions with and
+// without narrowed rows, and over a receiver box that leaves part of the scene outside.
+TEST_P(DirectionalGridInvariant, EveryKernelWidthListsTheSameCells) {
+    const TestScene scene = generatedScene(GetParam());
+    const detail::KernelIsa widest = detail::detectKernelIsa();
+    detail::Box all, part;
+    for (const glm::vec3& p : scene.positions)
+        all.extend(p);
+    part.extend(all.min);
+    part.extend(0.5f * (all.min + all.max));
+    SerialScheduler serial;
+    int compared = 0;
+    for (const Light& light : scene.lights) {
+        if (light.type != LightType::kDirectional) continue;
+        for (const detail::Box& receivers : {all, part}) {
+            for (std::uint32_t res : {7u, 256u}) {
+                detail::DirectionalGrid ref;
+                ref.build(scene.input(), light, receivers, res, serial);  // the one-lane kernel
+                for (detail::KernelIsa isa : {detail::KernelIsa::kSse2, detail::KernelIsa::kAvx2,
+                                              detail::KernelIsa::kAvx512}) {
+                    if (isa > widest) continue;
+                    const detail::GridKernels kernels = detail::gridKernelsFor(isa);
+                    detail::DirectionalGrid got;
+                    got.build(scene.input(), light, receivers, res, serial,
+                              detail::BinSort::kMaxReferences, &kernels);
+                    ++compared;
+                    const std::string where = scene.name + " " + detail::kernelIsaName(isa) +
+                                              " resolution " + std::to_string(res);
+                    ASSERT_EQ(got.references(), ref.references()) << where;
+                    ASSERT_GT(ref.references(), 0u) << where;
+                    ASSERT_EQ(got.cellCount(), ref.cellCount()) << where;
+                    for (std::uint32_t c = 0; c < ref.cellCount(); ++c) {
+                        const auto a = ref.cellTriangles(c), b = got.cellTriangles(c);
+                        ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()))
+                            << where << " cell " << c;
+                        ASSERT_EQ(std::memcmp(&ref.cellMinima()[c], &got.cellMinima()[c], 4), 0)
+                            << where << " cell " << c;
+                        for (std::uint32_t id : a)
+                            ASSERT_EQ(std::memcmp(&ref.triangle(id), &got.triangle(id),
+                                                  sizeof(detail::SunTriangle)),
+                                      0)
+                                << where << " triangle " << id;
+                    }
+                }
+            }
+        }
+    }
+    if (compared == 0) GTEST_SKIP() << "this CPU runs no SIMD path or the scene has no sun";
 }
 
 INSTANTIATE_TEST_SUITE_P(Generated, DirectionalGridInvariant,

@@ -9,6 +9,7 @@
 
 #include "geometry/box.h"
 #include "gnomon/triangle_input.h"
+#include "grid/directional_grid.h"
 #include "grid/eye_grid.h"
 #include "grid/eye_view.h"
 #include "grid/face_rows.h"
@@ -51,6 +52,35 @@ struct EyeSetupJob {
     float* depthBound = nullptr;        // likewise (grid/eye_rect_bounds.h)
 };
 
+/// A directional light's setup step (grid/sun_setup_kernel.inl): the light's frame and the
+/// receivers' extent on its plane, as DirectionalGrid::build computed them.
+struct SunSetupJob {
+    const TriangleInput* input = nullptr;
+    glm::vec3 u{0.0f}, v{0.0f}, w{0.0f};  // the light plane's axes and the travel direction
+    glm::vec3 centre{0.0f};               // the receivers' centre
+    bool empty = true;                    // no receivers: nothing is inserted
+    float minU = 0.0f, minV = 0.0f, maxU = 0.0f, maxV = 0.0f;
+    float extentU = 0.0f, extentV = 0.0f;  // maxU - minU, maxV - minV
+    float scaleU = 1.0f, scaleV = 1.0f;    // cells per unit
+    float maxDepth = 0.0f;                 // the farthest receiver along the light
+    std::uint32_t resolution = 1;
+    SunTriangle* setup = nullptr;       // per triangle; written for inserted ones
+    std::uint32_t* refCount = nullptr;  // per triangle; 0 when it is not inserted
+    std::uint32_t* rect = nullptr;      // 4 per triangle, x0 y0 x1 y1; for inserted ones
+    float* minDepth = nullptr;          // per triangle; for inserted ones
+};
+// The per-triangle depth bound is shrunk by this much relative to the coordinates' size: its
+// dot products round by a few ulps of that size (the stored value must stay a lower bound).
+inline constexpr float kSunDepthRounding = 1e-6f;
+// A rectangle flagged in its y1 has its rows narrowed to the triangle (grid/row_cells.inl),
+// computed by the kernel as the bin sort asks, so only rectangles large enough to pay for the
+// two calls per triangle are. gnomon-render 1920x1200, 2 threads, a sun along (0.3, -1, 0.2),
+// against whole rectangles: from 64 cells, frame -0.19 ms on the courtyard (references of the
+// sun's grid 558k -> 428k) and -1.1 ms on Sponza (1.37M -> 0.93M); from 16 cells, +0.42 and
+// -0.87 ms; from 4, +1.3 ms on the courtyard.
+inline constexpr std::uint32_t kSunNarrowedRows = 0x80000000u;
+inline constexpr std::uint32_t kSunNarrowedRowsArea = 64;
+
 struct GridKernels {
     /// Triangles [begin, end) of the job: refCount, for kept triangles rects, and for the
     /// inserted ones (refCount > 0) setup and minDistance.
@@ -65,6 +95,9 @@ struct GridKernels {
     void (*rowCells)(const RowTriangle& triangle, std::uint32_t x0, std::uint32_t x1,
                      std::uint32_t resolution, std::uint32_t first, std::uint32_t count,
                      std::uint32_t* cells);
+    /// Triangles [begin, end) of the job: refCount, and for the inserted ones (refCount > 0)
+    /// setup, rect and minDepth.
+    void (*sunSetup)(const SunSetupJob& job, std::size_t begin, std::size_t end);
 };
 
 #define GNOMON_DECLARE_GRID_KERNELS(isa)                                                \
@@ -75,6 +108,7 @@ struct GridKernels {
     void rowCells(const RowTriangle& triangle, std::uint32_t x0, std::uint32_t x1,      \
                   std::uint32_t resolution, std::uint32_t first, std::uint32_t count,   \
                   std::uint32_t* cells);                                                \
+    void sunSetup(const SunSetupJob& job, std::size_t begin, std::size_t end);          \
     }
 GNOMON_DECLARE_GRID_KERNELS(scalar)
 GNOMON_DECLARE_GRID_KERNELS(sse2)
@@ -107,19 +141,19 @@ void sinkNarrowedRows(const GridKernels& kernels, const RowTriangle& triangle, s
 inline GridKernels gridKernelsFor(KernelIsa isa) {
 #if defined(GNOMON_SCALAR_KERNELS_ONLY)
     (void)isa;
-    return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells};
+    return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells, scalar::sunSetup};
 #else
     switch (isa) {
         case KernelIsa::kScalar:
-            return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells};
+            return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells, scalar::sunSetup};
         case KernelIsa::kSse2:
-            return {sse2::lightRects, sse2::eyeSetup, sse2::rowCells};
+            return {sse2::lightRects, sse2::eyeSetup, sse2::rowCells, sse2::sunSetup};
         case KernelIsa::kAvx2:
-            return {avx2::lightRects, avx2::eyeSetup, avx2::rowCells};
+            return {avx2::lightRects, avx2::eyeSetup, avx2::rowCells, avx2::sunSetup};
         case KernelIsa::kAvx512:
-            return {avx512::lightRects, avx512::eyeSetup, avx512::rowCells};
+            return {avx512::lightRects, avx512::eyeSetup, avx512::rowCells, avx512::sunSetup};
     }
-    return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells};
+    return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells, scalar::sunSetup};
 #endif
 }
 

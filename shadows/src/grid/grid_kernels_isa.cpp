@@ -10,6 +10,7 @@
 #include "geometry/alpha_sample.h"
 #include "geometry/box.h"
 #include "geometry/frustum_clip.h"
+#include "geometry/hit_offset.h"
 #include "geometry/min_num.h"
 #include "geometry/plane_rounding.h"
 #include "grid/eye_pixel_rect.h"
@@ -38,6 +39,8 @@ namespace gnomon::detail::GNOMON_ISA {
 
 #include "grid/light_rect_kernel.inl"
 
+#include "grid/sun_setup_kernel.inl"
+
 void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end) {
     lightRectRows<GNOMON_ISA_LANES>(job, begin, end);
 }
@@ -46,6 +49,10 @@ void rowCells(const RowTriangle& triangle, std::uint32_t x0, std::uint32_t x1,
               std::uint32_t resolution, std::uint32_t first, std::uint32_t count,
               std::uint32_t* cells) {
     rowCellsRows<GNOMON_ISA_LANES>(triangle, x0, x1, resolution, first, count, cells);
+}
+
+void sunSetup(const SunSetupJob& job, std::size_t begin, std::size_t end) {
+    sunSetupRows<GNOMON_ISA_LANES>(job, begin, end);
 }
 
 EyeSetupCounts eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end,
