@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include <glm/geometric.hpp>
 
@@ -40,6 +41,11 @@ namespace gnomon::detail {
 namespace {
 
 constexpr std::uint32_t kFarthestInterval = 16;
+// gnomon-render 1920x1200, 2 threads, interleaved rounds, against no prefetch: eye -0.20 to
+// -0.22 ms on the courtyard at 4 entries ahead (-0.15 to -0.18 at 1 or 2, -0.19 at 8), -0.44 ms
+// on Sponza; at 1 thread within the noise. The vertices too: eye -0.22 and -0.29 ms more on the
+// courtyard (two runs), -0.17 on Sponza.
+constexpr std::size_t kSetupAhead = 4;
 
 }  // namespace
 
@@ -62,7 +68,18 @@ void traceEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) 
     const bool ordered = grid.depthOrdered();
     float farthest = INFINITY;
     std::uint32_t sinceFarthest = 0;
-    for (const std::uint32_t id : grid.tileTriangles(rect.tile)) {
+    const std::span<const std::uint32_t> list = grid.tileTriangles(rect.tile);
+    for (std::size_t k = 0; k < list.size(); ++k) {
+        const std::uint32_t id = list[k];
+        // The setups are indexed by triangle id, so a tile's are scattered over the array, and
+        // at 2 threads half were written by the other core: fetched kSetupAhead entries ahead,
+        // both lines of the 80 bytes, with the first line of the vertices the resolve reads.
+        if (k + kSetupAhead < list.size()) {
+            const char* next = reinterpret_cast<const char*>(&grid.triangle(list[k + kSetupAhead]));
+            __builtin_prefetch(next);
+            __builtin_prefetch(next + sizeof(EyeTriangle) - 1);
+            __builtin_prefetch(in.positions + 3 * std::size_t(list[k + kSetupAhead]));
+        }
         if (ordered) {
             const float bound = grid.depthBound(id);
             // Every later entry's bound is at least this one's key floor (grid/distance_order.h).
