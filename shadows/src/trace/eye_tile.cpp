@@ -44,7 +44,9 @@ constexpr std::uint32_t kFarthestInterval = 16;
 // gnomon-render 1920x1200, 2 threads, interleaved rounds, against no prefetch: eye -0.20 to
 // -0.22 ms on the courtyard at 4 entries ahead (-0.15 to -0.18 at 1 or 2, -0.19 at 8), -0.44 ms
 // on Sponza; at 1 thread within the noise. The vertices too: eye -0.22 and -0.29 ms more on the
-// courtyard (two runs), -0.17 on Sponza.
+// courtyard (two runs), -0.17 on Sponza. The colours and normals too: shade -0.40 ms on the
+// courtyard at 2 threads, -0.61 at 1, Sponza -0.21. The texture coordinates of the alpha test:
+// no change.
 constexpr std::size_t kSetupAhead = 4;
 
 }  // namespace
@@ -73,12 +75,17 @@ void traceEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) 
         const std::uint32_t id = list[k];
         // The setups are indexed by triangle id, so a tile's are scattered over the array, and
         // at 2 threads half were written by the other core: fetched kSetupAhead entries ahead,
-        // both lines of the 80 bytes, with the first line of the vertices the resolve reads.
+        // both lines of the 80 bytes, with the first line of the vertices the resolve reads and
+        // of the colours and normals the shade kernel reads (the tile's few hundred lines stay
+        // cached until then).
         if (k + kSetupAhead < list.size()) {
             const char* next = reinterpret_cast<const char*>(&grid.triangle(list[k + kSetupAhead]));
             __builtin_prefetch(next);
             __builtin_prefetch(next + sizeof(EyeTriangle) - 1);
-            __builtin_prefetch(in.positions + 3 * std::size_t(list[k + kSetupAhead]));
+            const std::size_t corners = 3 * std::size_t(list[k + kSetupAhead]);
+            __builtin_prefetch(in.positions + corners);
+            if (in.colors) __builtin_prefetch(in.colors + corners);
+            if (in.normals) __builtin_prefetch(in.normals + corners);
         }
         if (ordered) {
             const float bound = grid.depthBound(id);
