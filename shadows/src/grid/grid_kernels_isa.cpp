@@ -26,6 +26,8 @@
 namespace gnomon::detail::GNOMON_ISA {
 
 #include "simd/lane_vec3.inl"
+// The gather and usability test of the light and sun setups.
+#include "grid/triangle_lanes.inl"
 // The kernels, after the helpers they use.
 #include "grid/eye_setup_kernel.inl"
 // Before the rect step, which calls it.

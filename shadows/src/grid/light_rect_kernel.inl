@@ -17,7 +17,6 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
     const float extent = job.extent;
     const std::uint32_t res = job.resolution;
     const I lane = S::laneIndex();
-    const I gatherIndex = lane * 9;
 
     auto maxAbsV = [&](const F(&v)[3]) {
         return S::maxNum(S::abs(v[0]), S::maxNum(S::abs(v[1]), S::abs(v[2])));
@@ -43,30 +42,10 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
             prefetchForWrite(job.minDistance + t, k * sizeof(float));
             prefetchForWrite(job.refCount + t, k * sizeof(std::uint32_t));
         }
-        const I valid = lane < count;
-        // Lanes past the end read the group's first triangle again and are never stored.
-        const I index = valid ? gatherIndex : lane & 0;
-        const float* base = reinterpret_cast<const float*>(in.positions + 3 * first);
-        F v[3][3];  // [vertex][component]
-        for (int j = 0; j < 3; ++j)
-            for (int c = 0; c < 3; ++c)
-                v[j][c] = S::gather(base + 3 * j + c, index);
-
+        F v[3][3];  // [vertex][component] (grid/triangle_lanes.inl)
+        const I valid = gatherTriangleLanes<N>(in, first, count, v);
         // isUnusableTriangle: a non-finite coordinate or a zero (or non-finite) area.
-        I usable = valid;
-        for (int j = 0; j < 3; ++j)
-            for (int c = 0; c < 3; ++c)
-                usable &= S::finite(v[j][c]);
-        {
-            F e1[3], e2[3];
-            for (int c = 0; c < 3; ++c)
-                e1[c] = v[1][c] - v[0][c], e2[c] = v[2][c] - v[0][c];
-            const F nx = e1[1] * e2[2] - e2[1] * e1[2];
-            const F ny = e1[2] * e2[0] - e2[2] * e1[0];
-            const F nz = e1[0] * e2[1] - e2[0] * e1[1];
-            usable &= (I(nx != 0.0f) | (ny != 0.0f) | (nz != 0.0f)) & S::finite(nx) &
-                      S::finite(ny) & S::finite(nz);
-        }
+        const I usable = usableTriangleLanes<N>(v, valid);
         // Light-relative vertices and edgeSetup's plane: normal = (b - a) x (c - a), det = a . n.
         F rel[3][3];
         for (int j = 0; j < 3; ++j)

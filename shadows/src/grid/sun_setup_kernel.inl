@@ -17,7 +17,6 @@ void sunSetupRows(const SunSetupJob& job, std::size_t begin, std::size_t end) {
     const TriangleInput& in = *job.input;
     const std::uint32_t res = job.resolution;
     const I lane = S::laneIndex();
-    const I gatherIndex = lane * 9;
     if (job.empty) {
         for (std::size_t t = begin; t < end; ++t)
             job.refCount[t] = 0;
@@ -59,30 +58,10 @@ void sunSetupRows(const SunSetupJob& job, std::size_t begin, std::size_t end) {
             prefetchForWrite(job.refCount + t, k * sizeof(std::uint32_t));
             prefetchForWrite(job.minDepth + t, k * sizeof(float));
         }
-        const I valid = lane < count;
-        // Lanes past the end read the group's first triangle again and are never stored.
-        const I index = valid ? gatherIndex : lane & 0;
-        const float* base = reinterpret_cast<const float*>(in.positions + 3 * first);
-        F v[3][3];  // [vertex][component]
-        for (int j = 0; j < 3; ++j)
-            for (int c = 0; c < 3; ++c)
-                v[j][c] = S::gather(base + 3 * j + c, index);
-
+        F v[3][3];  // [vertex][component] (grid/triangle_lanes.inl)
+        const I valid = gatherTriangleLanes<N>(in, first, count, v);
         // isUnusableTriangle: a non-finite coordinate or a zero (or non-finite) area.
-        I usable = valid;
-        for (int j = 0; j < 3; ++j)
-            for (int c = 0; c < 3; ++c)
-                usable &= S::finite(v[j][c]);
-        {
-            F e1[3], e2[3];
-            for (int c = 0; c < 3; ++c)
-                e1[c] = v[1][c] - v[0][c], e2[c] = v[2][c] - v[0][c];
-            const F nx = e1[1] * e2[2] - e2[1] * e1[2];
-            const F ny = e1[2] * e2[0] - e2[2] * e1[0];
-            const F nz = e1[0] * e2[1] - e2[0] * e1[1];
-            usable &= (I(nx != 0.0f) | (ny != 0.0f) | (nz != 0.0f)) & S::finite(nx) &
-                      S::finite(ny) & S::finite(nz);
-        }
+        const I usable = usableTriangleLanes<N>(v, valid);
         std::uint32_t refs[N] = {};
         if (S::any(usable)) {
             const RoundedPlaneLanes<N> plane = roundedPlaneLanes<N>(v);
