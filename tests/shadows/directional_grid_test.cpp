@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <random>
 #include <string>
 
@@ -17,6 +16,7 @@
 #include "brute_force_tracer.h"
 #include "grid/directional_grid.h"
 #include "grid/grid_kernels.h"
+#include "grid_compare.h"
 #include "simd/kernel_isa.h"
 #include "test_scenes.h"
 #include "tie_policy.h"
@@ -238,18 +238,13 @@ TEST_P(DirectionalGridInvariant, EveryKernelWidthListsTheSameCells) {
                     ASSERT_EQ(got.references(), ref.references()) << where;
                     ASSERT_GT(ref.references(), 0u) << where;
                     ASSERT_EQ(got.cellCount(), ref.cellCount()) << where;
-                    for (std::uint32_t c = 0; c < ref.cellCount(); ++c) {
-                        const auto a = ref.cellTriangles(c), b = got.cellTriangles(c);
-                        ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()))
-                            << where << " cell " << c;
-                        ASSERT_EQ(std::memcmp(&ref.cellMinima()[c], &got.cellMinima()[c], 4), 0)
-                            << where << " cell " << c;
-                        for (std::uint32_t id : a)
-                            ASSERT_EQ(std::memcmp(&ref.triangle(id), &got.triangle(id),
-                                                  sizeof(detail::SunTriangle)),
-                                      0)
-                                << where << " triangle " << id;
-                    }
+                    ASSERT_EQ(
+                        firstGridDifference(ref, got, ref.cellCount(),
+                                            [](const detail::DirectionalGrid& g, std::uint32_t c) {
+                                                return g.cellTriangles(c);
+                                            }),
+                        "")
+                        << where;
                 }
             }
         }

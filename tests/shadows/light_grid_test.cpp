@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -19,6 +18,7 @@
 #include "brute_force_tracer.h"
 #include "grid/grid_kernels.h"
 #include "grid/light_grid.h"
+#include "grid_compare.h"
 #include "simd/kernel_isa.h"
 #include "test_scenes.h"
 #include "tie_policy.h"
@@ -243,18 +243,12 @@ TEST_P(LightGridInvariant, EveryKernelWidthListsTheSameCells) {
                                           " resolution " + std::to_string(res);
                 ASSERT_EQ(got.references(), ref.references()) << where;
                 ASSERT_GT(ref.references(), 0u) << where;
-                for (std::uint32_t c = 0; c < ref.faceCount() * ref.cellsPerFace(); ++c) {
-                    const auto a = ref.cellTrianglesAt(c), b = got.cellTrianglesAt(c);
-                    ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()))
-                        << where << " cell " << c;
-                    ASSERT_EQ(std::memcmp(&ref.cellMinima()[c], &got.cellMinima()[c], 4), 0)
-                        << where << " cell " << c;
-                    for (std::uint32_t id : a)
-                        ASSERT_EQ(std::memcmp(&ref.triangle(id), &got.triangle(id),
-                                              sizeof(detail::LightTriangle)),
-                                  0)
-                            << where << " triangle " << id;
-                }
+                ASSERT_EQ(firstGridDifference(ref, got, ref.faceCount() * ref.cellsPerFace(),
+                                              [](const detail::LightGrid& g, std::uint32_t c) {
+                                                  return g.cellTrianglesAt(c);
+                                              }),
+                          "")
+                    << where;
             }
         }
     }
