@@ -2,16 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <glm/geometric.hpp>
 
-#include "geometry/alpha_sample.h"
-#include "geometry/hit_offset.h"
-#include "geometry/plane_rounding.h"
 #include "geometry/triangle_setup.h"
 #include "grid/grid_kernels.h"
-#include "grid/light_face_rect.h"
 
 namespace gnomon::detail {
 namespace {
