@@ -21,7 +21,7 @@ inline constexpr float kTestRounding = 32.0f * kUnitRoundoff;
 /// The query's side alone: gamma(5) sqrt(3) rounded up to a power of two. The hard-shadow
 /// kernels (trace/shadow_local_kernel.inl, shadow_sun_kernel.inl) offset by this much of the
 /// test's scale, since their grids bound the triangle's side of each test from its own
-/// operands (grid/light_grid.cpp, grid/directional_grid.cpp): a point d off an occluder's
+/// operands (grid/light_grid.h, grid/sun_setup_kernel.inl): a point d off an occluder's
 /// plane on the light's side is then never found beyond it.
 inline constexpr float kQueryRounding = 16.0f * kUnitRoundoff;
 

@@ -41,7 +41,7 @@ struct SunTriangle {
     float du[3], dv[3];
     glm::vec3 normal;
     glm::vec3 v0;
-    float slack;  ///< rounding bound of normal . (P - v0) but P's share (directional_grid.cpp)
+    float slack;  ///< rounding bound of normal . (P - v0) but P's share (sun_setup_kernel.inl)
     /// distanceFloor of a lower bound of direction . x over the triangle: the key its cells
     /// list it by, ascending, when the grid is distanceOrdered().
     float listDepth;
