@@ -139,7 +139,8 @@ void sunSetupRows(const SunSetupJob& job, std::size_t begin, std::size_t end) {
                 const I y0 = cellCoord(loV, job.minV, job.scaleV);
                 const I x1 = cellCoord(hiU, job.minU, job.scaleU);
                 const I y1 = cellCoord(hiV, job.minV, job.scaleV);
-                const F normalSign = nw > 0.0f ? S::splat(1.0f) : S::splat(-1.0f);
+                // The normal turned to face downstream, nw > 0: by negation, which is exact.
+                const I downstream = nw > 0.0f;
 
                 for (int i = 0; i < count; ++i) {
                     if (!S::lane(U(keep), i)) continue;
@@ -151,8 +152,7 @@ void sunSetupRows(const SunSetupJob& job, std::size_t begin, std::size_t end) {
                         out.du[k] = S::lane(du[k], i);
                         out.dv[k] = S::lane(dv[k], i);
                     }
-                    // A negation, not a product: -n is exact, as the scalar -normal was.
-                    const bool flip = S::lane(normalSign, i) < 0.0f;
+                    const bool flip = !S::lane(U(downstream), i);
                     for (int k = 0; k < 3; ++k) {
                         const float n = S::lane(plane.normal[k], i);
                         out.normal[k] = flip ? -n : n;

@@ -79,10 +79,11 @@ void traceEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s) 
         // of the colours and normals the shade kernel reads (the tile's few hundred lines stay
         // cached until then).
         if (k + kSetupAhead < list.size()) {
-            const char* next = reinterpret_cast<const char*>(&grid.triangle(list[k + kSetupAhead]));
-            __builtin_prefetch(next);
-            __builtin_prefetch(next + sizeof(EyeTriangle) - 1);
-            const std::size_t corners = 3 * std::size_t(list[k + kSetupAhead]);
+            const std::uint32_t ahead = list[k + kSetupAhead];
+            const char* setup = reinterpret_cast<const char*>(&grid.triangle(ahead));
+            __builtin_prefetch(setup);
+            __builtin_prefetch(setup + sizeof(EyeTriangle) - 1);
+            const std::size_t corners = 3 * std::size_t(ahead);
             __builtin_prefetch(in.positions + corners);
             if (in.colors) __builtin_prefetch(in.colors + corners);
             if (in.normals) __builtin_prefetch(in.normals + corners);
