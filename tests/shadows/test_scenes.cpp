@@ -199,10 +199,24 @@ MaskImage slatMask() {
     return m;
 }
 
+// Four texels in one row, solid and open in turn: the SIMD alpha test reads a power-of-two
+// mask's bytes with a 32-bit gather, each lane the four bytes ending at its texel, and below
+// texel 3 the table's first four (Simd::gatherBytes). Every texel here is one of those, and
+// each differs from its neighbours, so a byte taken from the wrong place of the word changes
+// the picture.
+MaskImage stripeMask() {
+    MaskImage m;
+    m.width = 4;
+    m.height = 1;
+    m.alpha = {255, 0, 255, 0};
+    m.cutoff = 0.5f;
+    return m;
+}
+
 TestScene foliageScene() {
     TestScene s;
     s.name = "foliage";
-    s.masks = {leafMask(), latticeMask(), slatMask()};
+    s.masks = {leafMask(), latticeMask(), slatMask(), stripeMask()};
     s.add(grid({-3.0f, 0.0f, -3.0f}, {0, 0, 6}, {6, 0, 0}, 4, 4), false);
     s.add(transformed(box({0.12f, 0.8f, 0.12f}), place({0.0f, 0.8f, 0.0f})), true);
     for (int k = 0; k < 5; ++k) {
@@ -221,6 +235,11 @@ TestScene foliageScene() {
         transformed(grid({-0.8f, -0.5f, 0.0f}, {1.6f, 0, 0}, {0, 1.0f, 0}, 2, 2),
                     place({1.4f, 1.1f, -0.6f}, {20.0f, -40.0f, 0.0f}));
     s.addAlpha(slats, 2, [](const glm::vec3& p) { return glm::vec2(0.9f * p.x, 1.3f * p.y); });
+    const IndexedMesh stripes =
+        transformed(grid({-0.5f, -0.4f, 0.0f}, {1.0f, 0, 0}, {0, 0.8f, 0}, 2, 2),
+                    place({-1.1f, 1.0f, 0.7f}, {15.0f, 35.0f, 0.0f}));
+    s.addAlpha(stripes, 3,
+               [](const glm::vec3& p) { return glm::vec2(2.3f * p.x + 0.7f * p.y, 0.5f); });
     s.views = {view({2.5f, 2.2f, 3.5f}, {0.0f, 0.8f, 0.0f}, 50.0f),
                view({-1.0f, 1.0f, -4.0f}, {0.0f, 0.6f, 0.5f}, 55.0f)};
     s.lights = {pointLight({1.0f, 3.5f, 1.5f}),

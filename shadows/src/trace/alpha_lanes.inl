@@ -22,7 +22,8 @@ struct AlphaTriangle {
         : mask(&in.alphaMasks[in.alphaMask[id]]), uv(in.uvs + 3 * std::size_t(id)) {
         const std::uint32_t width = mask->width, height = mask->height;
         powerOfTwo = width != 0 && height != 0 && (width & (width - 1)) == 0 &&
-                     (height & (height - 1)) == 0 && width <= (1u << 15) && height <= (1u << 15);
+                     (height & (height - 1)) == 0 && width <= (1u << 15) && height <= (1u << 15) &&
+                     width * height >= 4;  // the four bytes Simd::gatherBytes reads
     }
 };
 
@@ -65,14 +66,9 @@ __attribute__((always_inline)) inline typename Simd<N>::I alphaSolidLanes(
         const I col = floorInt(x) & std::int32_t(width - 1);
         const I row = floorInt(y) & std::int32_t(height - 1);
         const I texel = row * std::int32_t(width) + col;
-        // Every lane's byte is read (lanes off the fast path read texel 0), so the loop has no
-        // branch on the mask's random alpha: branching per lane cost half the time.
-        std::int32_t texels[N], bytes[N];
-        std::memcpy(texels, &texel, sizeof texel);
-        for (int i = 0; i < N; ++i)
-            bytes[i] = mask.alpha[texels[i]];
-        I byte;
-        std::memcpy(&byte, bytes, sizeof byte);
+        // Every lane's byte is read (lanes off the fast path read texel 0), with no branch on
+        // the mask's random alpha: branching per lane cost half the time.
+        const I byte = S::gatherBytes(mask.alpha, texel);
         solid |= fast & (S::toFloat(byte) >= mask.cutoff * 255.0f);
         if (S::all(fast == lookup)) return solid;
     }
