@@ -80,6 +80,7 @@ nlohmann::ordered_json jsonReport(const RunReport& report) {
     j["shadow_early_lit"] = last.shadowEarlyLit;
     j["shadow_back_facing"] = last.shadowBackFacing;
     j["eye_triangle_refs"] = last.eyeTriangleRefs;
+    j["eye_alpha_lookups"] = last.alphaTests;
     j["eye_depth_ordered"] = last.eyeDepthOrdered;
     j["light_triangle_refs"] = last.lightTriangleRefs;
     j["skipped_triangles"] = last.skippedTriangles;
