@@ -126,6 +126,32 @@ TEST(WorldTrianglesTest, FourInstancesByHand) {
     EXPECT_EQ(in.flags[3], 0);
 }
 
+// A corner whose normal cannot be used (zero, or infinite once transformed) takes the triangle's
+// geometric normal; the other corners of the same triangle keep their own.
+TEST(WorldTrianglesTest, CornersWithoutAUsableNormalTakeTheGeometricOne) {
+    Scene s;
+    Mesh m = triangle({{0, 0, 0}, {1, 0, 0}, {0, 0, -1}});  // in y = 0, front face +y
+    const glm::vec3 tilted = glm::normalize(glm::vec3(1, 1, 0));
+    m.normals = {glm::vec3(0.0f), tilted, glm::vec3(INFINITY, 0, 0)};
+    s.meshes = {m};
+    s.nodes.resize(1);
+    s.nodes[0].mesh = 0;
+    s.nodes[0].translation = {0, 3, 0};
+    s.roots = {0};
+    std::vector<glm::mat4> world;
+    s.computeWorldMatrices(world);
+    JobSystem jobs(1);
+    WorldTriangles w;
+    w.flatten(s, world, jobs);
+    const TriangleInput in = w.view();
+    ASSERT_EQ(in.count, 1u);
+    ASSERT_NE(in.normals, nullptr);
+    // (1, 0, 0) x (0, 0, -1) = (0, 1, 0).
+    expectVec3Near(in.normals[0], {0, 1, 0});
+    expectVec3Near(in.normals[1], tilted);
+    expectVec3Near(in.normals[2], {0, 1, 0});
+}
+
 TEST(WorldTrianglesTest, NodeOrderIsDepthFirst) {
     Scene s;
     s.meshes = {triangle({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}})};

@@ -165,15 +165,22 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
                 }
                 if (anyNormals) {
                     glm::vec3* n = &normals_[3 * t];
-                    const glm::vec3 face = geometricNormal(p[0], p[1], p[2]);
-                    for (int k = 0; k < 3; ++k) {
-                        if (!meshNormals) {
-                            n[k] = face;
-                            continue;
-                        }
+                    // Corners without a usable normal of their own take the face normal, made
+                    // only then: its cross product, length and division were 13% of flatten's
+                    // time on the courtyard (every corner has a normal there).
+                    std::uint32_t faceCorners = meshNormals ? 0u : 7u;
+                    for (int k = 0; k < 3 && meshNormals; ++k) {
                         const glm::vec3 v = xf.normalMatrix * normals[corner[k]];
                         const float len2 = glm::dot(v, v);
-                        n[k] = (len2 > 0.0f && std::isfinite(len2)) ? v / std::sqrt(len2) : face;
+                        if (len2 > 0.0f && std::isfinite(len2))
+                            n[k] = v / std::sqrt(len2);
+                        else
+                            faceCorners |= 1u << k;
+                    }
+                    if (faceCorners != 0) {
+                        const glm::vec3 face = geometricNormal(p[0], p[1], p[2]);
+                        for (int k = 0; k < 3; ++k)
+                            if (faceCorners >> k & 1u) n[k] = face;
                     }
                 }
                 if (anyColors) {
