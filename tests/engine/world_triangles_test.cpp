@@ -261,8 +261,13 @@ TEST(WorldTrianglesTest, BuffersAreReusedAcrossFrames) {
     s.computeWorldMatrices(world);
     JobSystem jobs(2);
     WorldTriangles w;
+    // Two sets of arrays in turn: every other frame writes into the same ones.
     w.flatten(s, world, jobs);
     const TriangleInput first = w.view();
+    w.flatten(s, world, jobs);
+    const TriangleInput second = w.view();
+    EXPECT_NE(second.positions, first.positions);
+    expectVec3Near(second.positions[0], first.positions[0]);
     s.nodes[0].translation = {7, 7, 7};  // an animated frame: same triangle count
     s.computeWorldMatrices(world);
     w.flatten(s, world, jobs);
@@ -274,10 +279,13 @@ TEST(WorldTrianglesTest, BuffersAreReusedAcrossFrames) {
     s.roots = {0};  // fewer triangles, then back: still no reallocation
     w.flatten(s, world, jobs);
     EXPECT_EQ(w.count(), 1u);
+    EXPECT_EQ(w.view().positions, second.positions);
     s.roots = {0, 1, 2, 3};
     w.flatten(s, world, jobs);
     EXPECT_EQ(w.count(), 4u);
     EXPECT_EQ(w.view().positions, first.positions);
+    w.flatten(s, world, jobs);
+    EXPECT_EQ(w.view().positions, second.positions);
 }
 
 TEST(WorldTrianglesTest, BrokenHandBuiltMeshGivesNonFiniteTriangleNotACrash) {

@@ -65,6 +65,8 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
 
 void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& worldMatrices,
                              const SkinnedMeshes& skinned, JobSystem& jobs) {
+    current_ ^= 1u;
+    Arrays& a = arrays_[current_];
     instances_.clear();
     std::size_t total = 0;
     bool anyNormals = false, anyColors = false, anyAlpha = false;
@@ -80,19 +82,19 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
 
     // resize() keeps capacity: once the largest frame has been seen nothing reallocates.
     hasNormals_ = anyNormals;
-    positions_.resize(3 * total);
-    flags_.resize(total);
+    a.positions.resize(3 * total);
+    a.flags.resize(total);
     if (anyNormals)
-        normals_.resize(3 * total);
+        a.normals.resize(3 * total);
     else
-        normals_.clear();
+        a.normals.clear();
     if (anyColors)
-        colors_.resize(3 * total);
+        a.colors.resize(3 * total);
     else
-        colors_.clear();
+        a.colors.clear();
     if (anyAlpha) {
-        uvs_.resize(3 * total);
-        alphaMask_.resize(total);
+        a.uvs.resize(3 * total);
+        a.alphaMask.resize(total);
         masks_.resize(scene.alphaMasks.size());
         for (std::size_t i = 0; i < masks_.size(); ++i) {
             const AlphaImage& image = scene.alphaMasks[i];
@@ -104,8 +106,8 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
                          image.cutoff};
         }
     } else {
-        uvs_.clear();
-        alphaMask_.clear();
+        a.uvs.clear();
+        a.alphaMask.clear();
         masks_.clear();
     }
     if (total == 0) return;
@@ -140,8 +142,8 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
                 const std::size_t local = t - instance->firstTriangle;
                 std::uint32_t corner[3] = {mesh.indices[3 * local], mesh.indices[3 * local + 1],
                                            mesh.indices[3 * local + 2]};
-                glm::vec3* p = &positions_[3 * t];
-                flags_[t] = flags;
+                glm::vec3* p = &a.positions[3 * t];
+                a.flags[t] = flags;
                 if (corner[0] >= mesh.positions.size() || corner[1] >= mesh.positions.size() ||
                     corner[2] >= mesh.positions.size()) {
                     // A hand-built mesh broke its index invariant: emit a triangle the module
@@ -149,11 +151,11 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
                     const float nan = std::numeric_limits<float>::quiet_NaN();
                     for (int k = 0; k < 3; ++k)
                         p[k] = glm::vec3(nan);
-                    if (anyNormals) std::fill_n(&normals_[3 * t], 3, glm::vec3(0.0f));
-                    if (anyColors) std::fill_n(&colors_[3 * t], 3, glm::vec3(1.0f));
+                    if (anyNormals) std::fill_n(&a.normals[3 * t], 3, glm::vec3(0.0f));
+                    if (anyColors) std::fill_n(&a.colors[3 * t], 3, glm::vec3(1.0f));
                     if (anyAlpha) {
-                        std::fill_n(&uvs_[3 * t], 3, glm::vec2(0.0f));
-                        alphaMask_[t] = gnomon::kOpaque;
+                        std::fill_n(&a.uvs[3 * t], 3, glm::vec2(0.0f));
+                        a.alphaMask[t] = gnomon::kOpaque;
                     }
                     continue;
                 }
@@ -164,7 +166,7 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
                     p[k] = glm::vec3(xf.world * glm::vec4(positions[corner[k]], 1.0f));
                 }
                 if (anyNormals) {
-                    glm::vec3* n = &normals_[3 * t];
+                    glm::vec3* n = &a.normals[3 * t];
                     // Corners without a usable normal of their own take the face normal, made
                     // only then: its cross product, length and division were 13% of flatten's
                     // time on the courtyard (every corner has a normal there).
@@ -184,18 +186,18 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
                     }
                 }
                 if (anyColors) {
-                    glm::vec3* c = &colors_[3 * t];
+                    glm::vec3* c = &a.colors[3 * t];
                     for (int k = 0; k < 3; ++k) {
                         c[k] = meshColors ? mesh.colors[corner[k]] : glm::vec3(1.0f);
                     }
                 }
                 if (anyAlpha) {
-                    glm::vec2* uv = &uvs_[3 * t];
+                    glm::vec2* uv = &a.uvs[3 * t];
                     for (int k = 0; k < 3; ++k)
                         uv[k] = meshUvs ? mesh.uvs[corner[k]] : glm::vec2(0.0f);
                     const std::uint16_t m = meshAlpha ? mesh.alphaMask[local] : gnomon::kOpaque;
                     const bool usable = m < masks_.size() && masks_[m].alpha != nullptr;
-                    alphaMask_[t] = usable ? m : gnomon::kOpaque;
+                    a.alphaMask[t] = usable ? m : gnomon::kOpaque;
                 }
             }
             ++instance;
@@ -205,15 +207,16 @@ void WorldTriangles::flatten(const Scene& scene, const std::vector<glm::mat4>& w
 }
 
 gnomon::TriangleInput WorldTriangles::view() const {
+    const Arrays& a = arrays_[current_];
     gnomon::TriangleInput input;
-    input.positions = positions_.data();
-    input.normals = hasNormals_ ? normals_.data() : nullptr;
-    input.colors = colors_.empty() ? nullptr : colors_.data();
-    input.flags = flags_.data();
-    input.count = flags_.size();
-    if (!alphaMask_.empty()) {
-        input.uvs = uvs_.data();
-        input.alphaMask = alphaMask_.data();
+    input.positions = a.positions.data();
+    input.normals = hasNormals_ ? a.normals.data() : nullptr;
+    input.colors = a.colors.empty() ? nullptr : a.colors.data();
+    input.flags = a.flags.data();
+    input.count = a.flags.size();
+    if (!a.alphaMask.empty()) {
+        input.uvs = a.uvs.data();
+        input.alphaMask = a.alphaMask.data();
         input.alphaMasks = masks_;
     }
     return input;

@@ -15,7 +15,8 @@
 
 namespace gnomon::engine {
 
-/// Owns the flattened arrays; buffers are reused across frames (grown, never shrunk).
+/// Owns the flattened arrays: two sets, written in turn, each reused every other frame (grown,
+/// never shrunk).
 class WorldTriangles {
 public:
     /// Writes every mesh instance's triangles, transformed by its node's world matrix (normals
@@ -40,13 +41,22 @@ public:
     /// Valid until the next flatten(). alphaMasks point into the Scene's AlphaImage pixels: the
     /// Scene given to flatten() must outlive the view and keep its alphaMasks unchanged.
     gnomon::TriangleInput view() const;
-    std::size_t count() const { return flags_.size(); }
+    std::size_t count() const { return arrays_[current_].flags.size(); }
 
 private:
-    std::vector<glm::vec3> positions_, normals_, colors_;
-    std::vector<std::uint8_t> flags_;
-    std::vector<glm::vec2> uvs_;
-    std::vector<std::uint16_t> alphaMask_;
+    /// What one flatten() writes. Two sets in turn: the module reads a frame's triangles from
+    /// every worker, so the next frame's stores into the same lines waited for the other cores'
+    /// copies to be invalidated; written every other frame, the lines have left those cores'
+    /// caches. Courtyard 1920x1200, 2 threads, 11 interleaved rounds: flatten 1.13 -> 0.97 ms
+    /// (1 thread: unchanged), for 8.6 MB more.
+    struct Arrays {
+        std::vector<glm::vec3> positions, normals, colors;
+        std::vector<std::uint8_t> flags;
+        std::vector<glm::vec2> uvs;
+        std::vector<std::uint16_t> alphaMask;
+    };
+    Arrays arrays_[2];
+    unsigned current_ = 0;
     std::vector<gnomon::AlphaMask> masks_;
     bool hasNormals_ = false;
     struct Instance {
