@@ -1,7 +1,7 @@
 // Included inside an ISA namespace by trace/tile_kernels_isa.cpp; no includes of its own.
 // Diffuse shading of one tile, N pixels of a row at a time: interpolated vertex colour times
 // (ambient + sum over lights of colour * visible * max(0, N.L)), then tone mapping with the
-// previous frame's range and sRGB encoding (shade/tone_map.h), one store per N pixels.
+// previous frame's range and sRGB encoding (shade/tone_map.h), one streamed store per N pixels.
 // Barycentrics come from the 3D hit, so interpolation is perspective-correct. Every lane runs the
 // scalar expression's operations in order, so all widths agree bit for bit.
 
@@ -45,9 +45,7 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
             const U ids = S::load(s.tri.data() + p);
             const I surface = ((lane + lx) < w) & (ids != kNoTriangle);
             if (!S::any(surface)) {
-                if (o)
-                    for (int i = 0; i < count; ++i)
-                        std::memcpy(o + 4 * i, &kBackground, 4);
+                if (o) S::streamFirst(o, U{} + kBackground, count);
                 continue;
             }
             // Lanes without a surface read another lane's data and are never used. The corner
@@ -161,10 +159,11 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                 const I rgba = encode((c[0] - lo) * scale) | encode((c[1] - lo) * scale) << 8 |
                                encode((c[2] - lo) * scale) << 16 | std::int32_t(255u << 24);
                 const I pixel = surface ? rgba : I{} + std::int32_t(kBackground);
-                S::storeFirst(o, pixel, count);
+                S::streamFirst(o, pixel, count);
             }
         }
     }
+    S::streamFence();  // the image's streamed lines, before the tile's task completes
     float lowest = s.minIntensity, highest = s.maxIntensity;
     for (int i = 0; i < N; ++i) {
         lowest = std::min(lowest, S::lane(minIntensity, i));

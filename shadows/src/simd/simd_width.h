@@ -145,6 +145,43 @@ struct Simd {
         }
     }
 
+    /// storeFirst for an image the frame writes once and does not read back: a whole vector at
+    /// an address aligned to its size is stored non-temporally, so it neither reads the line
+    /// from memory first nor evicts the kernels' data from the caches; anything else is
+    /// storeFirst. Streamed stores reach other threads only after streamFence() on the thread
+    /// that made them (an earlier try without the fence gave wrong colour images). The colour,
+    /// depth and mask images streamed, gnomon-render 1920x1200, interleaved rounds: courtyard
+    /// frame -2.1 ms at 1 thread (eye -0.4, shadow -1.5: the images' lines no longer evict the
+    /// grids from the cache), -0.2 at 2; Sponza colour only -1.7 ms at 1 thread, 0 at 2.
+    template <class V>
+    static void streamFirst(void* p, V v, int count) {
+        static_assert(sizeof(V) == 4 * N, "32-bit lanes");
+        const bool whole = count == N && (reinterpret_cast<std::uintptr_t>(p) & (4 * N - 1)) == 0;
+#if defined(__AVX512F__)
+        if constexpr (N == 16) {
+            if (whole) return _mm512_stream_si512(static_cast<__m512i*>(p), __m512i(v));
+        }
+#endif
+#if defined(__AVX__)
+        if constexpr (N == 8) {
+            if (whole) return _mm256_stream_si256(static_cast<__m256i*>(p), __m256i(v));
+        }
+#endif
+#if defined(__SSE2__)
+        if constexpr (N == 4) {
+            if (whole) return _mm_stream_si128(static_cast<__m128i*>(p), __m128i(v));
+        }
+#endif
+        (void)whole;
+        storeFirst(p, v, count);
+    }
+    /// Orders this thread's streamed stores before its later stores (a task's completion).
+    static void streamFence() {
+#if defined(__SSE2__)
+        _mm_sfence();
+#endif
+    }
+
     /// The lanes of v whose bit is set in `laneBits`, in lane order, to p, p + 1, ...: a
     /// compress and a masked store where the translation unit has them, else one store each.
     template <class T, class V>

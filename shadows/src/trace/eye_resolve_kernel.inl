@@ -42,11 +42,11 @@ void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
             const I hit = ((lane + lx) < w) & (ids != kNoTriangle);
             const std::size_t o = std::size_t(int(rect.y0) + y) * view.width + rect.x0 + lx;
             const int count = w - lx < N ? w - lx : N;
+            // The images are written once and not read back in the frame: streamed
+            // (Simd::streamFirst, fenced before the task ends).
             if (!S::any(hit)) {
-                for (int i = 0; i < count; ++i) {
-                    if (out.depth) out.depth[o + i] = INFINITY;
-                    if (out.triangleIds) out.triangleIds[o + i] = kNoTriangle;
-                }
+                if (out.depth) S::streamFirst(out.depth + o, inf, count);
+                if (out.triangleIds) S::streamFirst(out.triangleIds + o, ids, count);
                 continue;
             }
             const F px = (S::splat(float(int(rect.x0) + lx)) + laneF) + 0.5f;
@@ -59,9 +59,9 @@ void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                     d2 = c == 0 ? dc * dc : d2 + dc * dc;
                 }
                 const F depth = hit ? S::load(s.t.data() + p) * S::sqrt(d2) : inf;
-                S::storeFirst(out.depth + o, depth, count);
+                S::streamFirst(out.depth + o, depth, count);
             }
-            if (out.triangleIds) S::storeFirst(out.triangleIds + o, ids, count);
+            if (out.triangleIds) S::streamFirst(out.triangleIds + o, ids, count);
             if (!frame.shadows) continue;  // a visibility frame: no query or shading reads more
 
             // Lanes without a hit read another lane's triangle and are never used. Two groups,
@@ -113,4 +113,5 @@ void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
             S::store(s.pointError.data() + p, error);
         }
     }
+    S::streamFence();
 }

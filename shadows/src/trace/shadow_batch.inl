@@ -147,3 +147,30 @@ void recordDecided(const QueryRecorder& rec, std::uint32_t p, int count,
             rec.decided(q, S::lane(U(facesAway), i) != 0);
     }
 }
+
+/// Copies a tile's shadow mask rows (`lit`, rows `stride` apart) of light `l` into the frame's
+/// mask image, when it has one. The image is written once and not read back in the frame, so
+/// whole aligned vectors are streamed (Simd::streamFirst), then fenced.
+template <int N>
+void storeMaskRows(const TileFrame& frame, const TileRect& rect, std::size_t l,
+                   const std::uint8_t* lit, std::uint32_t stride) {
+    using S = Simd<N>;
+    using U = typename S::U;
+    std::uint8_t* mask = frame.output->masks;
+    if (!mask) return;
+    const std::size_t width = frame.view->width;
+    const std::size_t w = rect.x1 - rect.x0;
+    std::uint8_t* image = mask + l * width * frame.view->height;
+    for (std::uint32_t y = 0; y < rect.y1 - rect.y0; ++y) {
+        std::uint8_t* dst = image + (rect.y0 + y) * width + rect.x0;
+        const std::uint8_t* src = lit + std::size_t(y) * stride;
+        std::size_t x = 0;
+        for (; x + sizeof(U) <= w; x += sizeof(U)) {
+            U v;
+            std::memcpy(&v, src + x, sizeof v);
+            S::streamFirst(dst + x, v, N);
+        }
+        std::memcpy(dst + x, src + x, w - x);
+    }
+    S::streamFence();
+}

@@ -203,11 +203,5 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
     s.shadowBackFacing += backFacing;
     s.shadowEarlyLit += earlyLit;
     s.shadowTraced += traced;
-    if (std::uint8_t* mask = frame.output->masks) {
-        const std::size_t imagePixels = std::size_t(frame.view->width) * frame.view->height;
-        for (int y = 0; y < h; ++y)
-            std::memcpy(mask + l * imagePixels + std::size_t(int(rect.y0) + y) * frame.view->width +
-                            rect.x0,
-                        lit + std::size_t(y) * stride, std::size_t(w));
-    }
+    storeMaskRows<N>(frame, rect, l, lit, stride);
 }
