@@ -17,7 +17,7 @@ int exactLevel(double x) {
 }
 
 int kernelLevel(float x) {
-    return int(detail::srgbLevelPlusHalf(x, std::sqrt(x)));
+    return int(detail::srgbLevelPlusHalf(x, std::sqrt(std::sqrt(x))));
 }
 
 TEST(SrgbLevels, WithinOneLevelOfTheCurveAndMonotone) {
@@ -37,7 +37,7 @@ TEST(SrgbLevels, WithinOneLevelOfTheCurveAndMonotone) {
     // Both sides of the toe, where the two formulas meet.
     EXPECT_LE(std::abs(kernelLevel(0.0031308f) - exactLevel(0.0031308)), 1);
     EXPECT_LE(std::abs(kernelLevel(std::nextafter(0.0031308f, 1.0f)) - exactLevel(0.0031308)), 1);
-    // A fit within 0.09 of a level rounds to the exact level except near half-levels.
+    // A fit within 0.075 of a level rounds to the exact level except near half-levels.
     EXPECT_LT(double(offByOne) / kSamples, 0.1);
 }
 

@@ -31,7 +31,7 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
     // Linear [0, 1] (clamped; NaN to 0) to its 8-bit sRGB level (shade/tone_map.h).
     auto encode = [&](F linear) {
         const F x = linear > 0.0f ? (linear < 1.0f ? linear : S::splat(1.0f)) : S::splat(0.0f);
-        return S::toInt(srgbLevelPlusHalf(x, S::sqrt(x)));
+        return S::toInt(srgbLevelPlusHalf(x, S::sqrt(S::sqrt(x))));
     };
 
     for (int y = 0; y < h; ++y) {
