@@ -100,6 +100,26 @@ struct ShadowBatches {
     }
 };
 
+/// The triangle that last blocked a whole batch, per light cell (direct-mapped by the cell's
+/// low bits), for the point and spot kernel's batch tests (trace/shadow_local_kernel.inl). A cell
+/// spans ~9x9 pixels at 1920x1200, so in shadow its rays fill several batches in turn, and the
+/// occluder that blocked one usually blocks the next: tested first, it ends them at once instead of
+/// after the list's earlier entries. Only a triangle of the batch's own cell's list is remembered
+/// for it, so the test is one the list walk makes anyway (an OR: the order does not change
+/// the answer). Sponza, one point light: 999k triangle tests a frame -> 917k (35k batches
+/// tried it first, 20k ended there), shadow -0.53 ms at 2 threads; the courtyard's blocked
+/// batches rarely follow one of the same cell (469 of 4.4k), unchanged. The same in the sun
+/// kernel: no gain on Sponza or the courtyard under a sun (shadow +0.1 ms, within the noise).
+struct BlockerMemo {
+    static constexpr std::uint32_t kSlots = 64;
+    static constexpr std::uint32_t kNone = ~0u;  // no cell index reaches it
+    std::uint32_t cell[kSlots], triangle[kSlots];
+    BlockerMemo() {
+        for (std::uint32_t& c : cell)
+            c = kNone;
+    }
+};
+
 /// Lane k of a batch's float array as a vector.
 template <int N>
 typename Simd<N>::F batchLanes(const float (&v)[N]) {

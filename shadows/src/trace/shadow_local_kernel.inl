@@ -15,7 +15,7 @@
 
 template <int N, class Slot>
 void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std::uint8_t* lit,
-                    const QueryRecorder& rec) {
+                    const QueryRecorder& rec, BlockerMemo& memo) {
     using S = Simd<N>;
     using F = typename S::F;
     using I = typename S::I;
@@ -40,14 +40,8 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
             reach2 = len2 > reach2 ? len2 : reach2;
         }
     }
-    const std::span<const std::uint32_t> ids = grid.cellTrianglesAt(b.cell);
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-        const std::uint32_t id = ids[k];
-        // Setups are indexed by triangle id, so a cell's are scattered over the array: fetch
-        // a few ahead (measured on the courtyard: the loads of the setups were the hot spot).
-        if (k + 4 < ids.size()) __builtin_prefetch(&grid.triangle(ids[k + 4]));
-        const LightTriangle& t = grid.triangle(id);
-        if (ordered && reach2 < t.listDistance * t.listDistance) break;
+    // Blocks the batch's rays that triangle `id` blocks; true once all are blocked.
+    auto test = [&](std::uint32_t id, const LightTriangle& t) {
         // glm::dot's order: (x x' + y y') + z z'.
         const F e0 = (qx * t.edge[0].x + qy * t.edge[0].y) + qz * t.edge[0].z;
         const F e1 = (qx * t.edge[1].x + qy * t.edge[1].y) + qz * t.edge[1].z;
@@ -56,10 +50,30 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
         // t = det / (q . normal) < 1, without the division.
         I hit =
             active & (exclude != id) & (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) & (t.det < plane);
-        if (!S::any(hit)) continue;
+        if (!S::any(hit)) return false;
         if (hasAlpha(in, id)) hit = alphaBlockedLanes<N>(in, id, e0, e1, e2, hit, blocked);
         blocked |= hit;
-        if (S::all(blocked == active)) break;  // every ray of the batch is blocked
+        return S::all(blocked == active);  // every ray of the batch is blocked
+    };
+    const std::span<const std::uint32_t> ids = grid.cellTrianglesAt(b.cell);
+    const std::uint32_t m = b.cell % BlockerMemo::kSlots;
+    bool done = false;
+    if (memo.cell[m] == b.cell) {
+        const std::uint32_t id = memo.triangle[m];
+        done = test(id, grid.triangle(id));
+    }
+    for (std::size_t k = 0; k < ids.size() && !done; ++k) {
+        const std::uint32_t id = ids[k];
+        // Setups are indexed by triangle id, so a cell's are scattered over the array: fetch
+        // a few ahead (measured on the courtyard: the loads of the setups were the hot spot).
+        if (k + 4 < ids.size()) __builtin_prefetch(&grid.triangle(ids[k + 4]));
+        const LightTriangle& t = grid.triangle(id);
+        if (ordered && reach2 < t.listDistance * t.listDistance) break;
+        if (test(id, t)) {
+            memo.cell[m] = b.cell;
+            memo.triangle[m] = id;
+            done = true;
+        }
     }
     finishBatch<N>(b, blocked, lit, rec, ids.size());
 }
@@ -92,7 +106,8 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
     const I lane = S::laneIndex();
     ShadowBatches<N, 3> batches;
     const QueryRecorder rec(frame, rect, stride, l);  // debug outputs (trace/shadow_query_kind.h)
-    auto test = [&](auto& b) { testLocalBatch<N>(grid, in, b, lit, rec); };
+    BlockerMemo memo;
+    auto test = [&](auto& b) { testLocalBatch<N>(grid, in, b, lit, rec, memo); };
 
     // A cell coordinate as LightGrid's cellCoord: (x / extent + 1) / 2 * res, clamped. A cube
     // face's extent is 1, and x / 1 is x: no division there.
