@@ -152,7 +152,10 @@ struct Simd {
     /// that made them (an earlier try without the fence gave wrong colour images). The colour,
     /// depth and mask images streamed, gnomon-render 1920x1200, interleaved rounds: courtyard
     /// frame -2.1 ms at 1 thread (eye -0.4, shadow -1.5: the images' lines no longer evict the
-    /// grids from the cache), -0.2 at 2; Sponza colour only -1.7 ms at 1 thread, 0 at 2.
+    /// grids from the cache), -0.2 at 2; Sponza colour only -1.7 ms at 1 thread, 0 at 2. The
+    /// machine's 1-thread speed switched between two modes ~2 ms apart that day, and later
+    /// paired rounds gave all of the day's changes together about -0.75 ms at 1 thread, so
+    /// the 1-thread figures here are likely high.
     template <class V>
     static void streamFirst(void* p, V v, int count) {
         static_assert(sizeof(V) == 4 * N, "32-bit lanes");
@@ -303,31 +306,31 @@ struct Simd {
             return r;
         }
     }
-    /// Lane i = base[index[i]] for a byte table of `size` >= 4 bytes (indices in [0, size)).
+    /// Lane i = base[index[i]] for a byte table of at least 4 bytes (every index inside it).
     /// The gather instruction reads 32 bits per lane, so each lane reads the four bytes ending
     /// at its byte (the first four below index 3) and shifts it down: nothing outside the
     /// table is read. It replaced a load and an insert per lane in the alpha test
-    /// (trace/alpha_lanes.inl): courtyard 1920x1200, 1 thread, interleaved rounds, eye -0.17
-    /// ms and shadow -0.12 ms.
+    /// (trace/alpha_lanes.inl): courtyard 1920x1200, 1 thread, 15 interleaved rounds, eye
+    /// -0.24 ms and shadow -0.08 ms.
     static I gatherBytes(const std::uint8_t* base, I index) {
         if constexpr (N == 1) {
             return base[index];
         }
-#if defined(__AVX2__)
-        else if constexpr (N == 8 || N == 16) {
-            const I start = index > 3 ? index - 3 : index & 0;
-            const I shift = (index - start) * 8;
-            I word;
-            if constexpr (N == 16) {
 #if defined(__AVX512F__)
-                word = I(_mm512_mask_i32gather_epi32(_mm512_setzero_si512(), __mmask16(0xffff),
-                                                     __m512i(start), base, 1));
+        else if constexpr (N == 16) {
+            const I start = index > 3 ? index - 3 : index & 0;
+            return byteOfWord(
+                I(_mm512_mask_i32gather_epi32(_mm512_setzero_si512(), __mmask16(0xffff),
+                                              __m512i(start), base, 1)),
+                index - start);
+        }
 #endif
-            } else {
-                word = I(
-                    _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), __m256i(start), 1));
-            }
-            return I(U(word) >> U(shift)) & 0xff;
+#if defined(__AVX2__)
+        else if constexpr (N == 8) {
+            const I start = index > 3 ? index - 3 : index & 0;
+            return byteOfWord(
+                I(_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), __m256i(start), 1)),
+                index - start);
         }
 #endif
         else {
@@ -336,6 +339,10 @@ struct Simd {
                 r[i] = base[index[i]];
             return r;
         }
+    }
+    /// Byte `offset` (0 to 3) of each lane's little-endian word.
+    static I byteOfWord(I word, I offset) {
+        return I(U(word) >> U(offset * 8)) & 0xff;
     }
     // std::min and std::max lane by lane (b < a ? b : a and a < b ? b : a): a NaN in b is
     // ignored; for operands that are not NaN they agree with std::fmin and std::fmax.
