@@ -30,7 +30,9 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
 
     // Linear [0, 1] (clamped; NaN to 0) to its 8-bit sRGB level (shade/tone_map.h).
     auto encode = [&](F linear) {
-        const F x = linear > 0.0f ? (linear < 1.0f ? linear : S::splat(1.0f)) : S::splat(0.0f);
+        // S::max(0, v) is 0 < v ? v : 0, so NaN goes to 0; each is one instruction (the nested
+        // select compiled to two compares and two blends).
+        const F x = S::min(S::max(S::splat(0.0f), linear), S::splat(1.0f));
         return S::toInt(srgbLevelPlusHalf(x, S::sqrt(S::sqrt(x))));
     };
 

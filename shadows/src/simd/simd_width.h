@@ -345,11 +345,34 @@ struct Simd {
         return I(U(word) >> U(offset * 8)) & 0xff;
     }
     // std::min and std::max lane by lane (b < a ? b : a and a < b ? b : a): a NaN in b is
-    // ignored; for operands that are not NaN they agree with std::fmin and std::fmax.
+    // ignored; for operands that are not NaN they agree with std::fmin and std::fmax. They are
+    // exactly the x86 instructions with the operands swapped (minps(x, y) is x < y ? x : y,
+    // maxps(x, y) is x > y ? x : y), spelled out because GCC compiles some of these selects to a
+    // compare and a blend (the shade kernel's clamps: two instructions for one).
     static F min(F a, F b) {
+#if defined(__AVX512F__)
+        if constexpr (N == 16)
+            return F(_mm512_maskz_min_ps(__mmask16(0xffff), __m512(b), __m512(a)));
+#endif
+#if defined(__AVX__)
+        if constexpr (N == 8) return F(_mm256_min_ps(__m256(b), __m256(a)));
+#endif
+#if defined(__SSE2__)
+        if constexpr (N == 4) return F(_mm_min_ps(__m128(b), __m128(a)));
+#endif
         return b < a ? b : a;
     }
     static F max(F a, F b) {
+#if defined(__AVX512F__)
+        if constexpr (N == 16)
+            return F(_mm512_maskz_max_ps(__mmask16(0xffff), __m512(b), __m512(a)));
+#endif
+#if defined(__AVX__)
+        if constexpr (N == 8) return F(_mm256_max_ps(__m256(b), __m256(a)));
+#endif
+#if defined(__SSE2__)
+        if constexpr (N == 4) return F(_mm_max_ps(__m128(b), __m128(a)));
+#endif
         return a < b ? b : a;
     }
     // geometry/min_num.h's minNum and maxNum (std::fmin and std::fmax: a NaN operand is
