@@ -65,7 +65,7 @@ void lightSetupLanes(const LightRectJob& job, std::size_t first, int count,
     // Shrunk by a bound on its own rounding (relative to the coordinates' size, since the
     // closest point is computed from them), so the stored value stays a lower bound.
     const F shrunk = distance - 1e-5f * (distance + scale);
-    const F minDistance = shrunk > 0.0f ? shrunk : S::splat(0.0f);  // fmax(0, shrunk)
+    const F minDistance = S::max(S::splat(0.0f), shrunk);  // fmax(0, shrunk)
 
     const I store = inserted & finitePlane;
     for (int i = 0; i < count; ++i) {

@@ -146,7 +146,7 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                 const F visible =
                     lit == 255u ? S::splat(1.0f) : S::toFloat(I(lit)) * (1.0f / 255.0f);
                 const F cosine = (n[0] * toLight[0] + n[1] * toLight[1]) + n[2] * toLight[2];
-                const F weight = visible * (cosine > 0.0f ? cosine : S::splat(0.0f));
+                const F weight = visible * S::max(S::splat(0.0f), cosine);
                 for (int c = 0; c < 3; ++c)
                     irradiance[c] = on ? irradiance[c] + light.color[c] * weight : irradiance[c];
             }

@@ -114,7 +114,7 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
     const bool unitExtent = extent == 1.0f;
     auto cellCoord = [&](F x) {
         F c = (((unitExtent ? x : x / extent) + 1.0f) * 0.5f) * resF;
-        c = c > 0.0f ? c : 0.0f;  // also NaN
+        c = S::max(S::splat(0.0f), c);  // also NaN
         c = c >= resF ? resF - 1.0f : c;
         return S::toInt(c);
     };

@@ -104,7 +104,7 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
     // DirectionalGrid's cellCoord: (x - lo) * scale, clamped to [0, res - 1].
     auto cellCoord = [&](F x, float lo, float scale) {
         F c = (x - lo) * scale;
-        c = c > 0.0f ? c : 0.0f;  // also NaN
+        c = S::max(S::splat(0.0f), c);  // also NaN
         c = c >= resF ? resF - 1.0f : c;
         return S::toInt(c);
     };
