@@ -96,7 +96,6 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
                                   TaskScheduler& scheduler, const GridKernels& kernels) {
     const std::size_t n = input.count;
     const std::uint32_t res = resolution_;
-    const float extentU = maxU - minU_, extentV = maxV - minV_;
     SunSetupJob job;
     job.input = &input;
     job.u = u_;
@@ -108,8 +107,6 @@ bool DirectionalGrid::setupAndBin(const TriangleInput& input, const glm::vec3& c
     job.minV = minV_;
     job.maxU = maxU;
     job.maxV = maxV;
-    job.extentU = extentU;
-    job.extentV = extentV;
     job.scaleU = scaleU_;
     job.scaleV = scaleV_;
     job.maxDepth = maxDepth;

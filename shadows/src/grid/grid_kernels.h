@@ -60,9 +60,8 @@ struct SunSetupJob {
     glm::vec3 centre{0.0f};               // the receivers' centre
     bool empty = true;                    // no receivers: nothing is inserted
     float minU = 0.0f, minV = 0.0f, maxU = 0.0f, maxV = 0.0f;
-    float extentU = 0.0f, extentV = 0.0f;  // maxU - minU, maxV - minV
-    float scaleU = 1.0f, scaleV = 1.0f;    // cells per unit
-    float maxDepth = 0.0f;                 // the farthest receiver along the light
+    float scaleU = 1.0f, scaleV = 1.0f;  // cells per unit
+    float maxDepth = 0.0f;               // the farthest receiver along the light
     std::uint32_t resolution = 1;
     SunTriangle* setup = nullptr;       // per triangle; written for inserted ones
     std::uint32_t* refCount = nullptr;  // per triangle; 0 when it is not inserted

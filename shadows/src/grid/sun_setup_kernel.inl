@@ -92,8 +92,8 @@ void sunSetupRows(const SunSetupJob& job, std::size_t begin, std::size_t end) {
             // Entirely downstream of every receiver: it can shadow nothing visible.
             keep = S::andNot(depth > job.maxDepth, keep);
             F loU, hiU, loV, hiV;
-            grownRange(pu, job.extentU, loU, hiU);
-            grownRange(pv, job.extentV, loV, hiV);
+            grownRange(pu, job.maxU - job.minU, loU, hiU);
+            grownRange(pv, job.maxV - job.minV, loV, hiV);
             keep = S::andNot(
                 I(hiU < job.minU) | (hiV < job.minV) | (loU > job.maxU) | (loV > job.maxV), keep);
             const F area = (pu[1] - pu[0]) * (pv[2] - pv[0]) - (pv[1] - pv[0]) * (pu[2] - pu[0]);
