@@ -3,6 +3,7 @@ find_package(TinyGLTF REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # PNG writing (src/io/image_io.cpp)
 
 add_library(gnomon_engine
   src/jobs/job_system.cpp
@@ -24,7 +25,7 @@ target_include_directories(gnomon_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gnomon_engine
   PUBLIC gnomon::shadows Threads::Threads
-  PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::STB gnomon_warnings)
+  PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::STB PkgConfig::SPNG gnomon_warnings)
 
 # The presenters (OpenGL): their own target, gnomon::present, so gnomon::engine needs no GL.
 add_subdirectory(src/present)

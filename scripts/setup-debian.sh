@@ -8,6 +8,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config ccache  # ccache: scripts/run-sanitizers.sh uses it when present
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev
+  libspng-dev  # PNG writing: 6x faster than stb_image_write (engine/src/io/image_io.cpp)
   libgtest-dev libcli11-dev
   libglfw3-dev libosmesa6-dev libimgui-dev libgl-dev xvfb  # presenters, courtyard demo
   libembree-dev libosmesa6-dev libmeshoptimizer-dev

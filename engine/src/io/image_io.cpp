@@ -4,12 +4,11 @@
 #include <cerrno>
 #include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
-// Debian's libstb ships stb_image_write compiled into libstb.so, so the implementation is
-// not instantiated here (defining STB_IMAGE_WRITE_IMPLEMENTATION would duplicate symbols).
-#include <stb/stb_image_write.h>
+#include <spng.h>
 
 namespace gnomon::engine {
 namespace {
@@ -70,21 +69,45 @@ std::string netpbmHeader(const char* magic, std::uint32_t width, std::uint32_t h
 
 }  // namespace
 
+// PNG through libspng: zlib level 3, every row unfiltered. stb_image_write (its level 8, the
+// best of five filters per row) took 84 ms for a 1280x720 walkthrough frame, longer than
+// rendering it; libspng with these settings takes 13 ms and writes a 16% smaller file (293
+// against 350 kB). Of levels 1, 2, 3 and 6 with each filter, unfiltered rows compressed best at
+// every level (the renders' flat runs) and were fastest; level 6 halves the speed for 26% less.
 std::string writePng(const std::filesystem::path& path, const std::uint8_t* rgba,
                      std::uint32_t width, std::uint32_t height) {
     if (std::string error = checkImage(path, rgba, width, height, 4); !error.empty()) return error;
-    Bytes bytes;
-    // Encoding into memory first keeps file errors (with errno) separate from encoder errors.
-    auto append = [](void* context, void* data, int size) {
-        auto* out = static_cast<Bytes*>(context);
-        const auto* begin = static_cast<const std::uint8_t*>(data);
-        out->insert(out->end(), begin, begin + size);
-    };
-    const int w = static_cast<int>(width);
-    const int h = static_cast<int>(height);
-    if (stbi_write_png_to_func(append, &bytes, w, h, 4, rgba, w * 4) == 0) {
-        return describe(path, "PNG encoding failed");
+    struct Context {
+        spng_ctx* ctx = spng_ctx_new(SPNG_CTX_ENCODER);
+        ~Context() { spng_ctx_free(ctx); }
+    } encoder;
+    if (encoder.ctx == nullptr) return describe(path, "PNG encoding failed: out of memory");
+    spng_ihdr header{};
+    header.width = width;
+    header.height = height;
+    header.bit_depth = 8;
+    header.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
+    spng_ctx* ctx = encoder.ctx;
+    int status = spng_set_option(ctx, SPNG_ENCODE_TO_BUFFER, 1);
+    if (status == 0) status = spng_set_option(ctx, SPNG_IMG_COMPRESSION_LEVEL, 3);
+    if (status == 0) status = spng_set_option(ctx, SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_NONE);
+    if (status == 0) status = spng_set_ihdr(ctx, &header);
+    if (status == 0) {
+        status = spng_encode_image(ctx, rgba, std::size_t{width} * height * 4, SPNG_FMT_PNG,
+                                   SPNG_ENCODE_FINALIZE);
     }
+    if (status != 0) {
+        return describe(path, std::string("PNG encoding failed: ") + spng_strerror(status));
+    }
+    std::size_t size = 0;
+    void* encoded = spng_get_png_buffer(ctx, &size, &status);
+    if (encoded == nullptr) {
+        return describe(path, std::string("PNG encoding failed: ") + spng_strerror(status));
+    }
+    const auto* begin = static_cast<const std::uint8_t*>(encoded);
+    // Encoding into memory first keeps file errors (with errno) separate from encoder errors.
+    const Bytes bytes(begin, begin + size);
+    std::free(encoded);  // the buffer is the caller's, from libspng's malloc
     return writeFile(path, bytes);
 }
 
