@@ -57,7 +57,10 @@ struct Simd {
     using D = typename SimdTypes<N>::D;
     using L = typename SimdTypes<N>::L;
 
-    static F splat(float v) { return F{} + v; }
+    // v - 0 is v for every v (-0 included), so the compiler drops the subtraction and this is
+    // one broadcast; F{} + v, as it was, cannot drop its addition (-0 + 0 is +0): every splat of
+    // a run-time value paid a scalar zero and an add before the broadcast.
+    static F splat(float v) { return v - F{}; }
     static I splat(std::int32_t v) { return I{} + v; }
     static U splat(std::uint32_t v) { return U{} + v; }
 
