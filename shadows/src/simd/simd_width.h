@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -445,6 +446,114 @@ struct Simd {
     /// True when some lane of a comparison mask is set.
     static bool any(I mask) {
         return bits(mask) != 0;
+    }
+
+    // Lane masks for the any-hit loops, M. A vector comparison above gives an I, which on
+    // AVX-512 is a mask register turned into a vector (-1 or 0 per lane) and, for any() or all(),
+    // compared back into a mask: GCC 12 does not fold the pair, so every test of a comparison
+    // cost three instructions where kortest alone does. With AVX-512 M is the mask register
+    // itself (__mmask16), elsewhere it is I; the functions below make, combine (& and |) and
+    // test M with the same lanes as the I forms. The shadow batch tests on M (a batch's
+    // per-triangle test is then masked compares and one kortest), gnomon-render 1920x1200, 9
+    // paired rounds: shadow at 2 threads -0.07 ms on the courtyard, -0.25 ms on Sponza; at 1
+    // thread -0.22 ms on the courtyard.
+#if defined(__AVX512F__)
+    static constexpr bool kMaskRegister = N == 16;
+    using M = std::conditional_t<kMaskRegister, __mmask16, I>;
+#else
+    static constexpr bool kMaskRegister = false;
+    using M = I;
+#endif
+    static M lt(F a, F b) {
+#if defined(__AVX512F__)
+        if constexpr (kMaskRegister) {
+            return _mm512_cmp_ps_mask(__m512(a), __m512(b), _CMP_LT_OQ);
+        } else
+#endif
+        {
+            return I(a < b);
+        }
+    }
+    static M le(F a, F b) {
+#if defined(__AVX512F__)
+        if constexpr (kMaskRegister) {
+            return _mm512_cmp_ps_mask(__m512(a), __m512(b), _CMP_LE_OQ);
+        } else
+#endif
+        {
+            return I(a <= b);
+        }
+    }
+    static M gt(F a, F b) {
+#if defined(__AVX512F__)
+        if constexpr (kMaskRegister) {
+            return _mm512_cmp_ps_mask(__m512(a), __m512(b), _CMP_GT_OQ);
+        } else
+#endif
+        {
+            return I(a > b);
+        }
+    }
+    static M ge(F a, F b) {
+#if defined(__AVX512F__)
+        if constexpr (kMaskRegister) {
+            return _mm512_cmp_ps_mask(__m512(a), __m512(b), _CMP_GE_OQ);
+        } else
+#endif
+        {
+            return I(a >= b);
+        }
+    }
+    static M ne(U a, U b) {
+#if defined(__AVX512F__)
+        if constexpr (kMaskRegister) {
+            return _mm512_cmpneq_epi32_mask(__m512i(a), __m512i(b));
+        } else
+#endif
+        {
+            return I(a != b);
+        }
+    }
+    /// Lanes 0 to count - 1 (count in [0, N]).
+    static M firstLanes(int count) {
+        if constexpr (kMaskRegister) {
+            return M((1u << count) - 1u);
+        } else {
+            return laneIndex() < count;
+        }
+    }
+    static bool anyOf(M m) {
+        if constexpr (kMaskRegister) {
+            return m != 0;
+        } else {
+            return any(m);
+        }
+    }
+    /// True when a and b hold the same lanes.
+    static bool sameLanes(M a, M b) {
+        if constexpr (kMaskRegister) {
+            return a == b;
+        } else {
+            return all(I(a == b));
+        }
+    }
+    /// M as an I (for code written against I), and back.
+    static I vectorOf(M m) {
+#if defined(__AVX512F__)
+        if constexpr (kMaskRegister) {
+            return I(_mm512_maskz_mov_epi32(m, _mm512_set1_epi32(-1)));
+        } else
+#endif
+        {
+            return m;
+        }
+    }
+    static M maskOf(I v) {
+        if constexpr (kMaskRegister) {
+            return M(bits(v));
+        } else {
+            return v;
+        }
     }
 
 private:

@@ -18,14 +18,13 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
                     const QueryRecorder& rec, BlockerMemo& memo) {
     using S = Simd<N>;
     using F = typename S::F;
-    using I = typename S::I;
     using U = typename S::U;
     const F qx = batchLanes<N>(b.ray[0]), qy = batchLanes<N>(b.ray[1]),
             qz = batchLanes<N>(b.ray[2]);
     const U exclude = batchLanes<N>(b.exclude);
-    const I lane = S::laneIndex();
-    const I active = lane < std::int32_t(b.count);
-    I blocked = active & 0;
+    using M = typename S::M;  // lane masks in mask registers where the ISA has them
+    const M active = S::firstLanes(int(b.count));
+    M blocked{};
     // The batch's longest ray, squared as the early-lit test squares it. In a distance-ordered
     // grid the cell lists its triangles by ascending listDistance, which is at most the
     // distance of each later entry (grid/distance_order.h); a triangle at distance d does not
@@ -48,12 +47,15 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
         const F e2 = (qx * t.edge[2].x + qy * t.edge[2].y) + qz * t.edge[2].z;
         const F plane = (qx * t.normal.x + qy * t.normal.y) + qz * t.normal.z;
         // t = det / (q . normal) < 1, without the division.
-        I hit =
-            active & (exclude != id) & (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) & (t.det < plane);
-        if (!S::any(hit)) return false;
-        if (hasAlpha(in, id)) hit = alphaBlockedLanes<N>(in, id, e0, e1, e2, hit, blocked);
-        blocked |= hit;
-        return S::all(blocked == active);  // every ray of the batch is blocked
+        const F zero = S::splat(0.0f);
+        M hit = active & S::ne(exclude, S::splat(id)) & S::ge(e0, zero) & S::ge(e1, zero) &
+                S::ge(e2, zero) & S::lt(S::splat(t.det), plane);
+        if (!S::anyOf(hit)) return false;
+        if (hasAlpha(in, id))
+            hit = S::maskOf(
+                alphaBlockedLanes<N>(in, id, e0, e1, e2, S::vectorOf(hit), S::vectorOf(blocked)));
+        blocked = blocked | hit;
+        return S::sameLanes(blocked, active);  // every ray of the batch is blocked
     };
     const std::span<const std::uint32_t> ids = grid.cellTrianglesAt(b.cell);
     const std::uint32_t m = b.cell % BlockerMemo::kSlots;
@@ -75,7 +77,7 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
             done = true;
         }
     }
-    finishBatch<N>(b, blocked, lit, rec, ids.size());
+    finishBatch<N>(b, S::vectorOf(blocked), lit, rec, ids.size());
 }
 
 template <int N>

@@ -20,8 +20,9 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
     const F xs = batchLanes<N>(b.ray[5]), ys = batchLanes<N>(b.ray[6]),
             zs = batchLanes<N>(b.ray[7]);
     const U exclude = batchLanes<N>(b.exclude);
-    const I active = S::laneIndex() < std::int32_t(b.count);
-    I blocked = active & 0;
+    using M = typename S::M;  // lane masks in mask registers where the ISA has them
+    const M active = S::firstLanes(int(b.count));
+    M blocked{};
     // The batch's deepest ray start, as the early-lit test computes depth. In a distance-ordered
     // grid the cell lists its triangles by ascending listDepth, at most the depth bound of every
     // later entry (grid/distance_order.h); a start no deeper than a triangle's bound is not
@@ -41,7 +42,7 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
     // (no move along the normal, hit_offset.h), and then its upstream test is the first's,
     // bit for bit: a batch without a moved lane skips it (it was +1.0 ms of a 1-thread
     // courtyard frame's 13.8 under a sun 66 degrees high).
-    const bool moved = S::any(active & (I(xs != x) | I(ys != y) | I(zs != z)));
+    const bool moved = S::any(S::vectorOf(active) & (I(xs != x) | I(ys != y) | I(zs != z)));
     auto walk = [&](auto movedStarts) {
         for (std::size_t k = 0; k < ids.size(); ++k) {
             const std::uint32_t id = ids[k];
@@ -55,24 +56,27 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
             // along the normal too.
             const F up =
                 (t.normal.x * (x - t.v0.x) + t.normal.y * (y - t.v0.y)) + t.normal.z * (z - t.v0.z);
-            I hit = active & (exclude != id) & (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) &
-                    (up > t.slack);
+            const F zero = S::splat(0.0f), slack = S::splat(t.slack);
+            M hit = active & S::ne(exclude, S::splat(id)) & S::ge(e0, zero) & S::ge(e1, zero) &
+                    S::ge(e2, zero) & S::gt(up, slack);
             if constexpr (decltype(movedStarts)::value) {
                 const F upMoved = (t.normal.x * (xs - t.v0.x) + t.normal.y * (ys - t.v0.y)) +
                                   t.normal.z * (zs - t.v0.z);
-                hit &= upMoved > t.slack;
+                hit = hit & S::gt(upMoved, slack);
             }
-            if (!S::any(hit)) continue;
-            if (hasAlpha(in, id)) hit = alphaBlockedLanes<N>(in, id, e0, e1, e2, hit, blocked);
-            blocked |= hit;
-            if (S::all(blocked == active)) break;  // every ray of the batch is blocked
+            if (!S::anyOf(hit)) continue;
+            if (hasAlpha(in, id))
+                hit = S::maskOf(alphaBlockedLanes<N>(in, id, e0, e1, e2, S::vectorOf(hit),
+                                                     S::vectorOf(blocked)));
+            blocked = blocked | hit;
+            if (S::sameLanes(blocked, active)) break;  // every ray of the batch is blocked
         }
     };
     if (moved)
         walk(std::true_type{});
     else
         walk(std::false_type{});
-    finishBatch<N>(b, blocked, lit, rec, ids.size());
+    finishBatch<N>(b, S::vectorOf(blocked), lit, rec, ids.size());
 }
 
 template <int N>
