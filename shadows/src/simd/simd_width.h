@@ -514,6 +514,26 @@ struct Simd {
             return I(a != b);
         }
     }
+    static M eq(U a, U b) {
+#if defined(__AVX512F__)
+        if constexpr (kMaskRegister) {
+            return _mm512_cmpeq_epi32_mask(__m512i(a), __m512i(b));
+        } else
+#endif
+        {
+            return I(a == b);
+        }
+    }
+    static M ne(F a, F b) {
+#if defined(__AVX512F__)
+        if constexpr (kMaskRegister) {
+            return _mm512_cmp_ps_mask(__m512(a), __m512(b), _CMP_NEQ_UQ);
+        } else
+#endif
+        {
+            return I(a != b);
+        }
+    }
     /// Lanes 0 to count - 1 (count in [0, N]).
     static M firstLanes(int count) {
         if constexpr (kMaskRegister) {
@@ -527,6 +547,40 @@ struct Simd {
             return m != 0;
         } else {
             return any(m);
+        }
+    }
+    /// Bit i set for lane i, and the number of lanes set.
+    static std::uint32_t bitsOf(M m) {
+        if constexpr (kMaskRegister) {
+            return m;
+        } else {
+            return bits(m);
+        }
+    }
+    static std::uint32_t countOf(M m) {
+        return std::uint32_t(__builtin_popcount(bitsOf(m)));
+    }
+    /// (not a) and b.
+    static M andNotOf(M a, M b) {
+        if constexpr (kMaskRegister) {
+            return M(~a & b);
+        } else {
+            return andNot(a, b);
+        }
+    }
+    /// m ? a : b lane by lane, for F, I or U.
+    template <class V>
+    static V select(M m, V a, V b) {
+#if defined(__AVX512F__)
+        if constexpr (kMaskRegister) {
+            if constexpr (std::is_same_v<V, F>)
+                return F(_mm512_mask_blend_ps(m, __m512(b), __m512(a)));
+            else
+                return V(_mm512_mask_blend_epi32(m, __m512i(b), __m512i(a)));
+        } else
+#endif
+        {
+            return m ? a : b;
         }
     }
     /// True when a and b hold the same lanes.

@@ -30,7 +30,7 @@ struct ShadowBatches {
     int find(std::uint32_t key) const {
         using S = Simd<N>;
         for (int c = 0; c < kSlots; c += N)
-            if (const std::uint32_t hit = S::bits(S::load(keys + c) == key))
+            if (const std::uint32_t hit = S::bitsOf(S::eq(S::load(keys + c), S::splat(key))))
                 return c + __builtin_ctz(hit);
         return -1;
     }
@@ -52,22 +52,22 @@ struct ShadowBatches {
         return i;
     }
 
-    /// The traced lanes (`lanes`) of N consecutive pixels from `pixel` join their cells'
-    /// batches: all lanes of one cell at once, one slot search and one compressed store per
-    /// array (a light cell spans several pixels, so one cell per vector is the common case; the
-    /// search and the copies per lane were ~5% of a frame). Lanes join in lane order within
-    /// their cell; the answers do not depend on the order (each is a boolean OR).
+    /// The traced lanes (bit i of `laneBits` for lane i) of N consecutive pixels from `pixel` join
+    /// their cells' batches: all lanes of one cell at once, one slot search and one compressed
+    /// store per array (a light cell spans several pixels, so one cell per vector is the common
+    /// case; the search and the copies per lane were ~5% of a frame). Lanes join in lane order
+    /// within their cell; the answers do not depend on the order (each is a boolean OR).
     template <class Test>
-    void addLanes(typename Simd<N>::I lanes, typename Simd<N>::U cells,
+    void addLanes(std::uint32_t laneBits, typename Simd<N>::U cells,
                   const typename Simd<N>::F (&rays)[kFloats], typename Simd<N>::U excluded,
                   std::uint32_t pixel, Test&& test) {
         using S = Simd<N>;
         const typename S::U pixels = typename S::U(S::laneIndex()) + pixel;
         std::uint32_t cell[N];
         std::memcpy(cell, &cells, sizeof cell);
-        for (std::uint32_t m = S::bits(lanes); m != 0;) {
+        for (std::uint32_t m = laneBits; m != 0;) {
             const std::uint32_t c = cell[__builtin_ctz(m)];
-            std::uint32_t run = m & S::bits(typename S::I(cells == c));
+            std::uint32_t run = m & S::bitsOf(S::eq(cells, S::splat(c)));
             m &= ~run;
             while (run != 0) {
                 const int open = this->open(c, test);

@@ -87,6 +87,7 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
     using F = typename S::F;
     using I = typename S::I;
     using U = typename S::U;
+    using M = typename S::M;
     constexpr std::uint32_t kLit = 255, kShadowed = 0, kBackground = 128;
 
     const Light& light = frame.lights[l];
@@ -125,10 +126,10 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
         for (int lx = 0; lx < w; lx += N) {
             const std::uint32_t p = std::uint32_t(y) * stride + std::uint32_t(lx);
             const U ids = S::load(s.tri.data() + p);
-            const I surface = ((lane + lx) < w) & (ids != kNoTriangle);
-            U value = S::splat(kBackground);
             const int count = w - lx < N ? w - lx : N;
-            if (!S::any(surface)) {
+            const M surface = S::firstLanes(count) & S::ne(ids, S::splat(kNoTriangle));
+            U value = S::splat(kBackground);
+            if (!S::anyOf(surface)) {
                 S::store(lit + p, value);
                 if (rec.active())
                     for (int i = 0; i < count; ++i)
@@ -142,17 +143,19 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
             const F qx0 = px - lp.x, qy0 = py - lp.y, qz0 = pz - lp.z;  // light to surface
             const F facing = (nx * qx0 + ny * qy0) + nz * qz0;
             const F len2 = (qx0 * qx0 + qy0 * qy0) + qz0 * qz0;
-            I open = surface & (facing < 0.0f) & (len2 <= range2);
+            const F zero = S::splat(0.0f);
+            M open = surface & S::lt(facing, zero) & S::le(len2, S::splat(range2));
             if (spot) {
                 const F d = (cone.axis.x * qx0 + cone.axis.y * qy0) + cone.axis.z * qz0;
-                open &= (d > 0.0f) & (d >= cone.cosHalfAngle * S::sqrt(len2));
+                open = open & S::gt(d, zero) & S::ge(d, cone.cosHalfAngle * S::sqrt(len2));
             }
-            queries += S::count(surface);
-            backFacing += S::count(surface & (facing >= 0.0f));
-            value = surface ? S::splat(kShadowed) : value;
-            I trace = lane & 0, cell = lane & 0, early = lane & 0;
-            F qx = S::splat(0.0f), qy = qx, qz = qx;
-            if (S::any(open)) {
+            queries += S::countOf(surface);
+            backFacing += S::countOf(surface & S::ge(facing, zero));
+            value = S::select(surface, S::splat(kShadowed), value);
+            M trace{}, early{};
+            I cell = lane & 0;
+            F qx = zero, qy = qx, qz = qx;
+            if (S::anyOf(open)) {
                 // hitOffset(pointError, maxAbs(point), maxAbs(q0)) with the query's share of the
                 // test rounding only (kQueryRounding), then the start of geometry/hit_offset.h.
                 const F pointScale = S::max(S::abs(px), S::max(S::abs(py), S::abs(pz)));
@@ -184,33 +187,34 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
                     depth = negative ? -qk : qk;
                     faceIndex = (kx ? lane & 0 : (ky ? (lane & 0) + 2 : (lane & 0) + 4)) +
                                 (negative ? (lane & 0) + 1 : lane & 0);
-                    open &= qk != 0.0f;  // q == 0: no direction (LightGrid::locate)
+                    open = open & S::ne(qk, zero);  // q == 0: no direction (LightGrid::locate)
                 } else {
                     u = (face0.u.x * qx + face0.u.y * qy) + face0.u.z * qz;
                     v = (face0.v.x * qx + face0.v.y * qy) + face0.v.z * qz;
                     depth = (face0.w.x * qx + face0.w.y * qy) + face0.w.z * qz;
-                    open &= depth > 0.0f;
+                    open = open & S::gt(depth, zero);
                 }
                 cell = faceIndex * std::int32_t(cellsPerFace) +
                        cellCoord(v / depth) * std::int32_t(res) + cellCoord(u / depth);
-                cell = open ? cell : lane & 0;
+                cell = S::select(open, cell, lane & 0);
                 const F m = S::gather(cellMin, cell);
-                early = open & (((qx * qx + qy * qy) + qz * qz) < m * m);
-                trace = S::andNot(early, open);
-                earlyLit += S::count(early);
-                traced += S::count(trace);
-                value = early ? S::splat(kLit) : value;
+                early = open & S::lt((qx * qx + qy * qy) + qz * qz, m * m);
+                trace = S::andNotOf(early, open);
+                earlyLit += S::countOf(early);
+                traced += S::countOf(trace);
+                value = S::select(early, S::splat(kLit), value);
             }
             // Stored before the traced lanes join their batches: a batch may be tested (and
             // write its lanes) right away.
             S::store(lit + p, value);
             if (rec.active())
-                recordDecided<N>(rec, p, count, surface, facing >= 0.0f, early, trace, [&](int i) {
-                    return grid.cellTrianglesAt(S::lane(U(cell), i)).size();
-                });
-            if (S::any(trace)) {
+                recordDecided<N>(rec, p, count, S::vectorOf(surface), I(facing >= 0.0f),
+                                 S::vectorOf(early), S::vectorOf(trace), [&](int i) {
+                                     return grid.cellTrianglesAt(S::lane(U(cell), i)).size();
+                                 });
+            if (S::anyOf(trace)) {
                 const F ray[3] = {qx, qy, qz};
-                batches.addLanes(trace, U(cell), ray, ids, p, test);
+                batches.addLanes(S::bitsOf(trace), U(cell), ray, ids, p, test);
             }
         }
     }

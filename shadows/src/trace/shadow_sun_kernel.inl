@@ -86,6 +86,7 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
     using F = typename S::F;
     using I = typename S::I;
     using U = typename S::U;
+    using M = typename S::M;
     constexpr std::uint32_t kLit = 255, kShadowed = 0, kBackground = 128;
 
     const TriangleInput& in = *frame.triangles;
@@ -118,10 +119,10 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
         for (int lx = 0; lx < width; lx += N) {
             const std::uint32_t p = std::uint32_t(y) * stride + std::uint32_t(lx);
             const U ids = S::load(s.tri.data() + p);
-            const I surface = ((lane + lx) < width) & (ids != kNoTriangle);
-            U value = S::splat(kBackground);
             const int count = width - lx < N ? width - lx : N;
-            if (!S::any(surface)) {
+            const M surface = S::firstLanes(count) & S::ne(ids, S::splat(kNoTriangle));
+            U value = S::splat(kBackground);
+            if (!S::anyOf(surface)) {
                 S::store(lit + p, value);
                 if (rec.active())
                     for (int i = 0; i < count; ++i)
@@ -132,13 +133,14 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
                     pz = S::load(s.pointZ.data() + p);
             const F nx = S::load(s.normalX.data() + p), ny = S::load(s.normalY.data() + p),
                     nz = S::load(s.normalZ.data() + p);
-            const I open = surface & (((nx * w.x + ny * w.y) + nz * w.z) < 0.0f);
-            queries += S::count(surface);
-            backFacing += S::count(S::andNot(open, surface));
-            value = surface ? S::splat(kShadowed) : value;
-            I trace = lane & 0, cell = lane & 0, early = lane & 0;
+            const M open = surface & S::lt((nx * w.x + ny * w.y) + nz * w.z, S::splat(0.0f));
+            queries += S::countOf(surface);
+            backFacing += S::countOf(S::andNotOf(open, surface));
+            value = S::select(surface, S::splat(kShadowed), value);
+            M trace{}, early{};
+            I cell = lane & 0;
             F x = S::splat(0.0f), yy = x, z = x, pu = x, pv = x, xs = x, ys = x, zs = x;
-            if (S::any(open)) {
+            if (S::anyOf(open)) {
                 // hitOffset(pointError, maxAbs(point), testScale) with the query's share of the
                 // test rounding only (kQueryRounding), then the start of geometry/hit_offset.h
                 // towards -w.
@@ -171,22 +173,23 @@ void traceSunRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, 
                 pv = (gv.x * x + gv.y * yy) + gv.z * z;
                 cell =
                     cellCoord(pv, minV, scaleV) * std::int32_t(res) + cellCoord(pu, minU, scaleU);
-                cell = open ? cell : lane & 0;
-                early = open & (((w.x * x + w.y * yy) + w.z * z) <= S::gather(cellMin, cell));
-                trace = S::andNot(early, open);
-                earlyLit += S::count(early);
-                traced += S::count(trace);
-                value = early ? S::splat(kLit) : value;
+                cell = S::select(open, cell, lane & 0);
+                early = open & S::le((w.x * x + w.y * yy) + w.z * z, S::gather(cellMin, cell));
+                trace = S::andNotOf(early, open);
+                earlyLit += S::countOf(early);
+                traced += S::countOf(trace);
+                value = S::select(early, S::splat(kLit), value);
             }
             // Stored before the traced lanes join their batches (which may run at once).
             S::store(lit + p, value);
             if (rec.active())
                 recordDecided<N>(
-                    rec, p, count, surface, S::andNot(open, surface), early, trace,
+                    rec, p, count, S::vectorOf(surface), S::vectorOf(S::andNotOf(open, surface)),
+                    S::vectorOf(early), S::vectorOf(trace),
                     [&](int i) { return grid.cellTriangles(S::lane(U(cell), i)).size(); });
-            if (S::any(trace)) {
+            if (S::anyOf(trace)) {
                 const F ray[8] = {x, yy, z, pu, pv, xs, ys, zs};
-                batches.addLanes(trace, U(cell), ray, ids, p, test);
+                batches.addLanes(S::bitsOf(trace), U(cell), ray, ids, p, test);
             }
         }
     }
