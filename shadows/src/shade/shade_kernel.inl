@@ -11,6 +11,7 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
     using F = typename S::F;
     using I = typename S::I;
     using U = typename S::U;
+    using M = typename S::M;
     // Background: a dark blue-grey, opaque, so the PNG reads as a picture in any viewer.
     constexpr std::uint32_t kBackground = 26u | 30u << 8 | 40u << 16 | 255u << 24;
 
@@ -45,8 +46,8 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                                                  rect.x0 + std::size_t(lx))
                                   : nullptr;
             const U ids = S::load(s.tri.data() + p);
-            const I surface = ((lane + lx) < w) & (ids != kNoTriangle);
-            if (!S::any(surface)) {
+            const M surface = S::firstLanes(count) & S::ne(ids, S::splat(kNoTriangle));
+            if (!S::anyOf(surface)) {
                 if (o) S::streamFirst(o, U{} + kBackground, count);
                 continue;
             }
@@ -127,8 +128,8 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                     for (int i = 0; i < N; ++i)
                         lit[i] = litRow[i];
                 }
-                const I on = lit != 0u;
-                if (!S::any(on)) continue;
+                const M on = S::ne(lit, S::splat(0u));
+                if (!S::anyOf(on)) continue;
                 const Light& light = frame.lights[l];
                 F toLight[3];
                 if (light.type == LightType::kDirectional) {
@@ -143,24 +144,25 @@ void shadeRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                 }
                 // Hard shadows are 0 or 255; a soft light's value is its visible fraction,
                 // which scales its intensity (1 exactly for 255, so hard shading is unchanged).
-                const F visible =
-                    lit == 255u ? S::splat(1.0f) : S::toFloat(I(lit)) * (1.0f / 255.0f);
+                const F visible = S::select(S::eq(lit, S::splat(255u)), S::splat(1.0f),
+                                            S::toFloat(I(lit)) * (1.0f / 255.0f));
                 const F cosine = (n[0] * toLight[0] + n[1] * toLight[1]) + n[2] * toLight[2];
                 const F weight = visible * S::max(S::splat(0.0f), cosine);
                 for (int c = 0; c < 3; ++c)
-                    irradiance[c] = on ? irradiance[c] + light.color[c] * weight : irradiance[c];
+                    irradiance[c] =
+                        S::select(on, irradiance[c] + light.color[c] * weight, irradiance[c]);
             }
             F c[3];
             for (int k = 0; k < 3; ++k)
                 c[k] = albedo[k] * irradiance[k];
             const F cMin = S::min(c[0], S::min(c[1], c[2]));
             const F cMax = S::max(c[0], S::max(c[1], c[2]));
-            minIntensity = surface ? S::min(minIntensity, cMin) : minIntensity;
-            maxIntensity = surface ? S::max(maxIntensity, cMax) : maxIntensity;
+            minIntensity = S::select(surface, S::min(minIntensity, cMin), minIntensity);
+            maxIntensity = S::select(surface, S::max(maxIntensity, cMax), maxIntensity);
             if (o) {
                 const I rgba = encode((c[0] - lo) * scale) | encode((c[1] - lo) * scale) << 8 |
                                encode((c[2] - lo) * scale) << 16 | std::int32_t(255u << 24);
-                const I pixel = surface ? rgba : I{} + std::int32_t(kBackground);
+                const I pixel = S::select(surface, rgba, I{} + std::int32_t(kBackground));
                 S::streamFirst(o, pixel, count);
             }
         }

@@ -25,26 +25,27 @@ class LaneGroups {
     using F = typename S::F;
     using I = typename S::I;
     using U = typename S::U;
+    using M = typename S::M;
 
 public:
     /// `ids` of the lanes in `active`; the other lanes take the first active lane's id (0 when
     /// none is active), so they cost nothing and read valid data.
-    LaneGroups(U ids, I active) {
+    LaneGroups(U ids, M active) {
         std::uint32_t lanes[N];
         std::memcpy(lanes, &ids, sizeof ids);
-        const std::uint32_t activeBits = S::bits(active);
+        const std::uint32_t activeBits = S::bitsOf(active);
         const std::uint32_t first = activeBits ? lanes[__builtin_ctz(activeBits)] : 0u;
-        ids_ = active ? I(ids) : I{} + std::int32_t(first);
+        ids_ = S::select(active, ids, S::splat(first));
         // After the first group only active lanes are left, whose ids are as given.
-        I rest = ids_ == ids_;
+        M rest = S::firstLanes(N);
         while (groups_ < kMaxGroups) {
-            const std::uint32_t id = groups_ == 0 ? first : lanes[__builtin_ctz(S::bits(rest))];
-            const I match = ids_ == I{} + std::int32_t(id);
+            const std::uint32_t id = groups_ == 0 ? first : lanes[__builtin_ctz(S::bitsOf(rest))];
+            const M match = S::eq(ids_, S::splat(id));
             id_[groups_] = id;
             match_[groups_] = match;
             ++groups_;
-            rest = S::andNot(match, rest);
-            if (!S::any(rest)) {
+            rest = S::andNotOf(match, rest);
+            if (!S::anyOf(rest)) {
                 // The groups not used read the first one's triangle and no lane selects it.
                 for (int g = groups_; g < kMaxGroups; ++g)
                     id_[g] = id_[0];
@@ -61,18 +62,18 @@ public:
 
     /// Lane i = base[ids[i] * stride + k].
     F field(const float* base, int stride, int k) const {
-        if (gather_) return S::gather(base + k, ids_ * stride);
+        if (gather_) return S::gather(base + k, I(ids_) * stride);
         F v = S::splat(base[std::size_t(id_[0]) * std::size_t(stride) + std::size_t(k)]);
         for (int g = 1; g < (kEveryGroup ? kMaxGroups : groups_); ++g)
-            v = match_[g]
-                    ? S::splat(base[std::size_t(id_[g]) * std::size_t(stride) + std::size_t(k)])
-                    : v;
+            v = S::select(
+                match_[g],
+                S::splat(base[std::size_t(id_[g]) * std::size_t(stride) + std::size_t(k)]), v);
         return v;
     }
 
 private:
-    I ids_{};
-    I match_[kMaxGroups]{};
+    U ids_{};
+    M match_[kMaxGroups]{};
     std::uint32_t id_[kMaxGroups]{};
     int groups_ = 0;
     bool gather_ = false;

@@ -15,6 +15,7 @@ void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
     using F = typename S::F;
     using I = typename S::I;
     using U = typename S::U;
+    using M = typename S::M;
     static_assert(sizeof(EyeTriangle) % sizeof(float) == 0, "EyeTriangle is gathered as floats");
     constexpr int kSetupFloats = int(sizeof(EyeTriangle) / sizeof(float));
     constexpr int kC0 = int(offsetof(EyeTriangle, c0) / sizeof(float));
@@ -39,12 +40,12 @@ void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
         for (int lx = 0; lx < w; lx += N) {
             const std::uint32_t p = std::uint32_t(y) * stride + std::uint32_t(lx);
             const U ids = S::load(s.tri.data() + p);
-            const I hit = ((lane + lx) < w) & (ids != kNoTriangle);
-            const std::size_t o = std::size_t(int(rect.y0) + y) * view.width + rect.x0 + lx;
             const int count = w - lx < N ? w - lx : N;
+            const M hit = S::firstLanes(count) & S::ne(ids, S::splat(kNoTriangle));
+            const std::size_t o = std::size_t(int(rect.y0) + y) * view.width + rect.x0 + lx;
             // The images are written once and not read back in the frame: streamed
             // (Simd::streamFirst, fenced before the task ends).
-            if (!S::any(hit)) {
+            if (!S::anyOf(hit)) {
                 if (out.depth) S::streamFirst(out.depth + o, inf, count);
                 if (out.triangleIds) S::streamFirst(out.triangleIds + o, ids, count);
                 continue;
@@ -58,7 +59,7 @@ void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
                     const F dc = (view.forward[c] + right * view.right[c]) - rowUp * view.up[c];
                     d2 = c == 0 ? dc * dc : d2 + dc * dc;
                 }
-                const F depth = hit ? S::load(s.t.data() + p) * S::sqrt(d2) : inf;
+                const F depth = S::select(hit, S::load(s.t.data() + p) * S::sqrt(d2), inf);
                 S::streamFirst(out.depth + o, depth, count);
             }
             if (out.triangleIds) S::streamFirst(out.triangleIds + o, ids, count);
@@ -84,20 +85,20 @@ void resolveRows(const TileFrame& frame, const TileRect& rect, TileScratch& s) {
             // (the weights then miss a sum of 1, moving the point by that times the vertices).
             const F inv = 1.0f / e[3];
             const F b0 = e[0] * inv, b1 = e[1] * inv, b2 = e[2] * inv;
-            const I base1 = (b1 > b0) & (b1 >= b2);
-            const I base2 = S::andNot(base1, b2 > b0);
-            const I base0 = S::andNot(base1 | base2, lane == lane);
+            const M base1 = S::gt(b1, b0) & S::ge(b1, b2);
+            const M base2 = S::andNotOf(base1, S::gt(b2, b0));
+            const M base0 = S::andNotOf(base1 | base2, S::firstLanes(N));
             // The two other vertices: a is v1 when the base is v0, else v0; b is v1 when the
             // base is v2, else v2.
-            const F wa = base0 ? b1 : b0, wb = base2 ? b1 : b2;
+            const F wa = S::select(base0, b1, b0), wb = S::select(base2, b1, b2);
             const F awa = S::abs(wa), awb = S::abs(wb);
             F error = S::splat(0.0f);
             float* pointOut[3] = {s.pointX.data(), s.pointY.data(), s.pointZ.data()};
             float* normalOut[3] = {s.normalX.data(), s.normalY.data(), s.normalZ.data()};
             for (int c = 0; c < 3; ++c) {
                 const F v0 = vertexField(c), v1 = vertexField(3 + c), v2 = vertexField(6 + c);
-                const F vk = base1 ? v1 : (base2 ? v2 : v0);
-                const F da = (base0 ? v1 : v0) - vk, db = (base2 ? v1 : v2) - vk;
+                const F vk = S::select(base1, v1, S::select(base2, v2, v0));
+                const F da = S::select(base0, v1, v0) - vk, db = S::select(base2, v1, v2) - vk;
                 S::store(pointOut[c] + p, vk + (wa * da + wb * db));
                 const F n = setupField(kNormal + c);
                 S::store(normalOut[c] + p, n);
