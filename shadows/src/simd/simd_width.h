@@ -542,6 +542,25 @@ struct Simd {
             return laneIndex() < count;
         }
     }
+    /// Lanes lo to hi (any ints; none when hi < lo).
+    static M lanesBetween(int lo, int hi) {
+        if constexpr (kMaskRegister) {
+            lo = lo < 0 ? 0 : lo;
+            hi = hi > N - 1 ? N - 1 : hi;
+            return hi < lo ? M(0) : M(((2u << hi) - 1u) & ~((1u << lo) - 1u));
+        } else {
+            const I lane = laneIndex();
+            return I(lane >= lo) & I(lane <= hi);
+        }
+    }
+    /// The lanes whose bit is set in `laneBits`.
+    static M fromBits(std::uint32_t laneBits) {
+        if constexpr (kMaskRegister) {
+            return M(laneBits);
+        } else {
+            return I((I{} + std::int32_t(laneBits)) & (I{} + 1) << laneIndex()) != 0;
+        }
+    }
     static bool anyOf(M m) {
         if constexpr (kMaskRegister) {
             return m != 0;

@@ -28,13 +28,13 @@ struct AlphaTriangle {
 };
 
 template <int N>
-__attribute__((always_inline)) inline typename Simd<N>::I alphaSolidLanes(
+__attribute__((always_inline)) inline typename Simd<N>::M alphaSolidLanes(
     const TriangleInput& in, std::uint32_t id, const AlphaTriangle& tri, typename Simd<N>::F w0,
-    typename Simd<N>::F w1, typename Simd<N>::F w2, typename Simd<N>::I test) {
+    typename Simd<N>::F w1, typename Simd<N>::F w2, typename Simd<N>::M test) {
     using S = Simd<N>;
     using F = typename S::F;
     using I = typename S::I;
-    constexpr std::int32_t kTrue = N == 1 ? 1 : -1;  // a comparison's lane value
+    using M = typename S::M;
     const AlphaMask& mask = *tri.mask;
     const glm::vec2 uv[3] = {tri.uv[0], tri.uv[1], tri.uv[2]};
 
@@ -45,23 +45,26 @@ __attribute__((always_inline)) inline typename Simd<N>::I alphaSolidLanes(
     const F inv = 1.0f / s;
     const F u = ((w0 * uv[0].x + w1 * uv[1].x) + w2 * uv[2].x) * inv;
     const F v = ((w0 * uv[0].y + w1 * uv[1].y) + w2 * uv[2].y) * inv;
-    // Solid without a lookup: s == 0, or a non-finite coordinate (NaN s included).
-    const I lookup = test & (s != 0.0f) & S::finite(u) & S::finite(v);
-    I solid = S::andNot(lookup, test);
-    if (!S::any(lookup)) return solid;
+    // Solid without a lookup: s == 0, or a non-finite coordinate (NaN s included); finite is
+    // Simd::finite's |x| <= FLT_MAX.
+    const F largest = S::splat(3.40282347e38f);
+    const M lookup =
+        test & S::ne(s, S::splat(0.0f)) & S::le(S::abs(u), largest) & S::le(S::abs(v), largest);
+    M solid = S::andNotOf(lookup, test);
+    if (!S::anyOf(lookup)) return solid;
 
     const std::uint32_t width = mask.width, height = mask.height;
-    I fast = lookup & 0;
+    M fast{};
     if (tri.powerOfTwo) {
         const F x = u * float(width), y = v * float(height);
         const F limit = S::splat(8388608.0f);  // 2^23
-        fast = lookup & (S::abs(x) < limit) & (S::abs(y) < limit);
+        fast = lookup & S::lt(S::abs(x), limit) & S::lt(S::abs(y), limit);
         // floor from truncation (of 0 off the fast path: only in-range values are converted):
         // one less where truncation went up, i.e. for negative non-integers.
         auto floorInt = [&](F f) {
-            const F inRange = fast ? f : S::splat(0.0f);
+            const F inRange = S::select(fast, f, S::splat(0.0f));
             const I t = S::toInt(inRange);
-            return inRange < S::toFloat(t) ? t - 1 : t;
+            return S::select(S::lt(inRange, S::toFloat(t)), t - 1, t);
         };
         const I col = floorInt(x) & std::int32_t(width - 1);
         const I row = floorInt(y) & std::int32_t(height - 1);
@@ -69,30 +72,28 @@ __attribute__((always_inline)) inline typename Simd<N>::I alphaSolidLanes(
         // Every lane's byte is read (lanes off the fast path read texel 0), with no branch on
         // the mask's random alpha: branching per lane cost half the time.
         const I byte = S::gatherBytes(mask.alpha, texel);
-        solid |= fast & (S::toFloat(byte) >= mask.cutoff * 255.0f);
-        if (S::all(fast == lookup)) return solid;
+        solid = solid | (fast & S::ge(S::toFloat(byte), S::splat(mask.cutoff * 255.0f)));
+        if (S::sameLanes(fast, lookup)) return solid;
     }
-    std::int32_t result[N];
-    std::memcpy(result, &solid, sizeof solid);
     // The rest (other sizes, far coordinates) exactly as the scalar test does it.
+    std::uint32_t result = S::bitsOf(solid);
     float e0[N], e1[N], e2[N];
     std::memcpy(e0, &w0, sizeof w0);
     std::memcpy(e1, &w1, sizeof w1);
     std::memcpy(e2, &w2, sizeof w2);
-    for (std::uint32_t m = S::bits(S::andNot(fast, lookup)); m != 0; m &= m - 1) {
+    for (std::uint32_t m = S::bitsOf(S::andNotOf(fast, lookup)); m != 0; m &= m - 1) {
         const int i = __builtin_ctz(m);
-        if (alphaSolidAt(in, id, e0[i], e1[i], e2[i])) result[i] = kTrue;
+        if (alphaSolidAt(in, id, e0[i], e1[i], e2[i])) result |= 1u << i;
     }
-    std::memcpy(&solid, result, sizeof solid);
-    return solid;
+    return S::fromBits(result);
 }
 
 /// The same for a triangle tested once (a shadow batch): its setup made here. Not inlined:
 /// inside the any-hit loop the test's code slowed the loop around it (3%, 1 thread).
 template <int N>
-__attribute__((noinline)) typename Simd<N>::I alphaSolidLanes(
+__attribute__((noinline)) typename Simd<N>::M alphaSolidLanes(
     const TriangleInput& in, std::uint32_t id, typename Simd<N>::F w0, typename Simd<N>::F w1,
-    typename Simd<N>::F w2, typename Simd<N>::I test) {
+    typename Simd<N>::F w2, typename Simd<N>::M test) {
     return alphaSolidLanes<N>(in, id, AlphaTriangle(in, id), w0, w1, w2, test);
 }
 
@@ -100,9 +101,9 @@ __attribute__((noinline)) typename Simd<N>::I alphaSolidLanes(
 /// already, where its mask is solid. Rays already blocked need no lookup, and a triangle that
 /// hits only those no call (16% of the courtyard's 68k calls a frame).
 template <int N>
-__attribute__((always_inline)) inline typename Simd<N>::I alphaBlockedLanes(
+__attribute__((always_inline)) inline typename Simd<N>::M alphaBlockedLanes(
     const TriangleInput& in, std::uint32_t id, typename Simd<N>::F w0, typename Simd<N>::F w1,
-    typename Simd<N>::F w2, typename Simd<N>::I hit, typename Simd<N>::I blocked) {
-    const typename Simd<N>::I open = Simd<N>::andNot(blocked, hit);
-    return Simd<N>::any(open) ? alphaSolidLanes<N>(in, id, w0, w1, w2, open) : open;
+    typename Simd<N>::F w2, typename Simd<N>::M hit, typename Simd<N>::M blocked) {
+    const typename Simd<N>::M open = Simd<N>::andNotOf(blocked, hit);
+    return Simd<N>::anyOf(open) ? alphaSolidLanes<N>(in, id, w0, w1, w2, open) : open;
 }

@@ -13,6 +13,7 @@ void rasterizeRows(const EyeTriangle& et, std::uint32_t id, const TileRect& rect
     using S = Simd<N>;
     using F = typename S::F;
     using I = typename S::I;
+    using M = typename S::M;
     const int x0 = et.x0 > int(rect.x0) ? et.x0 : int(rect.x0);
     const int x1 = et.x1 < int(rect.x1) - 1 ? et.x1 : int(rect.x1) - 1;
     const int y0 = et.y0 > int(rect.y0) ? et.y0 : int(rect.y0);
@@ -50,17 +51,17 @@ void rasterizeRows(const EyeTriangle& et, std::uint32_t id, const TileRect& rect
             const F plane = r3 + px * et.cx[3];
             const F tt = et.det / plane;
             const F old = S::load(tRow + lx);
-            const I col = lane + lx;
-            I hit = (col >= lx0) & (col <= lx1) & (e0 >= 0.0f) & (e1 >= 0.0f) & (e2 >= 0.0f) &
-                    (plane > 0.0f) & (tt < old);
+            const F zero = S::splat(0.0f);
+            M hit = S::lanesBetween(lx0 - lx, lx1 - lx) & S::ge(e0, zero) & S::ge(e1, zero) &
+                    S::ge(e2, zero) & S::gt(plane, zero) & S::lt(tt, old);
             if constexpr (kAlpha) {
-                if (!S::any(hit)) continue;
-                *lookups += S::count(hit);
+                if (!S::anyOf(hit)) continue;
+                *lookups += S::countOf(hit);
                 hit = alphaSolidLanes<N>(*alpha, id, alphaTri, e0, e1, e2, hit);  // alpha_lanes.inl
             }
-            S::store(tRow + lx, hit ? tt : old);
+            S::store(tRow + lx, S::select(hit, tt, old));
             const typename S::U oldId = S::load(idRow + lx);
-            S::store(idRow + lx, hit ? idv : oldId);
+            S::store(idRow + lx, S::select(hit, idv, oldId));
         }
     }
 }

@@ -51,9 +51,7 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
         M hit = active & S::ne(exclude, S::splat(id)) & S::ge(e0, zero) & S::ge(e1, zero) &
                 S::ge(e2, zero) & S::lt(S::splat(t.det), plane);
         if (!S::anyOf(hit)) return false;
-        if (hasAlpha(in, id))
-            hit = S::maskOf(
-                alphaBlockedLanes<N>(in, id, e0, e1, e2, S::vectorOf(hit), S::vectorOf(blocked)));
+        if (hasAlpha(in, id)) hit = alphaBlockedLanes<N>(in, id, e0, e1, e2, hit, blocked);
         blocked = blocked | hit;
         return S::sameLanes(blocked, active);  // every ray of the batch is blocked
     };

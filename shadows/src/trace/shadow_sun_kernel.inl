@@ -65,9 +65,7 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
                 hit = hit & S::gt(upMoved, slack);
             }
             if (!S::anyOf(hit)) continue;
-            if (hasAlpha(in, id))
-                hit = S::maskOf(alphaBlockedLanes<N>(in, id, e0, e1, e2, S::vectorOf(hit),
-                                                     S::vectorOf(blocked)));
+            if (hasAlpha(in, id)) hit = alphaBlockedLanes<N>(in, id, e0, e1, e2, hit, blocked);
             blocked = blocked | hit;
             if (S::sameLanes(blocked, active)) break;  // every ray of the batch is blocked
         }
