@@ -93,7 +93,7 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
                 bestX[j] = bestY[j] = S::splat(0.0f);
 
             // One face from the face coordinates (u, v, depth) of the three vertices.
-            auto face = [&](std::uint32_t f, const F(&fc)[3][3]) {
+            auto face = [&](std::uint32_t f, const F(&fc)[3][3]) __attribute__((always_inline)) {
                 const I in0 = fc[0][2] >= near, in1 = fc[1][2] >= near, in2 = fc[2][2] >= near;
                 const I all = keep & in0 & in1 & in2;
                 const I partial = S::andNot(all, keep & (in0 | in1 | in2));
@@ -166,7 +166,8 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
 
             if (job.cube) {
                 // Face 2k + 1 looks down -axis k: face 2k's coordinates with the depth negated.
-                auto axis = [&]<int K>(std::integral_constant<int, K>) {
+                auto axis = [&]<int K>(std::integral_constant<int, K>)
+                    __attribute__((always_inline)) {
                     constexpr int A = (K + 1) % 3, C = (K + 2) % 3;
                     F fc[3][3];
                     for (int j = 0; j < 3; ++j) {
