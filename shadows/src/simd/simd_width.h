@@ -514,6 +514,26 @@ struct Simd {
             return I(a != b);
         }
     }
+    static M ge(I a, I b) {
+#if defined(__AVX512F__)
+        if constexpr (kMaskRegister) {
+            return _mm512_cmpge_epi32_mask(__m512i(a), __m512i(b));
+        } else
+#endif
+        {
+            return I(a >= b);
+        }
+    }
+    static M le(I a, I b) {
+#if defined(__AVX512F__)
+        if constexpr (kMaskRegister) {
+            return _mm512_cmple_epi32_mask(__m512i(a), __m512i(b));
+        } else
+#endif
+        {
+            return I(a <= b);
+        }
+    }
     static M eq(U a, U b) {
 #if defined(__AVX512F__)
         if constexpr (kMaskRegister) {
@@ -540,17 +560,6 @@ struct Simd {
             return M((1u << count) - 1u);
         } else {
             return laneIndex() < count;
-        }
-    }
-    /// Lanes lo to hi (any ints; none when hi < lo).
-    static M lanesBetween(int lo, int hi) {
-        if constexpr (kMaskRegister) {
-            lo = lo < 0 ? 0 : lo;
-            hi = hi > N - 1 ? N - 1 : hi;
-            return hi < lo ? M(0) : M(((2u << hi) - 1u) & ~((1u << lo) - 1u));
-        } else {
-            const I lane = laneIndex();
-            return I(lane >= lo) & I(lane <= hi);
         }
     }
     /// The lanes whose bit is set in `laneBits`.

@@ -52,8 +52,9 @@ void rasterizeRows(const EyeTriangle& et, std::uint32_t id, const TileRect& rect
             const F tt = et.det / plane;
             const F old = S::load(tRow + lx);
             const F zero = S::splat(0.0f);
-            M hit = S::lanesBetween(lx0 - lx, lx1 - lx) & S::ge(e0, zero) & S::ge(e1, zero) &
-                    S::ge(e2, zero) & S::gt(plane, zero) & S::lt(tt, old);
+            const I col = lane + lx;
+            M hit = S::ge(col, I{} + lx0) & S::le(col, I{} + lx1) & S::ge(e0, zero) &
+                    S::ge(e1, zero) & S::ge(e2, zero) & S::gt(plane, zero) & S::lt(tt, old);
             if constexpr (kAlpha) {
                 if (!S::anyOf(hit)) continue;
                 *lookups += S::countOf(hit);
