@@ -464,95 +464,36 @@ struct Simd {
     static constexpr bool kMaskRegister = false;
     using M = I;
 #endif
+    // Comparisons into M: ordered for floats (false on NaN) except ne, as the operators are.
     static M lt(F a, F b) {
-#if defined(__AVX512F__)
-        if constexpr (kMaskRegister) {
-            return _mm512_cmp_ps_mask(__m512(a), __m512(b), _CMP_LT_OQ);
-        } else
-#endif
-        {
-            return I(a < b);
-        }
+        return compare<Compare::kLt>(a, b);
     }
     static M le(F a, F b) {
-#if defined(__AVX512F__)
-        if constexpr (kMaskRegister) {
-            return _mm512_cmp_ps_mask(__m512(a), __m512(b), _CMP_LE_OQ);
-        } else
-#endif
-        {
-            return I(a <= b);
-        }
+        return compare<Compare::kLe>(a, b);
     }
     static M gt(F a, F b) {
-#if defined(__AVX512F__)
-        if constexpr (kMaskRegister) {
-            return _mm512_cmp_ps_mask(__m512(a), __m512(b), _CMP_GT_OQ);
-        } else
-#endif
-        {
-            return I(a > b);
-        }
+        return compare<Compare::kGt>(a, b);
     }
     static M ge(F a, F b) {
-#if defined(__AVX512F__)
-        if constexpr (kMaskRegister) {
-            return _mm512_cmp_ps_mask(__m512(a), __m512(b), _CMP_GE_OQ);
-        } else
-#endif
-        {
-            return I(a >= b);
-        }
+        return compare<Compare::kGe>(a, b);
     }
-    static M ne(U a, U b) {
-#if defined(__AVX512F__)
-        if constexpr (kMaskRegister) {
-            return _mm512_cmpneq_epi32_mask(__m512i(a), __m512i(b));
-        } else
-#endif
-        {
-            return I(a != b);
-        }
-    }
-    static M ge(I a, I b) {
-#if defined(__AVX512F__)
-        if constexpr (kMaskRegister) {
-            return _mm512_cmpge_epi32_mask(__m512i(a), __m512i(b));
-        } else
-#endif
-        {
-            return I(a >= b);
-        }
-    }
-    static M le(I a, I b) {
-#if defined(__AVX512F__)
-        if constexpr (kMaskRegister) {
-            return _mm512_cmple_epi32_mask(__m512i(a), __m512i(b));
-        } else
-#endif
-        {
-            return I(a <= b);
-        }
-    }
-    static M eq(U a, U b) {
-#if defined(__AVX512F__)
-        if constexpr (kMaskRegister) {
-            return _mm512_cmpeq_epi32_mask(__m512i(a), __m512i(b));
-        } else
-#endif
-        {
-            return I(a == b);
-        }
+    static M eq(F a, F b) {
+        return compare<Compare::kEq>(a, b);
     }
     static M ne(F a, F b) {
-#if defined(__AVX512F__)
-        if constexpr (kMaskRegister) {
-            return _mm512_cmp_ps_mask(__m512(a), __m512(b), _CMP_NEQ_UQ);
-        } else
-#endif
-        {
-            return I(a != b);
-        }
+        return compare<Compare::kNe>(a, b);
+    }
+    static M ge(I a, I b) {
+        return compare<Compare::kGe>(a, b);
+    }
+    static M le(I a, I b) {
+        return compare<Compare::kLe>(a, b);
+    }
+    static M eq(U a, U b) {
+        return compare<Compare::kEq>(a, b);
+    }
+    static M ne(U a, U b) {
+        return compare<Compare::kNe>(a, b);
     }
     /// Lanes 0 to count - 1 (count in [0, N]).
     static M firstLanes(int count) {
@@ -639,6 +580,41 @@ struct Simd {
     }
 
 private:
+    enum class Compare { kLt, kLe, kGt, kGe, kEq, kNe };
+    // One comparison of F, I or U lanes: a compare into a mask register, or the operator's
+    // vector mask. Equality of U is that of its bits, so the int32 compare serves both.
+    template <Compare C, class V>
+    static M compare(V a, V b) {
+#if defined(__AVX512F__)
+        if constexpr (kMaskRegister) {
+            if constexpr (std::is_same_v<V, F>) {
+                constexpr int kPredicate = C == Compare::kLt   ? _CMP_LT_OQ
+                                           : C == Compare::kLe ? _CMP_LE_OQ
+                                           : C == Compare::kGt ? _CMP_GT_OQ
+                                           : C == Compare::kGe ? _CMP_GE_OQ
+                                           : C == Compare::kEq ? _CMP_EQ_OQ
+                                                               : _CMP_NEQ_UQ;
+                return _mm512_cmp_ps_mask(__m512(a), __m512(b), kPredicate);
+            } else {
+                constexpr int kPredicate = C == Compare::kLt   ? _MM_CMPINT_LT
+                                           : C == Compare::kLe ? _MM_CMPINT_LE
+                                           : C == Compare::kGt ? _MM_CMPINT_GT
+                                           : C == Compare::kGe ? _MM_CMPINT_GE
+                                           : C == Compare::kEq ? _MM_CMPINT_EQ
+                                                               : _MM_CMPINT_NE;
+                return _mm512_cmp_epi32_mask(__m512i(a), __m512i(b), kPredicate);
+            }
+        } else
+#endif
+        {
+            if constexpr (C == Compare::kLt) return I(a < b);
+            if constexpr (C == Compare::kLe) return I(a <= b);
+            if constexpr (C == Compare::kGt) return I(a > b);
+            if constexpr (C == Compare::kGe) return I(a >= b);
+            if constexpr (C == Compare::kEq) return I(a == b);
+            if constexpr (C == Compare::kNe) return I(a != b);
+        }
+    }
 #if defined(__AVX512F__)
     // AVX-512F has no movepi32_mask (AVX-512DQ has): a signed compare with zero reads the sign.
     static std::uint32_t signBits16(I mask) {
