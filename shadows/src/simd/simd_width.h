@@ -6,10 +6,10 @@
 // it (simd/kernel_isa.h), and N = 1 is the scalar reference every wider path is tested
 // against. The hot loops test their lanes through M instead (Simd::lt, anyOf, select, ...):
 // a mask register on AVX-512, the vector mask elsewhere. Measured against Google Highway with
-// dynamic dispatch (docs/simd.md,
-// bench/simd_width_bench.cpp): kept, because it was faster at the width the CPU
-// picks (on AVX-512: eye kernel ~22%, any-hit kernel 8-15% faster), bit-identical to the
-// scalar path on every ISA, and adds no dependency to a module that promises GLM only.
+// dynamic dispatch (docs/simd.md, bench/simd_width_bench.cpp): kept, because it was faster at
+// the width the CPU picks (on AVX-512: eye kernel ~22%, any-hit kernel 8-15% faster),
+// bit-identical to the scalar path on every ISA, and adds no dependency to a module that
+// promises GLM only.
 
 #include <cmath>
 #include <cstdint>
