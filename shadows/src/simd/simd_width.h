@@ -466,35 +466,30 @@ struct Simd {
     static constexpr bool kMaskRegister = false;
     using M = I;
 #endif
-    // Comparisons into M: ordered for floats (false on NaN) except ne, as the operators are.
-    static M lt(F a, F b) {
+    // Comparisons of two F, I or U into M: ordered for floats (false on NaN) except ne, as the
+    // operators are.
+    template <class V>
+    static M lt(V a, V b) {
         return compare<Compare::kLt>(a, b);
     }
-    static M le(F a, F b) {
+    template <class V>
+    static M le(V a, V b) {
         return compare<Compare::kLe>(a, b);
     }
-    static M gt(F a, F b) {
+    template <class V>
+    static M gt(V a, V b) {
         return compare<Compare::kGt>(a, b);
     }
-    static M ge(F a, F b) {
+    template <class V>
+    static M ge(V a, V b) {
         return compare<Compare::kGe>(a, b);
     }
-    static M eq(F a, F b) {
+    template <class V>
+    static M eq(V a, V b) {
         return compare<Compare::kEq>(a, b);
     }
-    static M ne(F a, F b) {
-        return compare<Compare::kNe>(a, b);
-    }
-    static M ge(I a, I b) {
-        return compare<Compare::kGe>(a, b);
-    }
-    static M le(I a, I b) {
-        return compare<Compare::kLe>(a, b);
-    }
-    static M eq(U a, U b) {
-        return compare<Compare::kEq>(a, b);
-    }
-    static M ne(U a, U b) {
+    template <class V>
+    static M ne(V a, V b) {
         return compare<Compare::kNe>(a, b);
     }
     /// Lanes 0 to count - 1 (count in [0, N]).
@@ -584,9 +579,13 @@ struct Simd {
 private:
     enum class Compare { kLt, kLe, kGt, kGe, kEq, kNe };
     // One comparison of F, I or U lanes: a compare into a mask register, or the operator's
-    // vector mask. Equality of U is that of its bits, so the int32 compare serves both.
+    // vector mask. The int32 compare serves U's eq and ne (equality of the bits).
     template <Compare C, class V>
     static M compare(V a, V b) {
+        static_assert(std::is_same_v<V, F> || std::is_same_v<V, I> || std::is_same_v<V, U>,
+                      "lanes of F, I or U");
+        static_assert(!std::is_same_v<V, U> || C == Compare::kEq || C == Compare::kNe,
+                      "U lanes compare for equality only (the mask compare is signed)");
 #if defined(__AVX512F__)
         if constexpr (kMaskRegister) {
             if constexpr (std::is_same_v<V, F>) {
