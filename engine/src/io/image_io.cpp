@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
+#include <span>
 #include <vector>
 
 #include <spng.h>
@@ -37,7 +39,7 @@ std::string checkImage(const std::filesystem::path& path, const void* pixels, st
 
 // Writes the whole file or reports why not; a failure at close (e.g. disk full on flush)
 // counts as a failure too.
-std::string writeFile(const std::filesystem::path& path, const Bytes& bytes) {
+std::string writeFile(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
     errno = 0;
     std::FILE* file = std::fopen(path.c_str(), "wb");
     if (file == nullptr) {
@@ -104,11 +106,10 @@ std::string writePng(const std::filesystem::path& path, const std::uint8_t* rgba
     if (encoded == nullptr) {
         return describe(path, std::string("PNG encoding failed: ") + spng_strerror(status));
     }
-    const auto* begin = static_cast<const std::uint8_t*>(encoded);
     // Encoding into memory first keeps file errors (with errno) separate from encoder errors.
-    const Bytes bytes(begin, begin + size);
-    std::free(encoded);  // the buffer is the caller's, from libspng's malloc
-    return writeFile(path, bytes);
+    // The buffer is the caller's, from libspng's malloc.
+    const std::unique_ptr<void, decltype(&std::free)> owned(encoded, &std::free);
+    return writeFile(path, {static_cast<const std::uint8_t*>(encoded), size});
 }
 
 std::string writePfm(const std::filesystem::path& path, const float* values, std::uint32_t width,
