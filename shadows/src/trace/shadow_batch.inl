@@ -134,13 +134,14 @@ typename Simd<N>::U batchLanes(const std::uint32_t (&v)[N]) {
     return r;
 }
 
-/// Writes a tested batch's answers (0 blocked, 255 lit), and their query kinds when the debug
-/// outputs are on (`cellTriangles`: the length of the cell's list), and empties it.
-template <int N, class Slot>
-void finishBatch(Slot& b, typename Simd<N>::I blocked, std::uint8_t* lit, const QueryRecorder& rec,
+/// Writes a tested batch's answers (bit i of `blockedBits` set: ray i blocked, 0; else lit,
+/// 255), and their query kinds when the debug outputs are on (`cellTriangles`: the length of the
+/// cell's list), and empties it.
+template <class Slot>
+void finishBatch(Slot& b, std::uint32_t blockedBits, std::uint8_t* lit, const QueryRecorder& rec,
                  std::size_t cellTriangles) {
     for (std::uint32_t i = 0; i < b.count; ++i) {
-        const bool occluded = Simd<N>::lane(typename Simd<N>::U(blocked), int(i)) != 0;
+        const bool occluded = (blockedBits >> i) & 1u;
         lit[b.pixel[i]] = occluded ? 0 : 255;
         if (rec.active()) rec.traced(b.pixel[i], occluded, cellTriangles);
     }

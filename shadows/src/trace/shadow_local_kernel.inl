@@ -75,7 +75,7 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
             done = true;
         }
     }
-    finishBatch<N>(b, S::vectorOf(blocked), lit, rec, ids.size());
+    finishBatch(b, S::bitsOf(blocked), lit, rec, ids.size());
 }
 
 template <int N>

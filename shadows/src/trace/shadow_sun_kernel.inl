@@ -11,7 +11,6 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
                   const QueryRecorder& rec) {
     using S = Simd<N>;
     using F = typename S::F;
-    using I = typename S::I;
     using U = typename S::U;
     const F x = batchLanes<N>(b.ray[0]), y = batchLanes<N>(b.ray[1]), z = batchLanes<N>(b.ray[2]);
     const F pu = batchLanes<N>(b.ray[3]), pv = batchLanes<N>(b.ray[4]);
@@ -42,7 +41,7 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
     // (no move along the normal, hit_offset.h), and then its upstream test is the first's,
     // bit for bit: a batch without a moved lane skips it (it was +1.0 ms of a 1-thread
     // courtyard frame's 13.8 under a sun 66 degrees high).
-    const bool moved = S::any(S::vectorOf(active) & (I(xs != x) | I(ys != y) | I(zs != z)));
+    const bool moved = S::anyOf(active & (S::ne(xs, x) | S::ne(ys, y) | S::ne(zs, z)));
     auto walk = [&](auto movedStarts) {
         for (std::size_t k = 0; k < ids.size(); ++k) {
             const std::uint32_t id = ids[k];
@@ -74,7 +73,7 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
         walk(std::true_type{});
     else
         walk(std::false_type{});
-    finishBatch<N>(b, S::vectorOf(blocked), lit, rec, ids.size());
+    finishBatch(b, S::bitsOf(blocked), lit, rec, ids.size());
 }
 
 template <int N>
