@@ -5,6 +5,7 @@
 // gains a buffer, this test fails until the bound (and the doc) say what it costs.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -82,7 +83,10 @@ std::size_t gridBound(const GridShape& g, std::size_t eyeRefs, std::size_t light
         const std::size_t perTriangle = sizeof(detail::LightTriangle) +
                                         detail::LightGrid::kMaxFaces * sizeof(detail::FaceRect) +
                                         sizeof(detail::FaceRows) + 8;
-        bytes += g.triangles * perTriangle + order + 4 * cells +
+        // Per cell the distance bound, and where the grid keeps its cells' nearest triangles
+        // that triangle and the others' bound; two edges per cell row (at most sqrt(cells) + 1).
+        const std::size_t edges = 2 * (std::size_t(std::sqrt(double(cells))) + 1);
+        bytes += g.triangles * perTriangle + order + 12 * cells + 4 * edges +
                  binSortBound(cells, chargeRefs(cells), g.triangles);
     }
     for (std::size_t cells : g.sunCells) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -84,7 +85,9 @@ Counts checkGrid(const TestScene& scene, std::size_t lightIndex, std::uint32_t r
                     GNOMON_GRID_FAILURE(
                         n, where << ": face " << f << " cell " << c << " not ascending");
                 }
-                if (distance[id] < bound)
+                // In id order the bound is the nearest-point one; in distance order a plane bound
+                // may exceed a triangle's nearest point outside the cell (the rays check it).
+                if (!grid.distanceOrdered() && distance[id] < bound)
                     GNOMON_GRID_FAILURE(n, where << ": face " << f << " cell " << c
                                                  << " lists triangle " << id << " at distance "
                                                  << distance[id] << " below the cell minimum "
@@ -101,6 +104,13 @@ Counts checkGrid(const TestScene& scene, std::size_t lightIndex, std::uint32_t r
         ++n.rays;
         const auto list = grid.cellTriangles(face, located);
         const double bound = grid.cellMinDistance(face, located);
+        const std::uint32_t nearest = grid.cellNearestTriangle(face, located);
+        const double others = grid.cellOtherMinDistance(face, located);
+        if (!(bound <= others) || (nearest != detail::kNoNearestTriangle &&
+                                   std::find(list.begin(), list.end(), nearest) == list.end()))
+            GNOMON_GRID_FAILURE(n, where << ": face " << face << " cell " << located
+                                         << " keeps nearest triangle " << nearest << " with bound "
+                                         << bound << " and " << others << " for the others");
         for (const reference::Crossing& c :
              reference::crossings(fromLight, tris, dd, reference::Culling::kCasterBack)) {
             ++n.crossings;
@@ -115,10 +125,11 @@ Counts checkGrid(const TestScene& scene, std::size_t lightIndex, std::uint32_t r
                                              << " at distance " << at << " (edge margin " << c.edge
                                              << ") but face " << face << " cell " << located
                                              << " does not list it");
-            } else if (at < bound) {
-                GNOMON_GRID_FAILURE(n, where << ": crossing of triangle " << c.triangle
-                                             << " at distance " << at
-                                             << " is nearer than the cell minimum " << bound);
+            } else if (at < bound || (c.triangle != nearest && at < others)) {
+                GNOMON_GRID_FAILURE(
+                    n, where << ": crossing of triangle " << c.triangle << " at distance " << at
+                             << " is nearer than the cell minimum " << bound << " (others "
+                             << others << ", nearest " << nearest << ")");
             }
         }
     };
@@ -196,8 +207,10 @@ Counts checkGrid(const TestScene& scene, std::size_t lightIndex, std::uint32_t r
     std::printf(
         "[light grid] %s (%s): %zu rays, %zu crossings, %zu missing at edge ties, %zu "
         "failures\n",
-        where.c_str(), grid.distanceOrdered() ? "distance order" : "id order", n.rays, n.crossings,
-        n.edgeTies, n.failures);
+        where.c_str(),
+        grid.keepsNearest() ? "distance order, nearest kept"
+                            : (grid.distanceOrdered() ? "distance order" : "id order"),
+        n.rays, n.crossings, n.edgeTies, n.failures);
     EXPECT_EQ(n.failures, 0u) << where;
     return n;
 }
@@ -249,6 +262,17 @@ TEST_P(LightGridInvariant, EveryKernelWidthListsTheSameCells) {
                                               }),
                           "")
                     << where;
+                // The cell bounds of grid/cell_bound_kernel.inl, where the grid keeps them.
+                ASSERT_EQ(got.keepsNearest(), ref.keepsNearest()) << where;
+                for (std::uint32_t f = 0; f < ref.faceCount() && ref.keepsNearest(); ++f)
+                    for (std::uint32_t c = 0; c < ref.cellsPerFace(); ++c) {
+                        const float a = ref.cellOtherMinDistance(f, c),
+                                    b = got.cellOtherMinDistance(f, c);
+                        ASSERT_EQ(got.cellNearestTriangle(f, c), ref.cellNearestTriangle(f, c))
+                            << where << " face " << f << " cell " << c;
+                        ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0)
+                            << where << " face " << f << " cell " << c;
+                    }
             }
         }
     }

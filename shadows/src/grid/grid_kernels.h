@@ -80,6 +80,29 @@ inline constexpr float kSunDepthRounding = 1e-6f;
 inline constexpr std::uint32_t kSunNarrowedRows = 0x80000000u;
 inline constexpr std::uint32_t kSunNarrowedRowsArea = 64;
 
+/// One face row's cells of a band of finished lists, for the cell bounds of a light grid that
+/// keeps its cells' nearest triangles (grid/cell_bound_kernel.inl, LightGrid::boundCells).
+inline constexpr std::uint32_t kCellPlaneBounded = 2;  // entries bounded by their planes
+struct CellBoundJob {
+    const std::uint32_t* items = nullptr;  // the lists (BinSort::BandLists)
+    const std::uint32_t* start = nullptr;
+    std::uint32_t end = 0, stop = 0;        // the band's end cell, and where its last list ends
+    const float* distance = nullptr;        // per triangle: the nearest-point bound
+    const LightTriangle* setups = nullptr;  // by triangle id
+    LightFace face{};
+    float extent = 1.0f;
+    std::uint32_t resolution = 1;
+    std::uint32_t rowStart = 0;        // the row's first cell
+    float y0 = 0.0f, y1 = 0.0f;        // the row's widened edges (grid/cell_plane_bound.h)
+    const float* lowEdges = nullptr;   // per column: its widened low edge
+    const float* highEdges = nullptr;  // per column + 1: its widened high edge
+    bool borderRow = false;            // a spot face's first or last row: no plane bounds
+    bool borderColumns = false;        // a spot face: none in its first and last columns
+    float* cellMin = nullptr;          // outputs, by cell
+    std::uint32_t* nearest = nullptr;
+    float* others = nullptr;
+};
+
 struct GridKernels {
     /// Triangles [begin, end) of the job: refCount, for kept triangles rects, and for the
     /// inserted ones (refCount > 0) setup and minDistance.
@@ -97,17 +120,20 @@ struct GridKernels {
     /// Triangles [begin, end) of the job: refCount, and for the inserted ones (refCount > 0)
     /// setup, rect and minDepth.
     void (*sunSetup)(const SunSetupJob& job, std::size_t begin, std::size_t end);
+    /// Columns [column, column + count) of the job's row.
+    void (*cellBounds)(const CellBoundJob& job, std::uint32_t column, std::uint32_t count);
 };
 
-#define GNOMON_DECLARE_GRID_KERNELS(isa)                                                \
-    namespace isa {                                                                     \
-    void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end);       \
-    EyeSetupCounts eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end, \
-                            Box& receivers);                                            \
-    void rowCells(const RowTriangle& triangle, std::uint32_t x0, std::uint32_t x1,      \
-                  std::uint32_t resolution, std::uint32_t first, std::uint32_t count,   \
-                  std::uint32_t* cells);                                                \
-    void sunSetup(const SunSetupJob& job, std::size_t begin, std::size_t end);          \
+#define GNOMON_DECLARE_GRID_KERNELS(isa)                                                 \
+    namespace isa {                                                                      \
+    void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end);        \
+    EyeSetupCounts eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end,  \
+                            Box& receivers);                                             \
+    void rowCells(const RowTriangle& triangle, std::uint32_t x0, std::uint32_t x1,       \
+                  std::uint32_t resolution, std::uint32_t first, std::uint32_t count,    \
+                  std::uint32_t* cells);                                                 \
+    void sunSetup(const SunSetupJob& job, std::size_t begin, std::size_t end);           \
+    void cellBounds(const CellBoundJob& job, std::uint32_t column, std::uint32_t count); \
     }
 GNOMON_DECLARE_GRID_KERNELS(scalar)
 GNOMON_DECLARE_GRID_KERNELS(sse2)
@@ -140,19 +166,25 @@ void sinkNarrowedRows(const GridKernels& kernels, const RowTriangle& triangle, s
 inline GridKernels gridKernelsFor(KernelIsa isa) {
 #if defined(GNOMON_SCALAR_KERNELS_ONLY)
     (void)isa;
-    return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells, scalar::sunSetup};
+    return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells, scalar::sunSetup,
+            scalar::cellBounds};
 #else
     switch (isa) {
         case KernelIsa::kScalar:
-            return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells, scalar::sunSetup};
+            return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells, scalar::sunSetup,
+                    scalar::cellBounds};
         case KernelIsa::kSse2:
-            return {sse2::lightRects, sse2::eyeSetup, sse2::rowCells, sse2::sunSetup};
+            return {sse2::lightRects, sse2::eyeSetup, sse2::rowCells, sse2::sunSetup,
+                    sse2::cellBounds};
         case KernelIsa::kAvx2:
-            return {avx2::lightRects, avx2::eyeSetup, avx2::rowCells, avx2::sunSetup};
+            return {avx2::lightRects, avx2::eyeSetup, avx2::rowCells, avx2::sunSetup,
+                    avx2::cellBounds};
         case KernelIsa::kAvx512:
-            return {avx512::lightRects, avx512::eyeSetup, avx512::rowCells, avx512::sunSetup};
+            return {avx512::lightRects, avx512::eyeSetup, avx512::rowCells, avx512::sunSetup,
+                    avx512::cellBounds};
     }
-    return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells, scalar::sunSetup};
+    return {scalar::lightRects, scalar::eyeSetup, scalar::rowCells, scalar::sunSetup,
+            scalar::cellBounds};
 #endif
 }
 

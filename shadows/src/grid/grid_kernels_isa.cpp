@@ -13,6 +13,8 @@
 #include "geometry/hit_offset.h"
 #include "geometry/min_num.h"
 #include "geometry/plane_rounding.h"
+#include "grid/cell_plane_bound.h"
+#include "grid/distance_order.h"
 #include "grid/eye_pixel_rect.h"
 #include "grid/eye_rect_bounds.h"
 #include "grid/grid_kernels.h"
@@ -43,6 +45,8 @@ namespace gnomon::detail::GNOMON_ISA {
 
 #include "grid/sun_setup_kernel.inl"
 
+#include "grid/cell_bound_kernel.inl"
+
 void lightRects(const LightRectJob& job, std::size_t begin, std::size_t end) {
     lightRectRows<GNOMON_ISA_LANES>(job, begin, end);
 }
@@ -55,6 +59,10 @@ void rowCells(const RowTriangle& triangle, std::uint32_t x0, std::uint32_t x1,
 
 void sunSetup(const SunSetupJob& job, std::size_t begin, std::size_t end) {
     sunSetupRows<GNOMON_ISA_LANES>(job, begin, end);
+}
+
+void cellBounds(const CellBoundJob& job, std::uint32_t column, std::uint32_t count) {
+    cellBoundRows<GNOMON_ISA_LANES>(job, column, count);
 }
 
 EyeSetupCounts eyeSetup(const EyeSetupJob& job, std::size_t begin, std::size_t end,

@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "grid/cell_plane_bound.h"
 #include "grid/grid_kernels.h"
 #include "grid/spot_cone.h"
 
@@ -82,6 +83,12 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
     }
 
     const std::size_t n = input.count;
+    // Whether the cells are to keep their nearest triangles (boundCells).
+    std::size_t closed = 0;
+    if (input.flags)
+        for (std::size_t i = 0; i < n; ++i)
+            closed += (input.flags[i] & kTriangleClosed) != 0;
+    mostlyTwoSided_ = 2 * closed < n;
     setup_.resize(n);
     minDistance_.resize(n);
     rects_.resize(n * kMaxFaces);
@@ -130,6 +137,17 @@ bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& schedul
     // The threshold counts the rectangles' cells (refCount_), before their rows are narrowed:
     // the measurements it rests on were made with whole rectangles (grid/distance_order.h).
     order_.build(refCount_, dist);
+    keepsNearest_ = order_.ordered() && mostlyTwoSided_;  // boundCells says why
+    if (keepsNearest_) {
+        cellNearest_.resize(std::size_t(faces) * perFace);
+        cellOtherMin_.resize(std::size_t(faces) * perFace);
+        // Cell edges in face coordinates, widened outwards: the low edges, then the high ones.
+        cellEdges_.resize(2 * (std::size_t(res) + 1));
+        for (std::uint32_t i = 0; i <= res; ++i) {
+            cellEdges_[i] = cellEdge(i, res, extent_, -kCellEdgeMargin);
+            cellEdges_[res + 1 + i] = cellEdge(i, res, extent_, kCellEdgeMargin);
+        }
+    }
     return bins_.build(
         refCount_, order_.order(), faces * perFace, maxReferences, scheduler,
         // Each face's rectangle a row at a time; the rows of the face flagged kNarrowed only
@@ -158,16 +176,62 @@ bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& schedul
                 sinkNarrowedRows(kernels, rows.triangle, r.x0, r.x1, r.y0, y1, res, face, sink);
             }
         },
-        // The per-cell lower bound of paper 5.2, as each band of lists is finished. The
-        // distances are never NaN (setupTriangles: fmax with 0), so a plain minimum is minNum's.
-        [&](const BinSort::BandLists& lists) {
-            const bool ordered = order_.ordered();
-            for (std::uint32_t c = lists.first; c < lists.end; ++c) {
-                const std::uint32_t end = c + 1 < lists.end ? lists.start[c + 1] : lists.stop;
-                cellMin_[c] =
-                    listMinimum(lists.items + lists.start[c], lists.items + end, dist, ordered);
-            }
-        });
+        // The per-cell lower bounds of paper 5.2, as each band of lists is finished.
+        [&](const BinSort::BandLists& lists) { boundCells(lists, kernels); });
+}
+
+// The nearest-point bound of paper 5.2: the least distance of the listed triangles (never NaN:
+// setupTriangles takes fmax with 0, so a plain minimum is minNum's). In a grid that keeps its
+// cells' nearest triangles the first kCellPlaneBounded entries of each list are bounded by
+// their planes over the cell's directions as well (grid/cell_plane_bound.h, computed by
+// grid/cell_bound_kernel.inl), the nearest of all is kept, and the least bound of the others:
+// a receiver's own triangle, listed in its cell when its mesh is open, would otherwise bound
+// its ray, and a large one's nearest point lies outside most of its cells.
+//
+// gnomon-render 1920x1200, Sponza, one point light: early-lit rays 0 -> 410k of 1.42M (every
+// entry plane-bounded: 413k, for 1 ms more of build at 1 thread; the first one only: 79k).
+// Only grids in distance order (triangles large against the cells) of mostly two-sided
+// triangles keep them: a closed mesh's lit faces are culled, so its receivers' triangles are
+// not listed, and plane bounds alone lit 3% more of the courtyard's rays early at 400 cells per
+// face edge for +3.7 ms of build.
+void LightGrid::boundCells(const BinSort::BandLists& lists, const GridKernels& kernels) {
+    const float* dist = minDistance_.data();
+    const std::uint32_t res = resolution_, perFace = cellsPerFace();
+    if (!keepsNearest_) {
+        const bool ordered = order_.ordered();
+        for (std::uint32_t c = lists.first; c < lists.end; ++c) {
+            const std::span<const std::uint32_t> list = lists.cell(c);
+            cellMin_[c] = listMinimum(list.data(), list.data() + list.size(), dist, ordered);
+        }
+        return;
+    }
+    CellBoundJob job;
+    job.items = lists.items;
+    job.start = lists.start;
+    job.end = lists.end;
+    job.stop = lists.stop;
+    job.distance = dist;
+    job.setups = setup_.data();
+    job.extent = extent_;
+    job.resolution = res;
+    job.lowEdges = cellEdges_.data();
+    job.highEdges = cellEdges_.data() + res + 1;
+    job.borderColumns = faceCount_ == 1;  // a spot face's border cells hold the clamped rays
+    job.cellMin = cellMin_.data();
+    job.nearest = cellNearest_.data();
+    job.others = cellOtherMin_.data();
+    // The band a face row at a time.
+    for (std::uint32_t c = lists.first; c < lists.end;) {
+        const std::uint32_t face = c / perFace, row = c % perFace / res, column = c % res;
+        const std::uint32_t count = std::min(res - column, lists.end - c);
+        job.face = faces_[face];
+        job.rowStart = face * perFace + row * res;
+        job.y0 = cellEdges_[row];
+        job.y1 = cellEdges_[res + 1 + row + 1];
+        job.borderRow = faceCount_ == 1 && (row == 0 || row + 1 == res);
+        kernels.cellBounds(job, column, count);  // grid/cell_bound_kernel.inl
+        c += count;
+    }
 }
 
 bool LightGrid::locate(const glm::vec3& q, std::uint32_t& face, std::uint32_t& cell) const {
@@ -198,7 +262,10 @@ glm::vec3 LightGrid::cellDirection(std::uint32_t face, float fx, float fy) const
 std::size_t LightGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(LightTriangle) + rects_.capacity() * sizeof(FaceRect) +
            faceRows_.capacity() * sizeof(FaceRows) + refCount_.capacity() * sizeof(std::uint32_t) +
-           (minDistance_.capacity() + cellMin_.capacity()) * sizeof(float) + bins_.memoryBytes() +
+           (minDistance_.capacity() + cellMin_.capacity() + cellOtherMin_.capacity() +
+            cellEdges_.capacity()) *
+               sizeof(float) +
+           cellNearest_.capacity() * sizeof(std::uint32_t) + bins_.memoryBytes() +
            order_.memoryBytes();
 }
 

@@ -3,8 +3,9 @@
 // point light, one face over the cone's square footprint for a spot light, no depth splits, so
 // every shadow ray lies in exactly one cell. Closed meshes insert only the triangles whose back
 // faces the light (front-face culling); two-sided meshes insert both sides. Each cell stores a
-// lower bound of the distance from the light to any triangle listed in it, and lists its
-// triangles nearest first when they are large against the cells (grid/distance_order.h).
+// lower bound of the distance from the light at which a triangle listed in it can block one of
+// its rays, and lists its triangles nearest first when they are large against the cells
+// (grid/distance_order.h).
 
 #include <cstdint>
 #include <span>
@@ -24,6 +25,9 @@
 namespace gnomon::detail {
 
 struct GridKernels;  // grid/grid_kernels.h
+
+/// No triangle (LightGrid::cellNearestTriangle).
+inline constexpr std::uint32_t kNoNearestTriangle = ~0u;
 
 /// A face's frame: face coordinates of a light-relative vector q are (u.q, v.q, w.q); the face
 /// covers directions with |u.q / w.q| <= extent and |v.q / w.q| <= extent.
@@ -100,8 +104,22 @@ public:
     std::span<const std::uint32_t> cellTriangles(std::uint32_t face, std::uint32_t cell) const {
         return bins_.cell(face * cellsPerFace() + cell);
     }
+    /// At most |q| for every ray q of the cell that a triangle listed in it blocks.
     float cellMinDistance(std::uint32_t face, std::uint32_t cell) const {
         return cellMin_[face * cellsPerFace() + cell];
+    }
+    /// The triangle whose bound cellMinDistance is (kNoNearestTriangle when the grid keeps
+    /// none), and the same bound over the cell's other triangles: a ray from a point of the
+    /// nearest one is not tested against it, so that bound decides whether it is lit early.
+    std::uint32_t cellNearestTriangle(std::uint32_t face, std::uint32_t cell) const {
+        return keepsNearest_ ? cellNearest_[face * cellsPerFace() + cell] : kNoNearestTriangle;
+    }
+    /// Whether the cells keep their nearest triangles (LightGrid::boundCells says when).
+    bool keepsNearest() const { return keepsNearest_; }
+    float cellOtherMinDistance(std::uint32_t face, std::uint32_t cell) const {
+        return cellNearestTriangle(face, cell) == kNoNearestTriangle
+                   ? cellMinDistance(face, cell)
+                   : cellOtherMin_[face * cellsPerFace() + cell];
     }
     /// Setup of a source triangle; valid only for triangles listed in some cell.
     const LightTriangle& triangle(std::uint32_t id) const { return setup_[id]; }
@@ -112,6 +130,9 @@ public:
         return bins_.cell(globalCell);
     }
     const float* cellMinima() const { return cellMin_.data(); }
+    /// Only when keepsNearest(); a cell's other bound only where it keeps a nearest.
+    const std::uint32_t* cellNearestTriangles() const { return cellNearest_.data(); }
+    const float* cellOtherMinima() const { return cellOtherMin_.data(); }
     /// Whether each cell lists its triangles by ascending listDistance (then id), else by id
     /// (grid/distance_order.h says when).
     bool distanceOrdered() const { return order_.ordered(); }
@@ -127,6 +148,8 @@ private:
                         const GridKernels& kernels);
     bool binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler,
                       const GridKernels& kernels);
+    // The distance bounds of a band's finished lists.
+    void boundCells(const BinSort::BandLists& lists, const GridKernels& kernels);
 
     // The resolution to build at, given the upper bound and the last build (see the .cpp).
     std::uint32_t chooseResolution(std::uint32_t requested) const;
@@ -147,7 +170,13 @@ private:
     // them once per reference, in cell order, where the 56-byte setups missed the cache.
     std::vector<float> minDistance_;
     DistanceOrder order_;
-    std::vector<float> cellMin_;
+    // Per cell: the least distance bound of its triangles, the triangle it is of, and the
+    // least of the others' (binTriangles explains them).
+    std::vector<float> cellMin_, cellOtherMin_;
+    std::vector<std::uint32_t> cellNearest_;
+    std::vector<float> cellEdges_;  // boundCells: res + 1 low cell edges, then res + 1 high ones
+    bool mostlyTwoSided_ = false;   // build(): under half the input triangles are closed
+    bool keepsNearest_ = false;
     BinSort bins_;
 };
 

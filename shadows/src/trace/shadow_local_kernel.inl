@@ -5,7 +5,9 @@
 //    cone, is shadowed without a ray; otherwise the ray starts at the hit moved off its plane
 //    along the ray (geometry/hit_offset.h), is located in the light grid (the cube face by the
 //    largest component, selected not computed, as LightGrid::locate does), and is lit at once
-//    when it ends nearer the light than every triangle of its cell.
+//    when it ends nearer the light than any triangle of its cell can block it (the cell's bound,
+//    or for a ray from the cell's nearest triangle the bound of the others: it is not tested
+//    against its own).
 // 2. The remaining rays are any-hit tested against their cell's triangles N rays at a time,
 //    gathered by cell in open batches (trace/shadow_batch.inl); a batch stops at the first
 //    triangle after which all its rays are blocked.
@@ -78,7 +80,7 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
     finishBatch(b, S::bitsOf(blocked), lit, rec, ids.size());
 }
 
-template <int N>
+template <int N, bool kKeepsNearest>
 void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s, std::size_t l,
                     const LightGrid& grid) {
     using S = Simd<N>;
@@ -99,6 +101,11 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
     const float resF = float(res);
     const LightFace& face0 = grid.face(0);
     const float* cellMin = grid.cellMinima();
+    // The bound of the cell's other triangles, for rays from a point of its nearest one: only
+    // some grids keep a nearest triangle (LightGrid::boundCells), and only rays the first bound
+    // leaves to trace gather it.
+    const std::uint32_t* cellNearest = grid.cellNearestTriangles();
+    const float* cellOtherMin = grid.cellOtherMinima();
 
     const std::uint32_t stride = s.stride;
     const std::size_t tilePixels = std::size_t(stride) * frame.eyeGrid->tileSize();
@@ -196,7 +203,14 @@ void traceLocalRows(const TileFrame& frame, const TileRect& rect, TileScratch& s
                        cellCoord(v / depth) * std::int32_t(res) + cellCoord(u / depth);
                 cell = S::select(open, cell, lane & 0);
                 const F m = S::gather(cellMin, cell);
-                early = open & S::lt((qx * qx + qy * qy) + qz * qz, m * m);
+                const F reach = (qx * qx + qy * qy) + qz * qz;
+                early = open & S::lt(reach, m * m);
+                if (kKeepsNearest && !S::sameLanes(early, open)) {
+                    const U nearest =
+                        U(S::gatherInt(reinterpret_cast<const std::int32_t*>(cellNearest), cell));
+                    const F others = S::gather(cellOtherMin, cell);
+                    early = early | (open & S::eq(nearest, ids) & S::lt(reach, others * others));
+                }
                 trace = S::andNotOf(early, open);
                 earlyLit += S::countOf(early);
                 traced += S::countOf(trace);

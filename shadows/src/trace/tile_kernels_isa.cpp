@@ -52,7 +52,11 @@ void resolveEyeTile(const TileFrame& frame, const TileRect& rect, TileScratch& s
 
 void traceLocalShadows(const TileFrame& frame, const TileRect& rect, TileScratch& s,
                        std::size_t light, const LightGrid& grid) {
-    traceLocalRows<GNOMON_ISA_LANES>(frame, rect, s, light, grid);
+    // Two instances: the other triangles' bounds are gathered only in grids that keep them.
+    if (grid.keepsNearest())
+        traceLocalRows<GNOMON_ISA_LANES, true>(frame, rect, s, light, grid);
+    else
+        traceLocalRows<GNOMON_ISA_LANES, false>(frame, rect, s, light, grid);
 }
 
 void traceSunShadows(const TileFrame& frame, const TileRect& rect, TileScratch& s,
