@@ -16,7 +16,10 @@
 // 2 on the courtyard (7 references per triangle), for -0.6 / -0.2 ms of shadow rays, but on
 // Sponza (45 per triangle) +0.5 ms of build saved 3.4 / 1.6 ms of shadow rays. So grids with
 // fewer than kOrderedReferencesPerTriangle references per inserted triangle keep id order, and
-// their batches do not stop early.
+// their batches do not stop early. A point or spot grid of mostly two-sided triangles is
+// ordered from kOrderedTwoSidedReferences, since its cells then also keep their nearest
+// triangles (LightGrid::boundCells): Sponza at 70 and 80 cells per face edge (485k and 583k
+// references), frame -0.6 and -0.8 ms at 2 threads against id order (single runs).
 //
 // The key is a float's bits mapped to an unsigned integer that orders as the float does (the
 // sign bit set for non-negative values, all bits flipped for negative ones), above its low 19
@@ -34,6 +37,7 @@ namespace gnomon::detail {
 
 inline constexpr std::uint32_t kDistanceKeyShift = 19;
 inline constexpr std::uint32_t kOrderedReferencesPerTriangle = 16;
+inline constexpr std::uint32_t kOrderedTwoSidedReferences = 10;
 
 /// The float's bits as an unsigned integer of the same order (for non-NaN floats).
 inline std::uint32_t orderedBits(float d) {

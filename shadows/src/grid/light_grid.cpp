@@ -24,10 +24,16 @@ constexpr std::size_t kSetupGrain = 512;
 // 120 (noise), 24.7 at 190; the 69k bunny (1.5 at 150) +5.0 ms at 100. So a grid is built at
 // the resolution where its triangles cover about kTargetCellsPerTriangle cells each, assuming
 // the square law from its last build, never finer than asked nor coarser than half of it: the
-// courtyard and the bunny keep 150, Sponza settles at 100. Outputs do not depend on the
+// courtyard and the bunny keep 150, Sponza settled at 100. Outputs do not depend on the
 // resolution: a cell lists every triangle that can block a ray in it at any resolution
 // (light_grid_test), and adaptive_resolution_test compares every frame with the reference.
+// Grids of mostly two-sided triangles aim coarser since their cells keep their nearest
+// triangles (boundCells): the plane bounds, not small cells, then light the rays early. Sponza
+// at 75 / 85 / 100 cells against 100 with 20 as its target, 5 interleaved rounds at 2 threads:
+// -0.39 / -0.21 / +0.22 ms; with 12 it settles at 78 cells: 9 paired rounds at 2 threads frame
+// -0.50 ms (build -0.75, shadow +0.26), 7 at 1 thread -1.02 ms.
 constexpr double kTargetCellsPerTriangle = 20.0;
+constexpr double kTargetTwoSidedCellsPerTriangle = 12.0;
 // Changes below this fraction are not made: no rebuild at a new size for noise.
 constexpr double kResolutionDeadband = 0.05;
 // Face coordinates (u, v, depth) of a light-relative vector. For the cube the components are
@@ -46,7 +52,9 @@ glm::vec3 toFace(const LightFace& f, bool cube, std::uint32_t faceIndex, const g
 std::uint32_t LightGrid::chooseResolution(std::uint32_t requested) const {
     if (lastResolution_ == 0 || !(lastCellsPerTriangle_ > 0.0)) return requested;
     const double ideal =
-        double(lastResolution_) * std::sqrt(kTargetCellsPerTriangle / lastCellsPerTriangle_);
+        double(lastResolution_) *
+        std::sqrt((mostlyTwoSided_ ? kTargetTwoSidedCellsPerTriangle : kTargetCellsPerTriangle) /
+                  lastCellsPerTriangle_);
     const double low = std::ceil(double(requested) / 2.0), high = double(requested);
     const double wanted = std::clamp(std::round(ideal), low, high);
     const double last = std::clamp(double(lastResolution_), low, high);
@@ -58,6 +66,13 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
                       const GridKernels* kernels, bool adapt) {
     const GridKernels setupKernels = kernels ? *kernels : gridKernelsFor(KernelIsa::kScalar);
     requested_ = std::clamp<std::uint32_t>(resolution, 1, 4096);
+    // Whether the cells are to keep their nearest triangles (boundCells).
+    const std::size_t n = input.count;
+    std::size_t closed = 0;
+    if (input.flags)
+        for (std::size_t i = 0; i < n; ++i)
+            closed += (input.flags[i] & kTriangleClosed) != 0;
+    mostlyTwoSided_ = 2 * closed < n;
     planned_ = adapt ? chooseResolution(requested_) : requested_;
     position_ = light.position;
     const bool cube = light.type == LightType::kPoint;
@@ -82,13 +97,6 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
         faces_[0] = {u, glm::cross(w, u), w};
     }
 
-    const std::size_t n = input.count;
-    // Whether the cells are to keep their nearest triangles (boundCells).
-    std::size_t closed = 0;
-    if (input.flags)
-        for (std::size_t i = 0; i < n; ++i)
-            closed += (input.flags[i] & kTriangleClosed) != 0;
-    mostlyTwoSided_ = 2 * closed < n;
     setup_.resize(n);
     minDistance_.resize(n);
     rects_.resize(n * kMaxFaces);
@@ -136,7 +144,10 @@ bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& schedul
     const float* dist = minDistance_.data();
     // The threshold counts the rectangles' cells (refCount_), before their rows are narrowed:
     // the measurements it rests on were made with whole rectangles (grid/distance_order.h).
-    order_.build(refCount_, dist);
+    // Two-sided grids from fewer references: the order buys them their cells' nearest triangles
+    // too (grid/distance_order.h).
+    order_.build(refCount_, dist,
+                 mostlyTwoSided_ ? kOrderedTwoSidedReferences : kOrderedReferencesPerTriangle);
     keepsNearest_ = order_.ordered() && mostlyTwoSided_;  // boundCells says why
     if (keepsNearest_) {
         cellNearest_.resize(std::size_t(faces) * perFace);
