@@ -41,9 +41,9 @@ struct Options {
     std::uint32_t spotResolution = 200;
     /// When set, cubeFaceResolution and spotResolution are upper bounds: a light's grid is
     /// built coarser, down to half, where its triangles are large against the cells (each
-    /// listed in ~20 or more cells at its last build; grid/light_grid.cpp has the measurements:
-    /// Sponza's cube settles at 100, frame -1.65 ms at 2 threads; the courtyard and the bunny
-    /// keep 150). Shadows do not depend on the resolution; LightStats::resolution tells the one
+    /// listed in ~20 or more cells at its last build, ~12 for mostly two-sided triangles;
+    /// grid/light_grid.cpp has the measurements: Sponza's cube settles at 78; the courtyard and
+    /// the bunny keep 150). Shadows do not depend on the resolution; LightStats::resolution tells the one
     /// built. Off: exactly the resolutions asked for (as `gnomon-bench --sweep-defaults` needs).
     bool adaptLightResolution = true;
     /// Cells per edge of a directional light's grid, which spans what the eye sees this frame.
