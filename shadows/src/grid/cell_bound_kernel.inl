@@ -22,8 +22,9 @@ void cellBoundRows(const CellBoundJob& job, std::uint32_t column, std::uint32_t 
             offsetof(LightTriangle, det) == offsetof(LightTriangle, normal) + 3 * sizeof(float),
         "LightTriangle is gathered as floats, its det after its normal");
     constexpr std::int32_t kSetupFloats = std::int32_t(sizeof(LightTriangle) / sizeof(float));
-    const float* plane = reinterpret_cast<const float*>(job.setups) +
-                         offsetof(LightTriangle, normal) / sizeof(float);
+    const float* planes = reinterpret_cast<const float*>(job.setups) +
+                          offsetof(LightTriangle, normal) / sizeof(float);
+    static_assert(kCellPlaneBounded == 2, "the kernel bounds the first two entries by plane");
     const F inf = S::splat(INFINITY), zero = S::splat(0.0f);
     const F y0 = S::splat(job.y0), y1 = S::splat(job.y1);
     const float myScalar = job.y0 > 0.0f ? job.y0 : (job.y1 < 0.0f ? -job.y1 : 0.0f);
@@ -77,9 +78,9 @@ void cellBoundRows(const CellBoundJob& job, std::uint32_t column, std::uint32_t 
             auto bound = [&](U id) {
                 const F d = S::gather(job.distance, I(id));
                 const I at = I(id) * kSetupFloats;
-                const F nx = S::gather(plane, at), ny = S::gather(plane + 1, at),
-                        nz = S::gather(plane + 2, at), det = S::gather(plane + 3, at);
-                // facePlane and cellPlaneBound (grid/cell_plane_bound.h).
+                const F nx = S::gather(planes, at), ny = S::gather(planes + 1, at),
+                        nz = S::gather(planes + 2, at), det = S::gather(planes + 3, at);
+                // The plane bound of grid/cell_plane_bound.h: B's terms in the face's frame.
                 const F nu = (nx * face.u.x + ny * face.u.y) + nz * face.u.z;
                 const F nv = (nx * face.v.x + ny * face.v.y) + nz * face.v.z;
                 const F nw = (nx * face.w.x + ny * face.w.y) + nz * face.w.z;
