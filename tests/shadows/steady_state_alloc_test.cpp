@@ -26,11 +26,15 @@ namespace {
 // which the small image's one-pixel-grown rectangles give.
 // With `adaptedBelow` > 0, the first light's grid must be built below that resolution in
 // every counted frame (Options::adaptLightResolution: the buffers of the coarser grid are
-// reused as well).
-void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& options, bool ordered,
-                                   bool eyeOrdered = false, std::uint32_t adaptedBelow = 0) {
+// reused as well). `closure` is the loader's (kForceOpen: every mesh two-sided).
+void expectNoSteadyStateAllocation(
+    std::vector<Light> lights, const Options& options, bool ordered, bool eyeOrdered = false,
+    std::uint32_t adaptedBelow = 0,
+    engine::ClosureOverride closure = engine::ClosureOverride::kAuto) {
     const std::filesystem::path path = sourcePath("assets/courtyard.glb");
-    engine::LoadResult loaded = engine::loadScene(path);
+    engine::LoadOptions load;
+    load.closure = closure;
+    engine::LoadResult loaded = engine::loadScene(path, load);
     ASSERT_TRUE(loaded.ok) << loaded.error;
 
     for (const std::uint32_t threads : {1u, 2u, 8u}) {
@@ -110,6 +114,19 @@ TEST(SteadyStateFrame, MakesNoHeapAllocationWithDistanceOrderedGrids) {
     sun[0].direction = {0.3f, -1.0f, 0.2f};
     expectNoSteadyStateAllocation(point, options, true);
     expectNoSteadyStateAllocation(sun, options, true);
+}
+
+// With every mesh two-sided, a distance-ordered cube keeps its cells' nearest triangles and
+// their plane bounds (LightGrid::boundCells), whose buffers must be reused as well.
+TEST(SteadyStateFrame, MakesNoHeapAllocationWhenTheCellsKeepTheirNearestTriangles) {
+    if (!kCountsAllocations) GTEST_SKIP() << "sanitizer build: operator new not counted";
+    Options options;
+    options.adaptLightResolution = false;
+    options.cubeFaceResolution = 400;
+    std::vector<Light> point(1);
+    point[0].position = {1.0f, 5.4f, 0.5f};
+    expectNoSteadyStateAllocation(point, options, true, false, 0,
+                                  engine::ClosureOverride::kForceOpen);
 }
 
 // A cube asked for at 400 cells per face is built coarser after the first frame (the
