@@ -64,7 +64,7 @@ void cellBoundRows(const CellBoundJob& job, std::uint32_t column, std::uint32_t 
             const U id1 = S::select(two, first + 1u, safe);
             const U t0 = U(S::gatherInt(reinterpret_cast<const std::int32_t*>(job.items), I(id0)));
             const U t1 = U(S::gatherInt(reinterpret_cast<const std::int32_t*>(job.items), I(id1)));
-            // cellDirections: the length of the rectangle's point nearest the axis.
+            // The length of the rectangle's point nearest the axis (grid/cell_plane_bound.h).
             const F mx =
                 S::select(S::gt(x0, zero), x0, S::select(S::lt(x1, zero), zero - x1, zero));
             const F minLength = S::sqrt((1.0f + mx * mx) + my2) * kCellShrink;

@@ -171,7 +171,7 @@ private:
     std::vector<float> minDistance_;
     DistanceOrder order_;
     // Per cell: the least distance bound of its triangles, the triangle it is of, and the
-    // least of the others' (binTriangles explains them).
+    // least of the others' (boundCells explains them).
     std::vector<float> cellMin_, cellOtherMin_;
     std::vector<std::uint32_t> cellNearest_;
     std::vector<float> cellEdges_;  // boundCells: res + 1 low cell edges, then res + 1 high ones
