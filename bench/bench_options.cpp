@@ -49,7 +49,8 @@ ParseResult parseBenchOptions(int argc, char** argv) {
     app.add_flag("--sweep-defaults", o.sweepDefaults,
                  "instead of the comparison: Gnomon alone, hard shadows, varying one option at a "
                  "time around the module's defaults (eyeTileSize, cubeFaceResolution, "
-                 "directionalResolution with a sun added), settings interleaved in rounds "
+                 "directionalResolution with a sun added, spotResolution with a spot added), "
+                 "settings interleaved in rounds "
                  "(default threads 1,2; with --quick 1 round and 2 settings per option)");
     app.add_option("--out-dir", outDir,
                    "directory for bench.json and the SVGs (default bench-results)");

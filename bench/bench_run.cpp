@@ -149,8 +149,11 @@ void runRoundAtThreads(const BenchOptions& options, const BenchScene& scene, Llv
     for (int m = 0; m < kModeCount; ++m) {
         const auto mi = std::size_t(m);
         auto& sides = cell.sides;
-        if (gErr.empty() && runTraced(gnomon, Mode(m), options.frames, frames, gErr))
+        if (gErr.empty() && runTraced(gnomon, Mode(m), options.frames, frames, gErr)) {
             sides[std::size_t(Side::kGnomon)][mi].roundMedians.push_back(medianTimes(frames));
+            if (Mode(m) == Mode::kHard && !gnomon.lastStats().lights.empty())
+                sceneResult.gnomonLightResolution = gnomon.lastStats().lights[0].resolution;
+        }
         if (eErr.empty() && runTraced(embree, Mode(m), options.frames, frames, eErr))
             sides[std::size_t(Side::kEmbree)][mi].roundMedians.push_back(medianTimes(frames));
         if (lErr.empty() && lp->runFrames(Mode(m), options.frames, frames, lErr))

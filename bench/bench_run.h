@@ -60,6 +60,10 @@ struct SceneResult {
     Agreement llvmpipe;             ///< llvmpipe shadow-map mask vs Gnomon's exact mask
     ReferenceAgreement reference;   ///< Gnomon and llvmpipe vs the Embree reference
     float embreeShadowEpsilon = 0.0f;
+    /// Cells per cube-face edge of Gnomon's grid for the scene's light in the last timed hard
+    /// frame (LightStats::resolution; Options::adaptLightResolution moves it from the default
+    /// cubeFaceResolution), 0 when no hard frame ran.
+    std::uint32_t gnomonLightResolution = 0;
     /// Share of the machine's CPU time that other processes took while this scene ran.
     double foreignCpuShare = 0.0;
     const CellResult* cell(std::uint32_t threads) const;

@@ -4,6 +4,7 @@
 #include <ostream>
 #include <string>
 
+#include "gnomon/options.h"
 #include "report_format.h"
 
 namespace gnomon::bench {
@@ -256,6 +257,10 @@ void writeNotes(std::ostream& out, const BenchResults& r) {
             << thousands(b.alphaTestedTriangleCount()) << " alpha-tested on every side), "
             << b.source << "; " << b.cameraSource << "; other processes took "
             << fixed(100.0 * s.foreignCpuShare, 0) << "% of the CPU while it was measured";
+        if (s.gnomonLightResolution > 0)
+            out << "; Gnomon's cube for its light: " << s.gnomonLightResolution
+                << " cells per face edge in the last timed frame (default "
+                << gnomon::Options{}.cubeFaceResolution << ", adapted to the scene)";
         for (const std::string& n : b.notes)
             out << "; " << n;
         out << "\n";

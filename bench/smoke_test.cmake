@@ -71,7 +71,7 @@ if(key STREQUAL "courtyard")
 endif()
 message(STATUS "gnomon-bench smoke run: ok")
 
-# --sweep-defaults: Gnomon alone; per scene 2 thread counts x 3 options, each with 2 settings.
+# --sweep-defaults: Gnomon alone; per scene 2 thread counts x 4 options, each with 2 settings.
 set(SWEEP_DIR "${OUT_DIR}/sweep")
 execute_process(
   COMMAND "${BENCH}" --quick --sweep-defaults --width 160 --height 100 --frames 2
@@ -84,7 +84,8 @@ if(NOT status EQUAL 0)
                       "stdout:\n${stdout}\nstderr:\n${stderr}")
 endif()
 foreach(section "## Defaults sweep: fastest setting" "## Defaults sweep: eyeTileSize"
-    "## Defaults sweep: cubeFaceResolution" "## Defaults sweep: directionalResolution")
+    "## Defaults sweep: cubeFaceResolution" "## Defaults sweep: directionalResolution"
+    "## Defaults sweep: spotResolution")
   string(FIND "${stdout}" "${section}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "the sweep report on stdout has no '${section}' section:\n${stdout}")
@@ -93,6 +94,7 @@ endforeach()
 file(READ "${SWEEP_DIR}/bench.json" json)
 foreach(path
     "settings;sweep_defaults" "machine;cpu" "sweep;sun;direction" "sweep;parameters;2;default"
+    "sweep;parameters;3;default"
     "sweep;scenes;0;key" "sweep;scenes;0;results;0;fastest"
     "sweep;scenes;0;results;0;settings;1;median;frame_ms"
     "sweep;scenes;0;results;0;settings;1;median;build_ms"
@@ -104,8 +106,8 @@ foreach(path
   endif()
 endforeach()
 string(JSON groups LENGTH "${json}" sweep scenes 0 results)
-if(NOT groups EQUAL 6)
-  message(FATAL_ERROR "bench.json: the quick sweep should hold 2 thread counts x 3 options, "
+if(NOT groups EQUAL 8)
+  message(FATAL_ERROR "bench.json: the quick sweep should hold 2 thread counts x 4 options, "
                       "found ${groups} groups")
 endif()
 math(EXPR last "${groups} - 1")

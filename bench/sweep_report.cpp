@@ -22,9 +22,12 @@ std::string direction(const gnomon::Light& light) {
 }
 
 std::string lightsOf(SweepParameter p, const SweepResults& r) {
-    return p == SweepParameter::kDirectionalResolution
-               ? "the scene's point light and a sun travelling along " + direction(r.sun)
-               : "the scene's point light";
+    if (p == SweepParameter::kDirectionalResolution)
+        return "the scene's point light and a sun travelling along " + direction(r.sun);
+    if (p == SweepParameter::kSpotResolution)
+        return "the scene's point light and a 60-degree spot at its place aimed at the camera's "
+               "target";
+    return "the scene's point light";
 }
 
 const SweepSetting* fastestOf(const SweepGroup& g) {

@@ -26,6 +26,8 @@ std::uint32_t& field(gnomon::Options& o, SweepParameter p) {
             return o.eyeTileSize;
         case SweepParameter::kCubeFaceResolution:
             return o.cubeFaceResolution;
+        case SweepParameter::kSpotResolution:
+            return o.spotResolution;
         case SweepParameter::kDirectionalResolution:
             break;
     }
@@ -33,22 +35,26 @@ std::uint32_t& field(gnomon::Options& o, SweepParameter p) {
 }
 
 // The issue's lists (issue 3): around the paper's sizes (5.1: ~100-pixel tiles; 5.2: 200^2
-// cube faces) and the directional default.
+// cube faces and spot grids) and the directional default.
 std::vector<std::uint32_t> issueValues(SweepParameter p) {
     switch (p) {
         case SweepParameter::kEyeTileSize:
             return {16, 32, 64, 128};
         case SweepParameter::kCubeFaceResolution:
             return {100, 150, 200, 300, 400};
+        case SweepParameter::kSpotResolution:
+            return {100, 150, 200, 300};
         case SweepParameter::kDirectionalResolution:
             break;
     }
     return {256, 512, 1024};
 }
 
-// The swept light's index in the frame's light list: the scene's light first, the sun second.
+// The swept light's index in the frame's light list: the scene's light first, the sun or the
+// spot second.
 std::size_t sweptLight(SweepParameter p) {
-    return p == SweepParameter::kDirectionalResolution ? 1 : 0;
+    return p == SweepParameter::kDirectionalResolution || p == SweepParameter::kSpotResolution ? 1
+                                                                                               : 0;
 }
 
 std::uint32_t appliedValue(const gnomon::FrameStats& stats, SweepParameter p) {
@@ -109,6 +115,8 @@ const char* sweepParameterName(SweepParameter p) {
             return "eyeTileSize";
         case SweepParameter::kCubeFaceResolution:
             return "cubeFaceResolution";
+        case SweepParameter::kSpotResolution:
+            return "spotResolution";
         case SweepParameter::kDirectionalResolution:
             break;
     }
@@ -137,6 +145,15 @@ gnomon::Light sweepSun() {
     sun.direction = {0.3f, -1.0f, 0.2f};
     sun.color = {0.6f, 0.6f, 0.55f};
     return sun;
+}
+
+gnomon::Light sweepSpot(const BenchScene& scene) {
+    gnomon::Light spot;
+    spot.type = gnomon::LightType::kSpot;
+    spot.position = scene.light.position;
+    spot.direction = scene.camera.target - scene.light.position;
+    spot.color = sweepSun().color;
+    return spot;
 }
 
 bool SweepResults::allRan() const {
@@ -178,6 +195,7 @@ SweepResults runSweep(const BenchOptions& options, const SceneSet& set, std::ost
             }
         }
         const gnomon::Light withSun[2] = {scene.light, results.sun};
+        const gnomon::Light withSpot[2] = {scene.light, sweepSpot(scene)};
 
         for (std::uint32_t round = 0; round < options.rounds; ++round) {
             for (std::size_t ti = 0; ti < options.threads.size(); ++ti) {
@@ -193,6 +211,8 @@ SweepResults runSweep(const BenchOptions& options, const SceneSet& set, std::ost
                     const std::span<const gnomon::Light> lights =
                         group.parameter == SweepParameter::kDirectionalResolution
                             ? std::span<const gnomon::Light>(withSun)
+                        : group.parameter == SweepParameter::kSpotResolution
+                            ? std::span<const gnomon::Light>(withSpot)
                             : std::span<const gnomon::Light>(withSun, 1);
                     progress << head << ": " << sweepParameterName(group.parameter);
                     for (SweepSetting& s : group.settings) {

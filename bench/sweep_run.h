@@ -3,10 +3,10 @@
 // from the paper. Gnomon alone, hard shadows, at the bench's resolution and thread counts, one
 // option varied at a time around gnomon::Options' defaults with every other option at its
 // default: the eye-grid tile edge and the point light's cube-face resolution with the scene's
-// light, and the directional grid's resolution with a sun added to that light. The settings of
-// one option are interleaved in rounds (A B C A B C ...) as the bench interleaves sides, so a
-// shared machine's drift hits them alike; a setting's speed against the default is the median
-// over rounds of that round's ratio.
+// light, and the directional and spot grids' resolutions with a sun or a spot added to it. The
+// settings of one option are interleaved in rounds (A B C A B C ...) as the bench interleaves
+// sides, so a shared machine's drift hits them alike; a setting's speed against the default is the
+// median over rounds of that round's ratio.
 
 #include <cstdint>
 #include <iosfwd>
@@ -22,8 +22,13 @@
 namespace gnomon::bench {
 
 /// The options swept, each a field of gnomon::Options.
-enum class SweepParameter { kEyeTileSize = 0, kCubeFaceResolution = 1, kDirectionalResolution = 2 };
-inline constexpr int kSweepParameterCount = 3;
+enum class SweepParameter {
+    kEyeTileSize = 0,
+    kCubeFaceResolution = 1,
+    kDirectionalResolution = 2,
+    kSpotResolution = 3
+};
+inline constexpr int kSweepParameterCount = 4;
 
 const char* sweepParameterName(SweepParameter p);  ///< the Options field, e.g. "eyeTileSize"
 std::uint32_t sweepDefault(SweepParameter p);      ///< its value in a default gnomon::Options
@@ -32,6 +37,9 @@ std::uint32_t sweepDefault(SweepParameter p);      ///< its value in a default g
 std::vector<std::uint32_t> sweepValues(SweepParameter p, bool quick);
 /// The directional light added to the scene's for kDirectionalResolution.
 gnomon::Light sweepSun();
+/// The spot light added to the scene's for kSpotResolution: at the scene's point light, aimed
+/// at the camera's target, with Light's default cone and the sun's colour.
+gnomon::Light sweepSpot(const BenchScene& scene);
 
 struct SweepSetting {
     std::uint32_t value = 0;
