@@ -1,8 +1,8 @@
 // Adapted light grid resolutions (Options::adaptLightResolution, grid/light_grid.cpp): a point
 // or spot light's grid is built coarser, down to half the asked resolution, when its last build
-// listed its triangles in many cells each. Frames of one ShadowSystem are compared with the
-// brute-force reference frame after frame, as the resolution changes under them: the masks
-// must not depend on it.
+// listed its triangles in many cells each, and finer, up to twice it, when in few. Frames of one
+// ShadowSystem are compared with the brute-force reference frame after frame, as the resolution
+// changes under them: the masks must not depend on it.
 
 #include <cstdio>
 #include <string>
@@ -42,6 +42,19 @@ TestScene largePanels() {
     return s;
 }
 
+// A bumpy sphere of 20,480 triangles on an open floor, a point light ten radii away: each
+// triangle spans about a cell of a 150-cell cube face (under 4 cells of its rectangle), as the
+// 69k bunny's do.
+TestScene smallTriangles() {
+    TestScene s;
+    s.name = "small triangles";
+    s.add(blob(5, 0.2f, 0.0f), true);
+    s.add(grid({-4.0f, -1.25f, -4.0f}, {0, 0, 8}, {8, 0, 0}, 6, 6), false);
+    s.lights = {pointLight({6.0f, 8.0f, 4.0f})};
+    s.views = {view({2.6f, 1.6f, 3.4f}, {0.0f, -0.3f, 0.0f}, 45.0f)};
+    return s;
+}
+
 struct FrameRun {
     std::vector<std::uint32_t> resolutions;  // per frame, of light 0
     std::size_t beyondTies = 0;
@@ -76,16 +89,27 @@ FrameRun renderFrames(const TestScene& scene, const Options& options, int frames
     return run;
 }
 
-TEST(AdaptiveLightResolution, LargeTrianglesGetACoarserCubeWithTheReferenceMasks) {
-    const TestScene scene = largePanels();
-    const FrameRun run = renderFrames(scene, Options{}, 4, 160, 120);
+// Four frames of `scene` at the default 150 cells: the first at 150 (no statistics to adapt
+// from), the others within [lowest, highest] and on one side of 150, every mask the reference's.
+void expectAdaptedCube(const TestScene& scene, std::uint32_t width, std::uint32_t height,
+                       std::uint32_t lowest, std::uint32_t highest) {
+    const FrameRun run = renderFrames(scene, Options{}, 4, width, height);
     ASSERT_EQ(run.resolutions.size(), 4u);
     EXPECT_EQ(run.resolutions[0], 150u) << "the first frame has no statistics to adapt from";
     for (std::size_t f = 1; f < run.resolutions.size(); ++f) {
-        EXPECT_LT(run.resolutions[f], 150u) << "frame " << f;
-        EXPECT_GE(run.resolutions[f], 75u) << "frame " << f << ": never below half";
+        EXPECT_NE(run.resolutions[f], 150u) << "frame " << f;
+        EXPECT_GE(run.resolutions[f], lowest) << "frame " << f;
+        EXPECT_LE(run.resolutions[f], highest) << "frame " << f;
     }
     EXPECT_EQ(run.beyondTies, 0u);
+}
+
+TEST(AdaptiveLightResolution, LargeTrianglesGetACoarserCubeWithTheReferenceMasks) {
+    expectAdaptedCube(largePanels(), 160, 120, 75, 149);  // never below half
+}
+
+TEST(AdaptiveLightResolution, SmallTrianglesGetAFinerCubeWithTheReferenceMasks) {
+    expectAdaptedCube(smallTriangles(), 96, 72, 151, 300);  // never above twice
 }
 
 TEST(AdaptiveLightResolution, OffBuildsExactlyTheResolutionAskedFor) {
@@ -111,7 +135,7 @@ TEST(AdaptiveLightResolution, GeneratedScenesKeepTheirMasksFrameAfterFrame) {
         EXPECT_EQ(run.beyondTies, 0u) << name;
         const std::uint32_t asked = scene.lights[0].type == LightType::kSpot ? 200u : 150u;
         for (std::uint32_t r : run.resolutions) {
-            EXPECT_LE(r, asked) << name;
+            EXPECT_LE(r, 2 * asked) << name;
             EXPECT_GE(r, asked / 2) << name;
         }
     }

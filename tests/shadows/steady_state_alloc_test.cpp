@@ -19,19 +19,35 @@
 namespace gnomon::testing {
 namespace {
 
-// Frames 3-7 of the courtyard with `lights`, at 1, 2 and 8 threads, must not allocate. With
-// `ordered`, each frame's light grid must hold 16 or more references per triangle, so it is
-// built and traced in distance order (grid/distance_order.h); `lights` is then one light. With
-// `eyeOrdered`, each frame's eye grid must list its tiles nearest first (grid/eye_grid.cpp),
-// which the small image's one-pixel-grown rectangles give.
+// A scene file of the repository, the view its frames are rendered from, how far its last node
+// rises per second (the first light moves twice that along x per frame) and the first frame
+// whose allocations are counted.
+struct SteadyView {
+    const char* asset;
+    glm::vec3 eye, target;
+    float fovDegrees;
+    float motion;
+    int firstCounted;
+};
+const SteadyView kCourtyard{
+    "assets/courtyard.glb", {5.5f, 2.4f, 15.5f}, {-1.0f, 1.8f, -12.0f}, 60.0f, 0.1f, 3};
+
+// Frames view.firstCounted to 7 (3-7 of the courtyard) with `lights`, at 1, 2 and 8 threads,
+// must not allocate. With `ordered`, each frame's light grid must hold 16 or more references
+// per triangle, so it is built and traced in distance order (grid/distance_order.h); `lights`
+// is then one light. With `eyeOrdered`, each frame's eye grid must list its tiles nearest
+// first (grid/eye_grid.cpp), which the small image's one-pixel-grown rectangles give.
 // With `adaptedBelow` > 0, the first light's grid must be built below that resolution in
 // every counted frame (Options::adaptLightResolution: the buffers of the coarser grid are
-// reused as well). `closure` is the loader's (kForceOpen: every mesh two-sided).
-void expectNoSteadyStateAllocation(
-    std::vector<Light> lights, const Options& options, bool ordered, bool eyeOrdered = false,
-    std::uint32_t adaptedBelow = 0,
-    engine::ClosureOverride closure = engine::ClosureOverride::kAuto) {
-    const std::filesystem::path path = sourcePath("assets/courtyard.glb");
+// reused as well). `closure` is the loader's (kForceOpen: every mesh two-sided). `view` replaces
+// the courtyard; with `refinedAbove` > 0 the first light's grid must be built above that
+// resolution in some counted frame (refined: small triangles).
+void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& options, bool ordered,
+                                   bool eyeOrdered = false, std::uint32_t adaptedBelow = 0,
+                                   engine::ClosureOverride closure = engine::ClosureOverride::kAuto,
+                                   const SteadyView& view = kCourtyard,
+                                   std::uint32_t refinedAbove = 0) {
+    const std::filesystem::path path = sourcePath(view.asset);
     engine::LoadOptions load;
     load.closure = closure;
     engine::LoadResult loaded = engine::loadScene(path, load);
@@ -41,8 +57,9 @@ void expectNoSteadyStateAllocation(
         engine::JobSystem jobs(threads);
         engine::FrameLoop loop(loaded.scene, jobs, options);
         Camera camera;
-        camera.eye = {5.5f, 2.4f, 15.5f};
-        camera.target = {-1.0f, 1.8f, -12.0f};
+        camera.eye = view.eye;
+        camera.target = view.target;
+        camera.fovYDegrees = view.fovDegrees;
         camera.width = eyeOrdered ? 160 : 333;  // not a multiple of the tile size
         camera.height = eyeOrdered ? 100 : 201;
         std::vector<std::uint8_t> color(camera.width * camera.height * 4);
@@ -54,18 +71,18 @@ void expectNoSteadyStateAllocation(
         out.depth = depth.data();
         engine::FrameTimings timings;
         // Something moves every frame, as in the walkthrough: the grids are rebuilt anyway.
-        loop.onUpdate = [](engine::Scene& scene, double t) {
-            if (!scene.nodes.empty()) scene.nodes.back().translation.y = float(0.1 * t);
+        loop.onUpdate = [&view](engine::Scene& scene, double t) {
+            if (!scene.nodes.empty()) scene.nodes.back().translation.y = float(view.motion * t);
         };
-        for (int frame = 0; frame < 3; ++frame)
+        for (int frame = 0; frame < view.firstCounted; ++frame)
             ASSERT_TRUE(loop.runFrame(frame, camera, lights, out, timings).ok());
 
         AllocationCount::begin();
         std::uint64_t fewestRefs = ~std::uint64_t(0);
         bool eyeAlwaysOrdered = true;
         std::uint32_t finest = 0;
-        for (int frame = 3; frame < 8; ++frame) {
-            lights[0].position.x = 0.2f * float(frame);  // lights move too
+        for (int frame = view.firstCounted; frame < 8; ++frame) {
+            lights[0].position.x = 2.0f * view.motion * float(frame);  // lights move too
             lights[0].direction.x = 0.3f + 0.01f * float(frame);
             ASSERT_TRUE(loop.runFrame(frame, camera, lights, out, timings).ok());
             fewestRefs = std::min(fewestRefs, timings.module.lightTriangleRefs);
@@ -84,6 +101,9 @@ void expectNoSteadyStateAllocation(
         if (adaptedBelow > 0) {
             EXPECT_GT(finest, 0u);
             EXPECT_LT(finest, adaptedBelow) << "the light's grid should have been built coarser";
+        }
+        if (refinedAbove > 0) {
+            EXPECT_GT(finest, refinedAbove) << "the light's grid should have been built finer";
         }
         std::printf("[steady state] %u threads: %.1f light references per triangle\n", threads,
                     double(fewestRefs) / double(loop.triangleCount()));
@@ -139,6 +159,25 @@ TEST(SteadyStateFrame, MakesNoHeapAllocationWhileTheCubeResolutionAdapts) {
     std::vector<Light> point(1);
     point[0].position = {1.0f, 5.4f, 0.5f};
     expectNoSteadyStateAllocation(point, options, false, false, 400);
+}
+
+// The bunny's small triangles get a finer cube than the 150 cells asked for, climbing over the
+// frames (150, 233, then 300); the grid takes the room of its finest build when it first
+// refines, in the second frame, so the rest of the climb allocates nothing. Counted from the
+// third frame, as the engine fills the second of its two triangle buffers in the second.
+// (Without that room frames 3-8 allocated.)
+TEST(SteadyStateFrame, MakesNoHeapAllocationWhileTheCubeIsRefined) {
+    if (!kCountsAllocations) GTEST_SKIP() << "sanitizer build: operator new not counted";
+    const SteadyView bunny{"tests/data/stanford_bunny/bunny.glb",
+                           {-0.0168f, 0.12f, 0.4f},
+                           {-0.0168f, 0.11f, -0.0015f},
+                           35.0f,
+                           0.002f,
+                           2};
+    std::vector<Light> point(1);
+    point[0].position = {0.3f, 0.5f, 0.5f};
+    expectNoSteadyStateAllocation(point, Options{}, false, false, 0, engine::ClosureOverride::kAuto,
+                                  bunny, 150);
 }
 
 // The eye grid's distance order and the tile pass's culling reuse their buffers too.

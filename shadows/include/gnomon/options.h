@@ -37,14 +37,17 @@ struct Options {
     std::uint32_t eyeTileSize = 64;
     /// Cells per edge of each face of a point light's cube (paper 5.2: 200x200).
     std::uint32_t cubeFaceResolution = 150;
-    /// Cells per edge of a spot light's grid (not swept; the paper's 200).
+    /// Cells per edge of a spot light's grid (the paper's 200; `gnomon-bench --sweep-defaults`
+    /// found no better one for all scenes: README "Choosing the grid defaults").
     std::uint32_t spotResolution = 200;
-    /// When set, cubeFaceResolution and spotResolution are upper bounds: a light's grid is
+    /// When set, cubeFaceResolution and spotResolution are where a light's grid starts: it is
     /// built coarser, down to half, where its triangles are large against the cells (each
-    /// listed in ~20 or more cells at its last build, ~12 for mostly two-sided triangles;
-    /// grid/light_grid.cpp has the measurements: Sponza's cube settles at 78; the courtyard and
-    /// the bunny keep 150). Shadows do not depend on the resolution; LightStats::resolution tells the one
-    /// built. Off: exactly the resolutions asked for (as `gnomon-bench --sweep-defaults` needs).
+    /// listed in ~20 or more cells at its last build, ~12 for mostly two-sided triangles), and
+    /// finer, up to twice, where they are small (fewer than ~4 cells each); grid/light_grid.cpp
+    /// has the measurements: Sponza's cube settles at 78, the courtyard's keeps 150, the 69k
+    /// bunny's goes to 300. Shadows do not depend on the resolution; LightStats::resolution
+    /// tells the one built. Off: exactly the resolutions asked for (as `gnomon-bench
+    /// --sweep-defaults` needs).
     bool adaptLightResolution = true;
     /// Cells per edge of a directional light's grid, which spans what the eye sees this frame.
     std::uint32_t directionalResolution = 256;

@@ -20,6 +20,21 @@ void BinSort::setBands(std::size_t triangleCount, std::span<const std::uint32_t>
     chunkBand_.resize(std::size_t(kChunks) * bandCount_);  // each chunk clears its own row
 }
 
+void BinSort::reserve(std::uint32_t cellCount, std::uint64_t references,
+                      std::size_t triangleCount) {
+    std::uint32_t shift = 0;  // as setBands
+    while ((cellCount >> shift) >= kMaxBands)
+        ++shift;
+    const std::size_t refs = std::size_t(std::min(references, kMaxReferences));
+    // The most bands any cell count gives: a coarser grid than cellCount may have more.
+    chunkBand_.reserve(std::size_t(kChunks) * (kMaxBands + 1));
+    bandStart_.reserve(std::size_t(kMaxBands) + 2);
+    start_.reserve(std::size_t(cellCount) + 1);
+    if (triangleCount > (std::uint64_t(1) << (32 - shift))) bandedCell_.reserve(refs);
+    bandedTri_.reserve(refs);
+    items_.reserve(refs);
+}
+
 bool BinSort::allocate(std::uint64_t maxReferences) {
     total_ = 0;
     for (std::uint64_t r : chunkRefs_)

@@ -67,6 +67,9 @@ public:
     std::span<const std::uint32_t> cell(std::uint32_t c) const {
         return {items_.data() + start_[c], items_.data() + start_[c + 1]};
     }
+    /// Room for a build of `cellCount` cells, `references` references (capped at
+    /// kMaxReferences) and `triangleCount` triangles, so that it allocates nothing.
+    void reserve(std::uint32_t cellCount, std::uint64_t references, std::size_t triangleCount);
     std::uint32_t cellCount() const { return cellCount_; }
     /// References of the last build, or of the last attempt when it did not fit.
     std::uint64_t references() const { return total_; }

@@ -89,6 +89,11 @@ public:
     double referencesPerTriangle() const { return referencesPerTriangle_; }
     /// Not ordered, until the next build.
     void clear() { ordered_ = false; }
+    /// Room for an order of `triangles` triangles, so that a later build() allocates nothing.
+    void reserve(std::size_t triangles) {
+        start_.reserve(kKeys + 1);
+        order_.reserve(triangles);
+    }
     std::size_t memoryBytes() const {
         return (start_.capacity() + order_.capacity()) * sizeof(std::uint32_t);
     }

@@ -23,8 +23,8 @@ constexpr std::size_t kSetupGrain = 512;
 // at 100) 35.9 / 34.3 / 33.7 / 33.6 / 34.0; the courtyard (11.4 at 150) 23.3 at 150, 23.0 at
 // 120 (noise), 24.7 at 190; the 69k bunny (1.5 at 150) +5.0 ms at 100. So a grid is built at
 // the resolution where its triangles cover about kTargetCellsPerTriangle cells each, assuming
-// the square law from its last build, never finer than asked nor coarser than half of it: the
-// courtyard and the bunny keep 150, Sponza settled at 100. Outputs do not depend on the
+// the square law from its last build, never coarser than half of what was asked: the
+// courtyard keeps 150, Sponza settled at 100 (at 78 since: below). Outputs do not depend on the
 // resolution: a cell lists every triangle that can block a ray in it at any resolution
 // (light_grid_test), and adaptive_resolution_test compares every frame with the reference.
 // Grids of mostly two-sided triangles aim coarser since their cells keep their nearest
@@ -32,8 +32,24 @@ constexpr std::size_t kSetupGrain = 512;
 // at 75 / 85 / 100 cells against 100 with 20 as its target, 5 interleaved rounds at 2 threads:
 // -0.39 / -0.21 / +0.22 ms; with 12 it settles at 78 cells: 9 paired rounds at 2 threads frame
 // -0.50 ms (build -0.75, shadow +0.26), 7 at 1 thread -1.02 ms.
+//
+// Triangles small against the cells go the other way: each is listed in a cell or a few at any
+// resolution, so a finer grid costs few references, while its cells list fewer of them.
+// `gnomon-bench --sweep-defaults` (2026-12-25, 1920x1200, 3 rounds, 2 threads; rectangle cells
+// per inserted triangle at 150 in brackets), frame speed against 150 at 200 / 300 / 400: the
+// 69k bunny (1.66; 2.75 at 300) 1.08 / 1.13 / 1.12x; the 16k bunny (2.93; 4.0 at 200)
+// 1.02 / 1.02 / 1.00x; the 1k bunny (21.2) 0.98 / 0.93 / 0.86x; the courtyard (11.4)
+// 0.95 / 0.87 / 0.78x. So a grid whose triangles cover fewer than kMinCellsPerTriangle cells
+// each is built finer, up to twice the asked resolution, towards where they would cover that
+// many by the square law (which overstates their growth, so the grid keeps refining over a few
+// frames); between the two targets the asked resolution is kept.
 constexpr double kTargetCellsPerTriangle = 20.0;
 constexpr double kTargetTwoSidedCellsPerTriangle = 12.0;
+constexpr double kMinCellsPerTriangle = 4.0;
+// A finer grid is planned only while its references, grown with the square of the resolution
+// from the last build's, stay within this share of the budget: an adapted grid is never
+// reduced for the budget (that note is for resolutions the host asked for).
+constexpr double kFinerBudgetShare = 0.25;
 // Changes below this fraction are not made: no rebuild at a new size for noise.
 constexpr double kResolutionDeadband = 0.05;
 // Face coordinates (u, v, depth) of a light-relative vector. For the cube the components are
@@ -49,16 +65,52 @@ glm::vec3 toFace(const LightFace& f, bool cube, std::uint32_t faceIndex, const g
 
 }  // namespace
 
-std::uint32_t LightGrid::chooseResolution(std::uint32_t requested) const {
+std::uint32_t LightGrid::chooseResolution(std::uint32_t requested,
+                                          std::uint64_t maxReferences) const {
     if (lastResolution_ == 0 || !(lastCellsPerTriangle_ > 0.0)) return requested;
-    const double ideal =
-        double(lastResolution_) *
-        std::sqrt((mostlyTwoSided_ ? kTargetTwoSidedCellsPerTriangle : kTargetCellsPerTriangle) /
-                  lastCellsPerTriangle_);
-    const double low = std::ceil(double(requested) / 2.0), high = double(requested);
+    const double lastRes = double(lastResolution_), asked = double(requested);
+    const double coarser = lastRes * std::sqrt((mostlyTwoSided_ ? kTargetTwoSidedCellsPerTriangle
+                                                                : kTargetCellsPerTriangle) /
+                                               lastCellsPerTriangle_);
+    double ideal, low, high;
+    if (coarser < asked) {
+        ideal = coarser;
+        low = std::ceil(asked / 2.0);
+        high = asked;
+    } else {
+        ideal = lastRes * std::sqrt(kMinCellsPerTriangle / lastCellsPerTriangle_);
+        low = asked;
+        high = double(finestResolution(requested, maxReferences));
+    }
     const double wanted = std::clamp(std::round(ideal), low, high);
-    const double last = std::clamp(double(lastResolution_), low, high);
+    const double last = std::clamp(lastRes, low, high);
     return std::uint32_t(std::fabs(wanted - last) < kResolutionDeadband * last ? last : wanted);
+}
+
+std::uint32_t LightGrid::finestResolution(std::uint32_t requested,
+                                          std::uint64_t maxReferences) const {
+    double finest = std::min(2.0 * double(requested), 4096.0);
+    if (lastReferences_ > 0)
+        finest = std::min(finest, std::floor(double(lastResolution_) *
+                                             std::sqrt(kFinerBudgetShare * double(maxReferences) /
+                                                       double(lastReferences_))));
+    return std::max(requested, std::uint32_t(finest));
+}
+
+void LightGrid::reserveFor(std::uint32_t finest, std::size_t triangleCount) {
+    const std::size_t cells = std::size_t(faceCount_) * finest * finest;
+    const double growth = double(finest) / double(resolution_);
+    // The square law from the last build's references, with resizeWithHeadroom's half again:
+    // it overstates how small triangles' references grow, which is what a refining grid holds.
+    const double refs = 1.5 * double(bins_.references()) * growth * growth;
+    cellMin_.reserve(cells);
+    if (mostlyTwoSided_) {  // a finer grid may take the distance order and keep its nearest
+        cellNearest_.reserve(cells);
+        cellOtherMin_.reserve(cells);
+        cellEdges_.reserve(2 * (std::size_t(finest) + 1));
+    }
+    order_.reserve(triangleCount);
+    bins_.reserve(std::uint32_t(cells), std::uint64_t(refs), triangleCount);
 }
 
 bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint32_t resolution,
@@ -73,7 +125,7 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
         for (std::size_t i = 0; i < n; ++i)
             closed += (input.flags[i] & kTriangleClosed) != 0;
     mostlyTwoSided_ = 2 * closed < n;
-    planned_ = adapt ? chooseResolution(requested_) : requested_;
+    planned_ = adapt ? chooseResolution(requested_, maxReferences) : requested_;
     position_ = light.position;
     const bool cube = light.type == LightType::kPoint;
     if (cube) {
@@ -97,6 +149,10 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
         faces_[0] = {u, glm::cross(w, u), w};
     }
 
+    // A grid refined for the first time takes the room of its finest build: the next frames of
+    // its climb then allocate nothing (steady_state_alloc_test).
+    if (planned_ > requested_ && lastResolution_ <= requested_)
+        reserveFor(finestResolution(requested_, maxReferences), n);
     setup_.resize(n);
     minDistance_.resize(n);
     rects_.resize(n * kMaxFaces);
@@ -114,6 +170,7 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
     }
     lastResolution_ = resolution_;
     lastCellsPerTriangle_ = order_.referencesPerTriangle();
+    lastReferences_ = bins_.references();
     return true;
 }
 

@@ -76,8 +76,8 @@ public:
     /// references would exceed `maxReferences` it is halved (resolution() tells what was
     /// built). Returns false, leaving a grid that must not be queried, when even one cell per
     /// face holds too many. `kernels` picks the ISA of the setup step (null: the scalar one).
-    /// With `adapt`, `resolution` is an upper bound: the grid is built at the resolution its
-    /// last build's triangles suggest, at least half of it (plannedResolution()).
+    /// With `adapt`, the grid is built at the resolution its last build's triangles suggest,
+    /// from half of `resolution` to twice it (plannedResolution()).
     bool build(const TriangleInput& triangles, const Light& light, std::uint32_t resolution,
                TaskScheduler& scheduler, std::uint64_t maxReferences = BinSort::kMaxReferences,
                const GridKernels* kernels = nullptr, bool adapt = false);
@@ -151,13 +151,21 @@ private:
     // The distance bounds of a band's finished lists.
     void boundCells(const BinSort::BandLists& lists, const GridKernels& kernels);
 
-    // The resolution to build at, given the upper bound and the last build (see the .cpp).
-    std::uint32_t chooseResolution(std::uint32_t requested) const;
+    // The resolution to build at, given the asked one, the budget and the last build (see the
+    // .cpp).
+    std::uint32_t chooseResolution(std::uint32_t requested, std::uint64_t maxReferences) const;
+    // The finest an adapted grid is built at: twice the asked resolution, less where its
+    // references would outgrow the budget's kFinerBudgetShare.
+    std::uint32_t finestResolution(std::uint32_t requested, std::uint64_t maxReferences) const;
+    // Capacity for a build at `finest` cells per face edge, estimated from the last build.
+    void reserveFor(std::uint32_t finest, std::size_t triangleCount);
 
     std::uint32_t faceCount_ = 0, resolution_ = 0, requested_ = 0, planned_ = 0;
-    // The last build's resolution and rectangle cells per inserted triangle (0: none yet).
+    // The last build's resolution, rectangle cells per inserted triangle and references (0:
+    // none yet).
     std::uint32_t lastResolution_ = 0;
     double lastCellsPerTriangle_ = 0.0;
+    std::uint64_t lastReferences_ = 0;
     float extent_ = 1.0f;  // tan of the half-angle a face covers
     SpotCone cone_;        // spot lights only
     glm::vec3 position_{0.0f};
