@@ -98,15 +98,20 @@ TEST_F(CourtyardDemo, HeadlessWritesNumberedFramesOfTheRequestedSize) {
     EXPECT_EQ(j["frames_written"], 3);
     EXPECT_EQ(j["animated_props"], 7);
     // One grid resolution per light, as gnomon-render reports them (it wrote [] before): far
-    // below the reference budget, each is its type's default option, or 0 without a grid.
+    // below the reference budget, each is 0 without a grid, else its type's default option
+    // (the sun: the last light), or for the torches' cubes and the lamp's spot within half to
+    // twice it (Options::adaptLightResolution).
     ASSERT_TRUE(j["light_resolutions"].is_array());
-    EXPECT_EQ(j["light_resolutions"].size(), 4u);
+    ASSERT_EQ(j["light_resolutions"].size(), 4u);
     const gnomon::Options defaults;
+    const std::uint32_t asked[4] = {defaults.cubeFaceResolution, defaults.cubeFaceResolution,
+                                    defaults.spotResolution, defaults.directionalResolution};
     std::size_t gridded = 0;
-    for (const auto& r : j["light_resolutions"]) {
-        const std::uint32_t res = r.get<std::uint32_t>();
-        EXPECT_TRUE(res == 0 || res == defaults.cubeFaceResolution ||
-                    res == defaults.spotResolution || res == defaults.directionalResolution)
+    for (std::size_t i = 0; i < 4; ++i) {
+        const std::uint32_t res = j["light_resolutions"][i].get<std::uint32_t>();
+        const bool adapts = i < 3;
+        EXPECT_TRUE(res == 0 || res == asked[i] ||
+                    (adapts && res >= asked[i] / 2 && res <= 2 * asked[i]))
             << j["light_resolutions"];
         gridded += res > 0;
     }

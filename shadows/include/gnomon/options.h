@@ -42,9 +42,9 @@ struct Options {
     std::uint32_t spotResolution = 200;
     /// When set, cubeFaceResolution and spotResolution are where a light's grid starts: it is
     /// built coarser, down to half, where its triangles are large against the cells (each
-    /// listed in ~20 or more cells at its last build, ~12 for mostly two-sided triangles), and
+    /// listed in ~10 or more cells at its last build, ~12 for mostly two-sided triangles), and
     /// finer, up to twice, where they are small (fewer than ~4 cells each); grid/light_grid.cpp
-    /// has the measurements: Sponza's cube settles at 78, the courtyard's keeps 150, the 69k
+    /// has the measurements: Sponza's cube settles at 78, the courtyard's at 141, the 69k
     /// bunny's goes to 300. Shadows do not depend on the resolution; LightStats::resolution
     /// tells the one built. Off: exactly the resolutions asked for (as `gnomon-bench
     /// --sweep-defaults` needs).

@@ -23,15 +23,22 @@ constexpr std::size_t kSetupGrain = 512;
 // at 100) 35.9 / 34.3 / 33.7 / 33.6 / 34.0; the courtyard (11.4 at 150) 23.3 at 150, 23.0 at
 // 120 (noise), 24.7 at 190; the 69k bunny (1.5 at 150) +5.0 ms at 100. So a grid is built at
 // the resolution where its triangles cover about kTargetCellsPerTriangle cells each, assuming
-// the square law from its last build, never coarser than half of what was asked: the
-// courtyard keeps 150, Sponza settled at 100 (at 78 since: below). Outputs do not depend on the
+// the square law from its last build, never coarser than half of what was asked: with 20 the
+// courtyard kept 150, Sponza settled at 100 (at 78 since: below). Outputs do not depend on the
 // resolution: a cell lists every triangle that can block a ray in it at any resolution
 // (light_grid_test), and adaptive_resolution_test compares every frame with the reference.
-// Grids of mostly two-sided triangles aim coarser since their cells keep their nearest
-// triangles (boundCells): the plane bounds, not small cells, then light the rays early. Sponza
+// Grids of mostly two-sided triangles have a target of their own, set coarser than the closed
+// grids' 20 of the time: their cells keep their nearest triangles (boundCells), so the plane
+// bounds, not small cells, light their rays early. Sponza
 // at 75 / 85 / 100 cells against 100 with 20 as its target, 5 interleaved rounds at 2 threads:
 // -0.39 / -0.21 / +0.22 ms; with 12 it settles at 78 cells: 9 paired rounds at 2 threads frame
-// -0.50 ms (build -0.75, shadow +0.26), 7 at 1 thread -1.02 ms.
+// -0.50 ms (build -0.75, shadow +0.26), 7 at 1 thread -1.02 ms. The closed grids' target was
+// 20 until 2026-12-25 and is 10 since: the walkthrough's lights at 1280x720 (two torches, 12.6
+// and 15.6 cells per triangle at 150, and the lamp's spot, 16.2 at 200) then settle at 134, 120
+// and 148 cells, and its 4-light frame took 0.78 ms less at 2 threads (7 paired rounds: build
+// -0.78, shadow +0.09; at 8 the build saved 1.45 but the shadows cost 0.63 more); the bench's
+// courtyard (11.4 at 150, so 141) within the noise (7 paired rounds: +0.8% at 2 threads, -0.6%
+// at 1).
 //
 // Triangles small against the cells go the other way: each is listed in a cell or a few at any
 // resolution, so a finer grid costs few references, while its cells list fewer of them.
@@ -43,7 +50,7 @@ constexpr std::size_t kSetupGrain = 512;
 // each is built finer, up to twice the asked resolution, towards where they would cover that
 // many by the square law (which overstates their growth, so the grid keeps refining over a few
 // frames); between the two targets the asked resolution is kept.
-constexpr double kTargetCellsPerTriangle = 20.0;
+constexpr double kTargetCellsPerTriangle = 10.0;
 constexpr double kTargetTwoSidedCellsPerTriangle = 12.0;
 constexpr double kMinCellsPerTriangle = 4.0;
 // A finer grid is planned only while its references, grown with the square of the resolution
