@@ -107,15 +107,15 @@ void expectWithinBound(const std::string& label, const TestScene& scene, const C
     g.triangles = scene.triangleCount();
     const std::size_t tile = options.eyeTileSize;
     g.tiles = ((cam.width + tile - 1) / tile) * ((cam.height + tile - 1) / tile);
-    // The resolutions built (an adapted grid may differ from the options' from its second
-    // frame on: half to twice them).
-    ASSERT_EQ(m.stats.lights.size(), scene.lights.size());
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const LightType type = scene.lights[i].type;
-        const std::size_t res = m.stats.lights[i].resolution;
-        if (type == LightType::kPoint) g.lightCells.push_back(6 * res * res);
-        if (type == LightType::kSpot) g.lightCells.push_back(res * res);
-        if (type == LightType::kDirectional) g.sunCells.push_back(res * res);
+    // One frame of a fresh system: every grid at the asked resolution (an adapted one moves from
+    // the second frame on, and a refining one then holds the room of its finest build:
+    // docs/robustness.md).
+    for (const Light& l : scene.lights) {
+        const std::size_t cube = options.cubeFaceResolution, spot = options.spotResolution,
+                          sun = options.directionalResolution;
+        if (l.type == LightType::kPoint) g.lightCells.push_back(6 * cube * cube);
+        if (l.type == LightType::kSpot) g.lightCells.push_back(spot * spot);
+        if (l.type == LightType::kDirectional) g.sunCells.push_back(sun * sun);
     }
     const std::size_t refs = m.stats.eyeTriangleRefs + m.stats.lightTriangleRefs;
     const std::size_t bound = gridBound(g, m.stats.eyeTriangleRefs, m.stats.lightTriangleRefs);

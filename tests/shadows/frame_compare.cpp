@@ -43,7 +43,11 @@ ModuleFrame renderWithModule(const TriangleInput& triangles, const Camera& camer
                              std::span<const Light> lights, const Options& options,
                              TaskScheduler& scheduler, ModuleOutputs outputs) {
     ShadowSystem system(options);
-    return renderWithModule(system, triangles, camera, lights, scheduler, outputs);
+    ModuleFrame f = renderWithModule(system, triangles, camera, lights, scheduler, outputs);
+    // The stats' spans point into the system, which ends here: empty rather than dangling.
+    f.stats.lights = {};
+    f.stats.eyeTileTriangles = {};
+    return f;
 }
 
 ModuleFrame renderWithModule(ShadowSystem& system, const TriangleInput& triangles,

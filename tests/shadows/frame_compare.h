@@ -27,6 +27,8 @@ struct ModuleFrame {
 /// Which buffers the frame is given: all of them, or depth and ids only (a visibility frame:
 /// the module then runs no shadow query and shades nothing, TileFrame::shadows).
 enum class ModuleOutputs { kAll, kVisibility };
+/// One frame of a fresh ShadowSystem. Its stats' spans (lights, eyeTileTriangles) are empty:
+/// they would point into the system, which does not outlive the call.
 ModuleFrame renderWithModule(const TriangleInput& triangles, const Camera& camera,
                              std::span<const Light> lights, const Options& options,
                              TaskScheduler& scheduler, ModuleOutputs outputs = ModuleOutputs::kAll);

@@ -97,10 +97,12 @@ std::uint32_t LightGrid::chooseResolution(std::uint32_t requested,
 std::uint32_t LightGrid::finestResolution(std::uint32_t requested,
                                           std::uint64_t maxReferences) const {
     double finest = std::min(2.0 * double(requested), 4096.0);
-    if (lastReferences_ > 0)
+    // The last build's references (bins_ still holds them: it runs after this).
+    const std::uint64_t lastReferences = bins_.references();
+    if (lastResolution_ > 0 && lastReferences > 0)
         finest = std::min(finest, std::floor(double(lastResolution_) *
                                              std::sqrt(kFinerBudgetShare * double(maxReferences) /
-                                                       double(lastReferences_))));
+                                                       double(lastReferences))));
     return std::max(requested, std::uint32_t(finest));
 }
 
@@ -177,7 +179,6 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
     }
     lastResolution_ = resolution_;
     lastCellsPerTriangle_ = order_.referencesPerTriangle();
-    lastReferences_ = bins_.references();
     return true;
 }
 

@@ -161,11 +161,9 @@ private:
     void reserveFor(std::uint32_t finest, std::size_t triangleCount);
 
     std::uint32_t faceCount_ = 0, resolution_ = 0, requested_ = 0, planned_ = 0;
-    // The last build's resolution, rectangle cells per inserted triangle and references (0:
-    // none yet).
+    // The last build's resolution and rectangle cells per inserted triangle (0: none yet).
     std::uint32_t lastResolution_ = 0;
     double lastCellsPerTriangle_ = 0.0;
-    std::uint64_t lastReferences_ = 0;
     float extent_ = 1.0f;  // tan of the half-angle a face covers
     SpotCone cone_;        // spot lights only
     glm::vec3 position_{0.0f};
