@@ -126,7 +126,7 @@ void sizeText(const gnomon::Light& light, char* out, std::size_t n) {
 }
 
 // Grid resolution of the light under the options in effect: the one its grid was built at
-// this frame when known (a point or spot grid may be built coarser than asked,
+// this frame when known (a point or spot grid may be built coarser or finer than asked,
 // Options::adaptLightResolution).
 void gridText(const gnomon::Light& light, const gnomon::Options& o, const gnomon::LightStats* ls,
               char* out, std::size_t n) {

@@ -184,15 +184,17 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
     app.add_option("--tile-size", raw.tileSize,
                    withDefault("eye grid tile edge in pixels, 4..512", defaults.eyeTileSize));
     app.add_option("--light-res", raw.cubeResolution,
-                   withDefault("cells per cube-face edge of point-light grids, 1..4096, at most "
-                               "(see --fixed-light-res)",
+                   withDefault("cells per cube-face edge of point-light grids, 1..4096, where "
+                               "adaptation starts (see --fixed-light-res)",
                                defaults.cubeFaceResolution));
     app.add_option("--spot-res", raw.spotResolution,
-                   withDefault("cells per edge of spot-light grids, 1..4096, at most",
+                   withDefault("cells per edge of spot-light grids, 1..4096, where adaptation "
+                               "starts",
                                defaults.spotResolution));
     app.add_flag("--fixed-light-res", raw.fixedLightRes,
                  "build point and spot grids at exactly --light-res / --spot-res (default: down "
-                 "to half of it where the triangles are large against the cells)");
+                 "to half of it where the triangles are large against the cells, up to twice it "
+                 "where they are small)");
     app.add_option("--soft-res", raw.softResolution,
                    withDefault("cells per face edge of area-light soft-shadow grids, 1..4096",
                                defaults.softGridResolution));
