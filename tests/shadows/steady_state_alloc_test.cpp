@@ -32,24 +32,33 @@ struct SteadyView {
 const SteadyView kCourtyard{
     "assets/courtyard.glb", {5.5f, 2.4f, 15.5f}, {-1.0f, 1.8f, -12.0f}, 60.0f, 0.1f, 3};
 
+// What a run must show besides allocating nothing.
+struct SteadyExpect {
+    /// Each frame's light grid holds 16 or more references per triangle, so it is built and
+    /// traced in distance order (grid/distance_order.h); `lights` is then one light.
+    bool ordered = false;
+    /// Each frame's eye grid lists its tiles nearest first (grid/eye_grid.cpp), which the small
+    /// image's one-pixel-grown rectangles give.
+    bool eyeOrdered = false;
+    /// > 0: the first light's grid is built below this resolution in every counted frame
+    /// (Options::adaptLightResolution: the coarser grid's buffers are reused as well).
+    std::uint32_t adaptedBelow = 0;
+    /// > 0: the first light's grid is built above this resolution in some counted frame
+    /// (refined: small triangles).
+    std::uint32_t refinedAbove = 0;
+    /// The loader's closure (kForceOpen: every mesh two-sided).
+    engine::ClosureOverride closure = engine::ClosureOverride::kAuto;
+    SteadyView view = kCourtyard;
+};
+
 // Frames view.firstCounted to 7 (3-7 of the courtyard) with `lights`, at 1, 2 and 8 threads,
-// must not allocate. With `ordered`, each frame's light grid must hold 16 or more references
-// per triangle, so it is built and traced in distance order (grid/distance_order.h); `lights`
-// is then one light. With `eyeOrdered`, each frame's eye grid must list its tiles nearest
-// first (grid/eye_grid.cpp), which the small image's one-pixel-grown rectangles give.
-// With `adaptedBelow` > 0, the first light's grid must be built below that resolution in
-// every counted frame (Options::adaptLightResolution: the buffers of the coarser grid are
-// reused as well). `closure` is the loader's (kForceOpen: every mesh two-sided). `view` replaces
-// the courtyard; with `refinedAbove` > 0 the first light's grid must be built above that
-// resolution in some counted frame (refined: small triangles).
-void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& options, bool ordered,
-                                   bool eyeOrdered = false, std::uint32_t adaptedBelow = 0,
-                                   engine::ClosureOverride closure = engine::ClosureOverride::kAuto,
-                                   const SteadyView& view = kCourtyard,
-                                   std::uint32_t refinedAbove = 0) {
+// must not allocate, and show what `expect` asks.
+void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& options,
+                                   const SteadyExpect& expect = {}) {
+    const SteadyView& view = expect.view;
     const std::filesystem::path path = sourcePath(view.asset);
     engine::LoadOptions load;
-    load.closure = closure;
+    load.closure = expect.closure;
     engine::LoadResult loaded = engine::loadScene(path, load);
     ASSERT_TRUE(loaded.ok) << loaded.error;
 
@@ -60,8 +69,8 @@ void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& opt
         camera.eye = view.eye;
         camera.target = view.target;
         camera.fovYDegrees = view.fovDegrees;
-        camera.width = eyeOrdered ? 160 : 333;  // not a multiple of the tile size
-        camera.height = eyeOrdered ? 100 : 201;
+        camera.width = expect.eyeOrdered ? 160 : 333;  // not a multiple of the tile size
+        camera.height = expect.eyeOrdered ? 100 : 201;
         std::vector<std::uint8_t> color(camera.width * camera.height * 4);
         std::vector<std::uint8_t> masks(lights.size() * camera.width * camera.height);
         std::vector<float> depth(camera.width * camera.height);
@@ -91,19 +100,21 @@ void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& opt
                 finest = std::max(finest, timings.module.lights[0].resolution);
         }
         EXPECT_EQ(AllocationCount::end(), 0u) << "at " << threads << " threads";
-        if (ordered) {
+        if (expect.ordered) {
             EXPECT_GE(fewestRefs, 16u * loop.triangleCount())
                 << "the light's grid should be distance-ordered";
         }
-        if (eyeOrdered) {
+        if (expect.eyeOrdered) {
             EXPECT_TRUE(eyeAlwaysOrdered) << "the eye grid should be depth-ordered";
         }
-        if (adaptedBelow > 0) {
+        if (expect.adaptedBelow > 0) {
             EXPECT_GT(finest, 0u);
-            EXPECT_LT(finest, adaptedBelow) << "the light's grid should have been built coarser";
+            EXPECT_LT(finest, expect.adaptedBelow)
+                << "the light's grid should have been built coarser";
         }
-        if (refinedAbove > 0) {
-            EXPECT_GT(finest, refinedAbove) << "the light's grid should have been built finer";
+        if (expect.refinedAbove > 0) {
+            EXPECT_GT(finest, expect.refinedAbove)
+                << "the light's grid should have been built finer";
         }
         std::printf("[steady state] %u threads: %.1f light references per triangle\n", threads,
                     double(fewestRefs) / double(loop.triangleCount()));
@@ -117,7 +128,7 @@ TEST(SteadyStateFrame, MakesNoHeapAllocation) {
     lights[1].type = LightType::kSpot;
     lights[1].position = {-15.0f, 5.0f, 15.0f};
     lights[1].direction = {1.0f, -0.6f, -1.0f};
-    expectNoSteadyStateAllocation(lights, Options{}, false);
+    expectNoSteadyStateAllocation(lights, Options{});
 }
 
 // Fine grids hold many references per triangle, so the point light's cube and the sun's grid
@@ -132,8 +143,8 @@ TEST(SteadyStateFrame, MakesNoHeapAllocationWithDistanceOrderedGrids) {
     point[0].position = {1.0f, 5.4f, 0.5f};
     sun[0].type = LightType::kDirectional;
     sun[0].direction = {0.3f, -1.0f, 0.2f};
-    expectNoSteadyStateAllocation(point, options, true);
-    expectNoSteadyStateAllocation(sun, options, true);
+    expectNoSteadyStateAllocation(point, options, {.ordered = true});
+    expectNoSteadyStateAllocation(sun, options, {.ordered = true});
 }
 
 // With every mesh two-sided, a distance-ordered cube keeps its cells' nearest triangles and
@@ -145,8 +156,8 @@ TEST(SteadyStateFrame, MakesNoHeapAllocationWhenTheCellsKeepTheirNearestTriangle
     options.cubeFaceResolution = 400;
     std::vector<Light> point(1);
     point[0].position = {1.0f, 5.4f, 0.5f};
-    expectNoSteadyStateAllocation(point, options, true, false, 0,
-                                  engine::ClosureOverride::kForceOpen);
+    expectNoSteadyStateAllocation(
+        point, options, {.ordered = true, .closure = engine::ClosureOverride::kForceOpen});
 }
 
 // A cube asked for at 400 cells per face is built coarser after the first frame (the
@@ -158,7 +169,7 @@ TEST(SteadyStateFrame, MakesNoHeapAllocationWhileTheCubeResolutionAdapts) {
     options.cubeFaceResolution = 400;
     std::vector<Light> point(1);
     point[0].position = {1.0f, 5.4f, 0.5f};
-    expectNoSteadyStateAllocation(point, options, false, false, 400);
+    expectNoSteadyStateAllocation(point, options, {.adaptedBelow = 400});
 }
 
 // The bunny's small triangles get a finer cube than the 150 cells asked for, climbing over the
@@ -176,8 +187,7 @@ TEST(SteadyStateFrame, MakesNoHeapAllocationWhileTheCubeIsRefined) {
                            2};
     std::vector<Light> point(1);
     point[0].position = {0.3f, 0.5f, 0.5f};
-    expectNoSteadyStateAllocation(point, Options{}, false, false, 0, engine::ClosureOverride::kAuto,
-                                  bunny, 150);
+    expectNoSteadyStateAllocation(point, Options{}, {.refinedAbove = 150, .view = bunny});
 }
 
 // The eye grid's distance order and the tile pass's culling reuse their buffers too.
@@ -185,7 +195,7 @@ TEST(SteadyStateFrame, MakesNoHeapAllocationWithADepthOrderedEyeGrid) {
     if (!kCountsAllocations) GTEST_SKIP() << "sanitizer build: operator new not counted";
     std::vector<Light> lights(1);
     lights[0].position = {1.0f, 5.4f, 0.5f};
-    expectNoSteadyStateAllocation(lights, Options{}, false, true);
+    expectNoSteadyStateAllocation(lights, Options{}, {.eyeOrdered = true});
 }
 
 }  // namespace
