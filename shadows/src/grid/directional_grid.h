@@ -86,6 +86,9 @@ public:
     float scaleU() const { return scaleU_; }
     float scaleV() const { return scaleV_; }
     const float* cellMinima() const { return cellMin_.data(); }
+    /// The depth bound per source triangle (the cell minima's operands); valid only for
+    /// triangles listed in some cell.
+    const float* triangleMinDepths() const { return minDepth_.data(); }
     /// Whether each cell lists its triangles by ascending listDepth (then id), else by id.
     bool distanceOrdered() const { return order_.ordered(); }
     const SunTriangle& triangle(std::uint32_t id) const { return setup_[id]; }

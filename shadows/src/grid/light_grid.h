@@ -130,6 +130,9 @@ public:
         return bins_.cell(globalCell);
     }
     const float* cellMinima() const { return cellMin_.data(); }
+    /// The lower bound of the distance from the light per source triangle (the cell minima's
+    /// operands); valid only for triangles listed in some cell.
+    const float* triangleMinDistances() const { return minDistance_.data(); }
     /// Only when keepsNearest(); a cell's other bound only where it keeps a nearest.
     const std::uint32_t* cellNearestTriangles() const { return cellNearest_.data(); }
     const float* cellOtherMinima() const { return cellOtherMin_.data(); }

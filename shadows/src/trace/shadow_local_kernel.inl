@@ -27,19 +27,22 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
     using M = typename S::M;  // lane masks in mask registers where the ISA has them
     const M active = S::firstLanes(int(b.count));
     M blocked{};
-    // The batch's longest ray, squared as the early-lit test squares it. In a distance-ordered
-    // grid the cell lists its triangles by ascending listDistance, which is at most the
-    // distance of each later entry (grid/distance_order.h); a triangle at distance d does not
-    // block a ray with |q|^2 < d^2 (the early-lit test's bound), so the first entry past every
-    // ray ends the list. In id order the list is walked to its end.
+    // The batch's longest ray, squared as the early-lit test squares it: a triangle at
+    // distance d does not block a ray with |q|^2 < d^2 (the early-lit test's bound). In a
+    // distance-ordered grid the cell lists its triangles by ascending listDistance, which is at
+    // most the distance of each later entry (grid/distance_order.h), so the first entry past
+    // every ray ends the list. In id order each entry beyond every ray is skipped by its own
+    // bound, read from the per-triangle array (in L2) before its setup (scattered, mostly from
+    // L3): on the courtyard 36% of the 491k entries a frame walks lie beyond the batch's rays.
+    // Shadow pass at 2 threads (frames interleaved in one process): courtyard -0.12 ms of 6.5,
+    // the walkthrough's four lights at 1280x720 -0.71 of 13.3 (its sun's skip included), the
+    // 69k bunny -0.57 of 5.2. Reading the bound ahead to prefetch only near setups: +0.1 ms.
     const bool ordered = grid.distanceOrdered();
     float reach2 = 0.0f;
-    if (ordered) {
-        for (std::uint32_t i = 0; i < b.count; ++i) {
-            const float x = b.ray[0][i], y = b.ray[1][i], z = b.ray[2][i];
-            const float len2 = (x * x + y * y) + z * z;
-            reach2 = len2 > reach2 ? len2 : reach2;
-        }
+    for (std::uint32_t i = 0; i < b.count; ++i) {
+        const float x = b.ray[0][i], y = b.ray[1][i], z = b.ray[2][i];
+        const float len2 = (x * x + y * y) + z * z;
+        reach2 = len2 > reach2 ? len2 : reach2;
     }
     // Blocks the batch's rays that triangle `id` blocks; true once all are blocked.
     auto test = [&](std::uint32_t id, const LightTriangle& t) {
@@ -64,8 +67,10 @@ void testLocalBatch(const LightGrid& grid, const TriangleInput& in, Slot& b, std
         const std::uint32_t id = memo.triangle[m];
         done = test(id, grid.triangle(id));
     }
+    const float* minDistance = grid.triangleMinDistances();
     for (std::size_t k = 0; k < ids.size() && !done; ++k) {
         const std::uint32_t id = ids[k];
+        if (!ordered && reach2 < minDistance[id] * minDistance[id]) continue;
         // Setups are indexed by triangle id, so a cell's are scattered over the array: fetch
         // a few ahead (measured on the courtyard: the loads of the setups were the hot spot).
         if (k + 4 < ids.size()) __builtin_prefetch(&grid.triangle(ids[k + 4]));

@@ -22,19 +22,20 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
     using M = typename S::M;  // lane masks in mask registers where the ISA has them
     const M active = S::firstLanes(int(b.count));
     M blocked{};
-    // The batch's deepest ray start, as the early-lit test computes depth. In a distance-ordered
-    // grid the cell lists its triangles by ascending listDepth, at most the depth bound of every
-    // later entry (grid/distance_order.h); a start no deeper than a triangle's bound is not
-    // blocked by it (the early-lit test's bound), so the first entry whose listDepth is at
-    // least every start's depth ends the list.
+    // The batch's deepest ray start, as the early-lit test computes depth: a start no deeper
+    // than a triangle's bound is not blocked by it (the early-lit test's bound). In a
+    // distance-ordered grid the cell lists its triangles by ascending listDepth, at most the
+    // depth bound of every later entry (grid/distance_order.h), so the first entry whose
+    // listDepth is at least every start's depth ends the list; in id order each such entry is
+    // skipped by its own bound before its setup is read, as in the point-light batches
+    // (trace/shadow_local_kernel.inl). The courtyard under a sun along (-0.4, -1, -0.3), 2
+    // threads: shadow -0.48 ms of 7.0; along (0.3, -1, 0.2): -0.14 of 3.9.
     const bool ordered = grid.distanceOrdered();
     float deepest = -INFINITY;
-    if (ordered) {
-        const glm::vec3 w = grid.direction();
-        for (std::uint32_t i = 0; i < b.count; ++i) {
-            const float depth = (w.x * b.ray[0][i] + w.y * b.ray[1][i]) + w.z * b.ray[2][i];
-            deepest = depth > deepest ? depth : deepest;
-        }
+    const glm::vec3 w = grid.direction();
+    for (std::uint32_t i = 0; i < b.count; ++i) {
+        const float depth = (w.x * b.ray[0][i] + w.y * b.ray[1][i]) + w.z * b.ray[2][i];
+        deepest = depth > deepest ? depth : deepest;
     }
     const std::span<const std::uint32_t> ids = grid.cellTriangles(b.cell);
     // The second start equals the first where the light is over ~7 degrees above the surface
@@ -42,9 +43,11 @@ void testSunBatch(const DirectionalGrid& grid, const TriangleInput& in, Slot& b,
     // bit for bit: a batch without a moved lane skips it (it was +1.0 ms of a 1-thread
     // courtyard frame's 13.8 under a sun 66 degrees high).
     const bool moved = S::anyOf(active & (S::ne(xs, x) | S::ne(ys, y) | S::ne(zs, z)));
+    const float* minDepth = grid.triangleMinDepths();
     auto walk = [&](auto movedStarts) {
         for (std::size_t k = 0; k < ids.size(); ++k) {
             const std::uint32_t id = ids[k];
+            if (!ordered && deepest <= minDepth[id]) continue;
             if (k + 4 < ids.size()) __builtin_prefetch(&grid.triangle(ids[k + 4]));
             const SunTriangle& t = grid.triangle(id);
             if (ordered && deepest <= t.listDepth) break;
