@@ -19,7 +19,8 @@ endif()
 set(_gnomon_shadow_tests eye_visibility hard_shadow bin_sort distance_order eye_grid light_grid
                          face_rows
                          light_grid_locate directional_grid exactness mesh_input kernel_paths
-                         mesh_closure async_scheduler tone_map adaptive_resolution)
+                         mesh_closure async_scheduler tone_map adaptive_resolution
+                         blocker_bounds)
 if(TARGET gnomon::engine)
   list(APPEND _gnomon_shadow_tests determinism steady_state_alloc)
 endif()

@@ -88,6 +88,7 @@ void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& opt
 
         AllocationCount::begin();
         std::uint64_t fewestRefs = ~std::uint64_t(0);
+        bool lightAlwaysOrdered = true;
         bool eyeAlwaysOrdered = true;
         std::uint32_t finest = 0;
         for (int frame = view.firstCounted; frame < 8; ++frame) {
@@ -95,14 +96,15 @@ void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& opt
             lights[0].direction.x = 0.3f + 0.01f * float(frame);
             ASSERT_TRUE(loop.runFrame(frame, camera, lights, out, timings).ok());
             fewestRefs = std::min(fewestRefs, timings.module.lightTriangleRefs);
+            for (const LightStats& l : timings.module.lights)
+                lightAlwaysOrdered &= l.distanceOrdered || l.resolution == 0;
             eyeAlwaysOrdered &= timings.module.eyeDepthOrdered;
             if (!timings.module.lights.empty())
                 finest = std::max(finest, timings.module.lights[0].resolution);
         }
         EXPECT_EQ(AllocationCount::end(), 0u) << "at " << threads << " threads";
         if (expect.ordered) {
-            EXPECT_GE(fewestRefs, 16u * loop.triangleCount())
-                << "the light's grid should be distance-ordered";
+            EXPECT_TRUE(lightAlwaysOrdered) << "the light's grid should be distance-ordered";
         }
         if (expect.eyeOrdered) {
             EXPECT_TRUE(eyeAlwaysOrdered) << "the eye grid should be depth-ordered";

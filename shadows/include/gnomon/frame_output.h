@@ -66,7 +66,14 @@ struct LightStats {
     /// less when the grid was over Options::maxGridReferences. 0 for soft and untraced lights.
     std::uint32_t resolution = 0;
     std::uint64_t triangleRefs = 0;  ///< triangle references in its grid
-    std::size_t gridBytes = 0;       ///< memory its grid holds
+    /// Triangles in its grid (0 for soft and untraced lights): those that can block a ray from
+    /// it to a visible surface (closed meshes' faces towards it are left out, and for point and
+    /// spot lights what lies outside the box around the light and the visible surfaces).
+    std::uint64_t triangles = 0;
+    /// Its grid lists each cell's triangles nearest the light first (when they are large
+    /// against the cells), so that a shadow ray stops at the first beyond its end.
+    bool distanceOrdered = false;
+    std::size_t gridBytes = 0;  ///< memory its grid holds
 };
 
 /// Measurements of one frame. Times are wall-clock milliseconds.

@@ -21,7 +21,7 @@ LightStats::Cost statsCost(LightCost c) {
 
 RenderResult ShadowSystemImpl::buildLightGrids(const TriangleInput& triangles,
                                                std::span<const Light> lights, const Box& receivers,
-                                               TaskScheduler& scheduler) {
+                                               float receiverScale, TaskScheduler& scheduler) {
     const std::size_t lightCount = lights.size();
     // Grids are assigned and grown first: nothing is resized while builds run.
     lightGridsUsed_ = sunGridsUsed_ = 0;
@@ -59,18 +59,23 @@ RenderResult ShadowSystemImpl::buildLightGrids(const TriangleInput& triangles,
                     ls.cells = g.cellCount();
                     ls.resolution = g.resolution();
                     ls.triangleRefs = g.references();
+                    ls.triangles = g.insertedTriangles();
+                    ls.distanceOrdered = g.distanceOrdered();
                     ls.gridBytes = g.memoryBytes();
                 } else {
                     LightGrid& g = lightGrids_[plans_[i].grid];
-                    gridBuilt_[i] =
-                        g.build(triangles, l,
-                                l.type == LightType::kPoint ? options.cubeFaceResolution
-                                                            : options.spotResolution,
-                                scheduler, budget, &gridKernels_, options.adaptLightResolution);
+                    const Box blockers = blockerBounds(receivers, receiverScale, l.position);
+                    gridBuilt_[i] = g.build(triangles, l,
+                                            l.type == LightType::kPoint ? options.cubeFaceResolution
+                                                                        : options.spotResolution,
+                                            scheduler, budget, &gridKernels_,
+                                            options.adaptLightResolution, &blockers);
                     plannedResolution_[i] = g.plannedResolution();
                     ls.cells = g.faceCount() * g.cellsPerFace();
                     ls.resolution = g.resolution();
                     ls.triangleRefs = g.references();
+                    ls.triangles = g.insertedTriangles();
+                    ls.distanceOrdered = g.distanceOrdered();
                     ls.gridBytes = g.memoryBytes();
                 }
                 ls.buildMs =

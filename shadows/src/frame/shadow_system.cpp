@@ -209,7 +209,8 @@ RenderResult ShadowSystemImpl::renderFrame(const FrameInput& input, TaskSchedule
             if (k == 0)
                 eyeBinned = eyeGrid_.bin(scheduler, options.maxGridReferences);
             else
-                lightResult = buildLightGrids(triangles, input.lights, receivers_.box(), scheduler);
+                lightResult = buildLightGrids(triangles, input.lights, receivers_.box(),
+                                              receivers_.scale(), scheduler);
         }
     });
     if (!eyeBinned)

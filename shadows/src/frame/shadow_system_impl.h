@@ -85,8 +85,11 @@ private:
     // Builds, concurrently, the grid of every light plans_ traces that is not soft, with its
     // lightStats_ entry (frame/light_grids.cpp). An error names a light whose grid cannot fit
     // Options::maxGridReferences; an ok result's message notes resolutions reduced to fit.
+    // `receiverScale` bounds the coordinates the receivers' points were rounded from
+    // (grid/receiver_bounds.h: blockerBounds).
     RenderResult buildLightGrids(const TriangleInput& triangles, std::span<const Light> lights,
-                                 const Box& receivers, TaskScheduler& scheduler);
+                                 const Box& receivers, float receiverScale,
+                                 TaskScheduler& scheduler);
     // The light grids' totals into `st`: references, memory, costs and the per-light entries.
     void addLightGridStats(FrameStats& st) const;
 };

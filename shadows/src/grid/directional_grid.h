@@ -91,6 +91,8 @@ public:
     const float* triangleMinDepths() const { return minDepth_.data(); }
     /// Whether each cell lists its triangles by ascending listDepth (then id), else by id.
     bool distanceOrdered() const { return order_.ordered(); }
+    /// Triangles listed in some cell.
+    std::uint64_t insertedTriangles() const { return order_.inserted(); }
     const SunTriangle& triangle(std::uint32_t id) const { return setup_[id]; }
 
     /// Magnitude of P - receivers' centre for any receiver P: the query side of the tests'

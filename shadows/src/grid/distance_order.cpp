@@ -14,6 +14,7 @@ void DistanceOrder::build(std::span<const std::uint32_t> refCount, const float* 
         inserted += r != 0;
         references += r;
     }
+    inserted_ = inserted;
     referencesPerTriangle_ = inserted > 0 ? double(references) / double(inserted) : 0.0;
     ordered_ = inserted > 0 && references >= std::uint64_t(minReferences) * inserted;
     if (!ordered_) return;

@@ -85,6 +85,8 @@ public:
         return ordered_ ? std::span<const std::uint32_t>(order_) : std::span<const std::uint32_t>();
     }
     bool ordered() const { return ordered_; }
+    /// The last build's triangles with any reference.
+    std::uint64_t inserted() const { return inserted_; }
     /// The last build's references per triangle with any (0 when none had one).
     double referencesPerTriangle() const { return referencesPerTriangle_; }
     /// Not ordered, until the next build.
@@ -103,6 +105,7 @@ private:
     std::vector<std::uint32_t> start_;  // kKeys + 1: counts, then cursors
     std::vector<std::uint32_t> order_;
     bool ordered_ = false;
+    std::uint64_t inserted_ = 0;
     double referencesPerTriangle_ = 0.0;
 };
 

@@ -53,12 +53,16 @@ void EyeGrid::setup(const TriangleInput& input, const EyeView& view, std::uint32
         const EyeSetupCounts c = setupKernels.eyeSetup(job, b, e, workerBoxes_[worker]);
         workerCounts_[worker].skipped += c.skipped;
         workerCounts_[worker].rectPixels += c.rectPixels;
+        workerCounts_[worker].listedScale =
+            std::max(workerCounts_[worker].listedScale, c.listedScale);
     });
     skipped_ = 0;
+    listedScale_ = 0.0f;
     std::uint64_t rectPixels = 0;
     for (const EyeSetupCounts& c : workerCounts_) {
         skipped_ += c.skipped;
         rectPixels += c.rectPixels;
+        listedScale_ = std::max(listedScale_, c.listedScale);
     }
     listedBox_ = Box{};
     for (const Box& b : workerBoxes_)

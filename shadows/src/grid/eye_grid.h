@@ -28,6 +28,9 @@ struct GridKernels;  // grid/grid_kernels.h
 struct EyeSetupCounts {
     std::uint64_t skipped = 0;     ///< unusable triangles: non-finite or of zero area
     std::uint64_t rectPixels = 0;  ///< the listed triangles' pixel rectangles, summed
+    /// The largest camera-relative coordinate of a listed triangle's vertices: the size the
+    /// rounding of its hit points and of its clip to the frustum is relative to.
+    float listedScale = 0.0f;
 };
 
 /// Per-triangle setup for eye rays, camera-relative. For the pixel-centre coordinate (px, py)
@@ -89,6 +92,8 @@ public:
     /// The box around the parts of the listed triangles inside the frustum of pixel centres,
     /// with no rounding margin (grid/receiver_bounds.h adds it); empty when none is listed.
     const Box& listedBox() const { return listedBox_; }
+    /// EyeSetupCounts::listedScale over every listed triangle.
+    float listedScale() const { return listedScale_; }
     /// Input triangles skipped as non-finite or degenerate this frame.
     std::uint64_t skippedTriangles() const { return skipped_; }
     std::uint64_t references() const { return bins_.references(); }
@@ -103,6 +108,7 @@ private:
     std::vector<EyeSetupCounts> workerCounts_;
     std::vector<Box> workerBoxes_;
     Box listedBox_;
+    float listedScale_ = 0.0f;
     bool deepOverdraw_ = false;  // setup(): the tiles are to be listed nearest first
     DistanceOrder order_;
     BinSort bins_;

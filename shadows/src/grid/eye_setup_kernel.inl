@@ -39,6 +39,7 @@ EyeSetupCounts eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size
     const float tanX = view.halfWidth * view.pixelSize, tanY = view.halfHeight * view.pixelSize;
     F boxMin[3] = {S::splat(INFINITY), S::splat(INFINITY), S::splat(INFINITY)};
     F boxMax[3] = {S::splat(-INFINITY), S::splat(-INFINITY), S::splat(-INFINITY)};
+    F listedScale = S::splat(0.0f);
 
     EyeSetupCounts counts;
     for (std::size_t first = begin; first < end; first += N) {
@@ -210,6 +211,7 @@ EyeSetupCounts eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size
         I listed;
         std::memcpy(&listed, listedLane, sizeof listed);
         if (!S::any(listed)) continue;
+        listedScale = listed ? S::max(listedScale, scale) : listedScale;
         I inside = listed;
         for (int j = 0; j < 3; ++j)
             inside &= I(S::abs(cam[j].x) <= tanX * cam[j].z) &
@@ -247,6 +249,7 @@ EyeSetupCounts eyeSetupRows(const EyeSetupJob& job, std::size_t begin, std::size
         }
     }
     for (int i = 0; i < N; ++i) {
+        counts.listedScale = std::max(counts.listedScale, S::lane(listedScale, i));
         const glm::vec3 lo(S::lane(boxMin[0], i), S::lane(boxMin[1], i), S::lane(boxMin[2], i));
         const glm::vec3 hi(S::lane(boxMax[0], i), S::lane(boxMax[1], i), S::lane(boxMax[2], i));
         if (!(lo.x <= hi.x)) continue;  // the lane added nothing

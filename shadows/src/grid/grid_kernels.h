@@ -34,6 +34,9 @@ struct LightRectJob {
     LightFace face{};  // a spot light's frame
     float extent = 1.0f;
     std::uint32_t resolution = 1;
+    // The box of LightGrid::build's `blockers`: a triangle whose own box misses it is not
+    // inserted (unbounded: every triangle may block).
+    glm::vec3 blockersMin{-INFINITY}, blockersMax{INFINITY};
     FaceRect* rects = nullptr;          // LightGrid::kMaxFaces per triangle
     std::uint32_t* refCount = nullptr;  // per triangle; 0 when it is not inserted
     LightTriangle* setup = nullptr;     // per triangle; written for inserted ones

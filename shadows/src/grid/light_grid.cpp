@@ -124,7 +124,7 @@ void LightGrid::reserveFor(std::uint32_t finest, std::size_t triangleCount) {
 
 bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint32_t resolution,
                       TaskScheduler& scheduler, std::uint64_t maxReferences,
-                      const GridKernels* kernels, bool adapt) {
+                      const GridKernels* kernels, bool adapt, const Box* blockers) {
     const GridKernels setupKernels = kernels ? *kernels : gridKernelsFor(KernelIsa::kScalar);
     requested_ = std::clamp<std::uint32_t>(resolution, 1, 4096);
     // Whether the cells are to keep their nearest triangles (boundCells).
@@ -170,7 +170,7 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
     // Over the budget, the grid is rebuilt at half the resolution: references of triangles
     // larger than a cell fall with the square of it, and a coarser grid is still exact.
     for (resolution_ = planned_;; resolution_ /= 2) {
-        setupTriangles(input, cube, scheduler, setupKernels);
+        setupTriangles(input, cube, blockers, scheduler, setupKernels);
         if (binTriangles(maxReferences, scheduler, setupKernels)) break;
         if (resolution_ == 1) {
             lastResolution_ = 0;
@@ -182,9 +182,13 @@ bool LightGrid::build(const TriangleInput& input, const Light& light, std::uint3
     return true;
 }
 
-void LightGrid::setupTriangles(const TriangleInput& input, bool cube, TaskScheduler& scheduler,
-                               const GridKernels& kernels) {
+void LightGrid::setupTriangles(const TriangleInput& input, bool cube, const Box* blockers,
+                               TaskScheduler& scheduler, const GridKernels& kernels) {
     LightRectJob job;
+    if (blockers) {
+        job.blockersMin = blockers->min;
+        job.blockersMax = blockers->max;
+    }
     job.input = &input;
     job.light = position_;
     job.cube = cube;

@@ -13,6 +13,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "geometry/box.h"
 #include "gnomon/light.h"
 #include "gnomon/task_scheduler.h"
 #include "gnomon/triangle_input.h"
@@ -77,10 +78,13 @@ public:
     /// built). Returns false, leaving a grid that must not be queried, when even one cell per
     /// face holds too many. `kernels` picks the ISA of the setup step (null: the scalar one).
     /// With `adapt`, the grid is built at the resolution its last build's triangles suggest,
-    /// from half of `resolution` to twice it (plannedResolution()).
+    /// from half of `resolution` to twice it (plannedResolution()). With `blockers` (the
+    /// frame's blockerBounds, grid/receiver_bounds.h), triangles whose box misses it are left
+    /// out: no ray the grid is asked about can meet them.
     bool build(const TriangleInput& triangles, const Light& light, std::uint32_t resolution,
                TaskScheduler& scheduler, std::uint64_t maxReferences = BinSort::kMaxReferences,
-               const GridKernels* kernels = nullptr, bool adapt = false);
+               const GridKernels* kernels = nullptr, bool adapt = false,
+               const Box* blockers = nullptr);
 
     std::uint32_t faceCount() const { return faceCount_; }
     std::uint32_t resolution() const { return resolution_; }
@@ -143,12 +147,14 @@ public:
 
     std::uint32_t cellsPerFace() const { return resolution_ * resolution_; }
     std::uint64_t references() const { return bins_.references(); }
+    /// Triangles listed in some cell: the casters that can block a ray the grid is asked about.
+    std::uint64_t insertedTriangles() const { return order_.inserted(); }
     std::size_t memoryBytes() const;
 
 private:
     // Setup, face rectangles and reference counts of every triangle at resolution_.
-    void setupTriangles(const TriangleInput& triangles, bool cube, TaskScheduler& scheduler,
-                        const GridKernels& kernels);
+    void setupTriangles(const TriangleInput& triangles, bool cube, const Box* blockers,
+                        TaskScheduler& scheduler, const GridKernels& kernels);
     bool binTriangles(std::uint64_t maxReferences, TaskScheduler& scheduler,
                       const GridKernels& kernels);
     // The distance bounds of a band's finished lists.
