@@ -20,7 +20,7 @@ namespace {
 constexpr std::uint8_t kShadowed = 0;
 
 // An open floor seen from above at a slant; a box well above the part in view, outside the
-// view frustum (63 degrees off the view axis, the frustum's half-angle is 15), under a point and
+// view frustum (63 degrees off the view axis; its half-angles are 15 and 20), under a point and
 // a spot light higher still.
 TestScene floorUnderAnOccluderOutOfView() {
     TestScene s;
