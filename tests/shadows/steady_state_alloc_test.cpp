@@ -96,8 +96,10 @@ void expectNoSteadyStateAllocation(std::vector<Light> lights, const Options& opt
             lights[0].direction.x = 0.3f + 0.01f * float(frame);
             ASSERT_TRUE(loop.runFrame(frame, camera, lights, out, timings).ok());
             fewestRefs = std::min(fewestRefs, timings.module.lightTriangleRefs);
+            // Traced through a grid (resolution > 0) and ordered, every light of every frame.
+            lightAlwaysOrdered &= !timings.module.lights.empty();
             for (const LightStats& l : timings.module.lights)
-                lightAlwaysOrdered &= l.distanceOrdered || l.resolution == 0;
+                lightAlwaysOrdered &= l.resolution > 0 && l.distanceOrdered;
             eyeAlwaysOrdered &= timings.module.eyeDepthOrdered;
             if (!timings.module.lights.empty())
                 finest = std::max(finest, timings.module.lights[0].resolution);

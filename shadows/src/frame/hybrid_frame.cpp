@@ -86,6 +86,8 @@ RenderResult ShadowSystemImpl::renderShadowMasks(const HybridInput& input, TaskS
     // Hybrid frames trace hard shadows in kSoft mode too (an area light's from its centre).
     planLights(input.lights, h.receivers, options.shadows != ShadowMode::kOff,
                options.maxShadowedLights, plans_, planOrder_);
+    // The reconstructed points carry their own error in h.receivers' growth: no scale beyond
+    // their coordinates (blockerBounds).
     if (RenderResult r = buildLightGrids(triangles, input.lights, h.receivers, 0.0f, scheduler);
         !r.ok())
         return r;
