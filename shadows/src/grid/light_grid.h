@@ -180,6 +180,9 @@ private:
     std::vector<LightTriangle> setup_;  // indexed by source triangle id
     std::vector<FaceRect> rects_;       // kMaxFaces per source triangle
     std::vector<FaceRows> faceRows_;    // per source triangle: its one narrowed face
+    // Per source triangle, the faces whose rectangle is not empty (bit f for face f): the bin
+    // sort reads only those of the six rectangles (binTriangles says why).
+    std::vector<std::uint8_t> faceMask_;
     std::vector<std::uint32_t> refCount_;
     // Lower bounds of the distance from the light, per triangle: the per-cell minimum reads
     // them once per reference, in cell order, where the 56-byte setups missed the cache.

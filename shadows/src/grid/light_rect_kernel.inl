@@ -84,6 +84,9 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
         std::uint32_t refs[N] = {};
         U refsV = S::splat(0u);
         std::uint32_t partialRefs[N] = {};
+        // The faces each lane's rectangles touch (LightRectJob::faceMask).
+        U faceBits = S::splat(0u);
+        std::uint32_t partialBits[N] = {};
         std::int32_t keepLane[N];
         std::memcpy(keepLane, &keep, sizeof keep);
         if (S::any(keep)) {
@@ -148,6 +151,7 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
                 const U lo = touched ? U(x0) | U(y0) << 16 : S::splat(1u | 1u << 16);
                 const U hi = touched ? U(x1) | U(y1) << 16 : S::splat(0u);
                 refsV += touched ? U((x1 - x0 + 1) * (y1 - y0 + 1)) : S::splat(0u);
+                faceBits |= touched ? S::splat(1u << f) : S::splat(0u);
                 std::uint32_t loLane[N], hiLane[N];
                 std::memcpy(loLane, &lo, sizeof lo);
                 std::memcpy(hiLane, &hi, sizeof hi);
@@ -168,6 +172,7 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
                                             {lanes[2][0], lanes[2][1], lanes[2][2]}};
                     FaceRect& r = out[std::size_t(i) * LightGrid::kMaxFaces];
                     if (!lightFaceRect(p, nearLane[i], extent, res, r)) continue;
+                    partialBits[i] |= 1u << f;
                     partialRefs[i] += (r.x1 - r.x0 + 1u) * (r.y1 - r.y0 + 1u);
                 }
             };
@@ -204,6 +209,10 @@ void lightRectRows(const LightRectJob& job, std::size_t begin, std::size_t end) 
             faceRowsLanes<N>(job, first, bestArea > 0, bestFace, bestX, bestY, bestX0, bestX1,
                              bestY0, bestY1);
             std::memcpy(refs, &refsV, sizeof refs);
+            std::uint32_t bits[N];
+            std::memcpy(bits, &faceBits, sizeof bits);
+            for (int i = 0; i < count; ++i)
+                job.faceMask[first + std::size_t(i)] = std::uint8_t(bits[i] | partialBits[i]);
             for (int i = 0; i < N; ++i)
                 refs[i] = keepLane[i] ? refs[i] + partialRefs[i] : 0u;
             // The any-hit setup of the lanes that went into some cell
