@@ -42,7 +42,8 @@ struct LightRectJob {
     LightTriangle* setup = nullptr;     // per triangle; written for inserted ones
     float* minDistance = nullptr;       // per triangle; written for inserted ones
     FaceRows* faceRows = nullptr;       // per triangle; written for narrowed ones
-    std::uint8_t* faceMask = nullptr;   // per triangle; bit f: face f's rectangle is not empty
+    std::uint8_t* faceMask = nullptr;   // per triangle; written for inserted ones: bit f where
+                                        // face f's rectangle is not empty
 };
 
 /// The eye grid's setup step (grid/eye_setup_kernel.inl).

@@ -240,12 +240,12 @@ bool LightGrid::binTriangles(std::uint64_t maxReferences, TaskScheduler& schedul
             // most of them empty, read in both passes of the sort (the loads of the first
             // check were its hot spot). Frames interleaved in one process, build at 2 threads:
             // courtyard -0.15 to -0.29 ms, the walkthrough's four lights at 1280x720 -0.58,
-            // Sponza -0.09; at 1 thread the courtyard -0.23.
+            // Sponza -0.09; at 1 thread the courtyard -0.23. A flagged face's rectangle is never
+            // empty (the kernel flags the faces it writes one for), so it is not checked again.
             const FaceRect* rects = rects_.data() + i * kMaxFaces;
             for (std::uint32_t m = faceMask_[i]; m != 0; m &= m - 1) {
                 const std::uint32_t f = std::uint32_t(__builtin_ctz(m));
                 const FaceRect& r = rects[f];
-                if (r.x0 > r.x1) continue;
                 const std::uint32_t y1 = r.y1 & ~std::uint32_t(FaceRect::kNarrowed);
                 const std::uint32_t face = f * perFace;
                 if (!(r.y1 & FaceRect::kNarrowed)) {
