@@ -70,6 +70,25 @@ struct GridCase {
     Light light;
 };
 
+// Long, thin open strips running away from a light at the origin, along its faces' depth and
+// across them diagonally (Sponza's cornices beside its gallery light), with a floor beneath.
+TestScene corniceScene() {
+    TestScene s;
+    s.name = "cornices";
+    // Eight strips around the light, each leaving it at 0.7 to 1 and running 8 away, sideways
+    // and down, so that it crosses its face's cells diagonally.
+    for (int k = 0; k < 8; ++k) {
+        const float a = 0.785398f * float(k), c = std::cos(a), sn = std::sin(a);
+        const glm::vec3 out(c, 0.0f, sn), side(-sn, 0.0f, c);
+        s.add(grid(0.7f * out + 0.6f * side + glm::vec3(0, 0.5f, 0),
+                   8.0f * out - 2.0f * side + glm::vec3(0, -1.5f, 0),
+                   glm::vec3(0, 0.9f, 0) + 0.2f * side, 4, 1),
+              false);
+    }
+    s.add(grid({-10.0f, -3.0f, -10.0f}, {20.0f, 0, 0}, {0, 0, 20.0f}, 4, 4), false);
+    return s;
+}
+
 std::vector<GridCase> gridCases() {
     std::vector<GridCase> out;
     out.push_back(
@@ -86,6 +105,7 @@ std::vector<GridCase> gridCases() {
     sphere.shape = AreaShape::kSphere;
     sphere.radius = 0.4f;
     out.push_back({generatedScene("room"), sphere});
+    out.push_back({corniceScene(), rectLight({0, 0, 0}, {0.3f, 0, 0}, {0, 0, 0.3f})});
     return out;
 }
 
@@ -158,6 +178,50 @@ TEST(SoftGrid, EveryPointOfAnInsertedTriangleIsListedWhereItsRaysLook) {
                                << " near-list points checked";
         EXPECT_GT(checked, 1000u) << c.scene.name;
     }
+}
+
+// The strips' bounding boxes span most of a face in every slice they cross, while they reach a
+// diagonal band of its cells: listed narrowed (grid/soft_face_cells.h), they hold a fraction of
+// their boxes' cells (the test above checks that every point is still listed where its rays
+// look). The boxes are computed here from the vertices by the documented mapping.
+TEST(SoftGrid, ALongThinTriangleIsListedInTheCellsItReachesNotItsBox) {
+    TestScene scene;
+    scene.name = "strip";
+    scene.add(grid({1.2f, 0.9f, 0.45f}, {9.0f, 0, 0}, {0, 0.04f, 0.03f}, 1, 1), false);
+    const TriangleInput in = scene.input();
+    constexpr std::uint32_t kRes = 64, kSlices = 4;
+    SerialScheduler serial;
+    SoftGrid g;
+    ASSERT_TRUE(g.build(in, detail::makeAreaLight(rectLight({0, 0, 0}, {0.3f, 0, 0}, {0, 0, 0.3f})),
+                        sceneBox(scene), kRes, kSlices, serial));
+    // Every vertex is on face +x (the largest light-frame coordinate is x), so each triangle's
+    // box there is its vertices' cell box, over the slices between its nearest and farthest.
+    const detail::SoftFace& face = g.face(0);
+    ASSERT_TRUE(face.active);
+    auto cellOf = [&](float c, std::uint32_t n) {
+        return std::clamp(int(std::floor(c)), 0, int(n) - 1);
+    };
+    std::uint64_t boxCells = 0;
+    for (std::uint32_t id = 0; id < in.count; ++id) {
+        int x0 = kRes, y0 = kRes, z0 = kSlices, x1 = -1, y1 = -1, z1 = -1;
+        for (int j = 0; j < 3; ++j) {
+            const glm::vec3 L = g.toFrame(in.positions[3 * id + j] - g.light().centre);
+            ASSERT_GT(L.x, std::max(std::fabs(L.y), std::fabs(L.z)));
+            const int x = cellOf((L.y / L.x + 1.0f) * 0.5f * kRes, kRes);
+            const int y = cellOf((L.z / L.x + 1.0f) * 0.5f * kRes, kRes);
+            const float depth =
+                (1.0f / face.wLo - 1.0f / L.x) / (1.0f / face.wLo - 1.0f / face.wHi);
+            const int z = cellOf(depth * kSlices, kSlices);
+            x0 = std::min(x0, x), x1 = std::max(x1, x);
+            y0 = std::min(y0, y), y1 = std::max(y1, y);
+            z0 = std::min(z0, z), z1 = std::max(z1, z);
+        }
+        boxCells += std::uint64_t(x1 - x0 + 1) * (y1 - y0 + 1) * (z1 - z0 + 1);
+    }
+    EXPECT_GT(boxCells, 2000u);
+    EXPECT_GT(g.references(), 0u);
+    EXPECT_LT(g.references() * 4, boxCells)
+        << g.references() << " references, boxes of " << boxCells << " cells";
 }
 
 // Margins of a double-precision segment test: how far the answer is from flipping.

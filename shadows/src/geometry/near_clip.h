@@ -14,21 +14,32 @@ struct ClippedPolygon {
     std::uint32_t count = 0;
 };
 
+/// One Sutherland-Hodgman step: the part of the convex polygon in[0, count) where depth (the z
+/// component) >= bound (keepAbove) or <= bound, into out (room for count + 1 vertices); returns
+/// its vertex count. A vertex made on the plane gets exactly the bound as its depth.
+inline std::uint32_t clipToDepthPlane(const glm::vec3* in, std::uint32_t count, float bound,
+                                      bool keepAbove, glm::vec3* out) {
+    std::uint32_t n = 0;
+    for (std::uint32_t i = 0; i < count; ++i) {
+        const glm::vec3& p = in[i];
+        const glm::vec3& q = in[i + 1 < count ? i + 1 : 0];
+        const bool pIn = keepAbove ? p.z >= bound : p.z <= bound;
+        const bool qIn = keepAbove ? q.z >= bound : q.z <= bound;
+        if (pIn) out[n++] = p;
+        if (pIn != qIn) {
+            const float s = (bound - p.z) / (q.z - p.z);
+            glm::vec3 x = p + s * (q - p);
+            x.z = bound;
+            out[n++] = x;
+        }
+    }
+    return n;
+}
+
 /// Sutherland-Hodgman against depth (the z component) >= near.
 inline ClippedPolygon clipToNear(const glm::vec3 (&tri)[3], float near) {
     ClippedPolygon out;
-    for (int i = 0; i < 3; ++i) {
-        const glm::vec3& p = tri[i];
-        const glm::vec3& q = tri[(i + 1) % 3];
-        const bool pIn = p.z >= near, qIn = q.z >= near;
-        if (pIn) out.v[out.count++] = p;
-        if (pIn != qIn) {
-            const float s = (near - p.z) / (q.z - p.z);
-            glm::vec3 x = p + s * (q - p);
-            x.z = near;
-            out.v[out.count++] = x;
-        }
-    }
+    out.count = clipToDepthPlane(tri, 3, near, true, out.v);
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include "geometry/hit_offset.h"
 #include "geometry/near_clip.h"
 #include "geometry/triangle_setup.h"
+#include "grid/soft_face_cells.h"
 
 namespace gnomon::detail {
 namespace {
@@ -19,6 +20,12 @@ constexpr float kBoundsGrowth = 1e-5f;
 // Depth bounds grow by this much in slice units (and relatively): the traversal maps the ray
 // with the same formula, and a triangle must be listed in every slice it reaches into.
 constexpr float kSliceGrowth = 1e-4f;
+
+// Boxes of at least this many cells are narrowed to the cells the triangle reaches into
+// (grid/soft_face_cells.h); smaller ones are listed whole. Narrowing every box of more than one
+// row took the courtyard's soft build from 8 to 16 ms (480x300, 2 threads) for 0.8 fewer tests
+// per ray; from 16 cells on, 9.5 ms and 6.8 tests (8.5 unnarrowed).
+constexpr std::uint32_t kNarrowedBoxCells = 16;
 
 // Triangles [chunkBegin(k), chunkBegin(k + 1)) form chunk k: a fixed split (not one per
 // worker), so the per-chunk depth bounds reduce to the same values for any worker count.
@@ -234,17 +241,40 @@ bool SoftGrid::build(const TriangleInput& input, const AreaLight& light, const B
         }
     });
 
-    const bool fits = bins_.build(refCount_, kFaces * cellsPerFace(), maxReferences, scheduler,
-                                  [&](std::size_t i, auto&& sink) {
-                                      const FaceBox* fb = boxes_.data() + i * kFaces;
-                                      for (std::uint32_t f = 0; f < kFaces; ++f) {
-                                          const FaceBox& r = fb[f];
-                                          if (r.x0 > r.x1) continue;
-                                          for (std::uint32_t z = r.z0; z <= r.z1; ++z)
-                                              for (std::uint32_t y = r.y0; y <= r.y1; ++y)
-                                                  sink(cellIndex(f, r.x0, y, z), r.x1 - r.x0 + 1u);
-                                      }
-                                  });
+    // refCount_ counts the boxes, a bound on the narrowed rows (grid/soft_face_cells.h), which
+    // are recomputed from the vertices each time the sort asks: storing them per slice would
+    // take up to 64 boxes per face and triangle.
+    auto cells = [&](std::size_t i, auto&& sink) {
+        const FaceBox* fb = boxes_.data() + i * kFaces;
+        glm::vec3 L[3];
+        bool framed = false;
+        for (std::uint32_t f = 0; f < kFaces; ++f) {
+            const FaceBox& r = fb[f];
+            if (r.x0 > r.x1) continue;
+            const std::uint32_t boxCells =
+                (r.x1 - r.x0 + 1u) * (r.y1 - r.y0 + 1u) * (r.z1 - r.z0 + 1u);
+            if (boxCells < kNarrowedBoxCells || (r.y0 == r.y1 && r.z0 == r.z1)) {
+                for (std::uint32_t z = r.z0; z <= r.z1; ++z)
+                    for (std::uint32_t y = r.y0; y <= r.y1; ++y)
+                        sink(cellIndex(f, r.x0, y, z), r.x1 - r.x0 + 1u);
+                continue;
+            }
+            if (!framed) {
+                const glm::vec3* v = input.positions + 3 * i;
+                for (int j = 0; j < 3; ++j)
+                    L[j] = toFrame(v[j] - c);
+                framed = true;
+            }
+            const glm::vec3 fc[3] = {faceCoords(f, L[0]), faceCoords(f, L[1]), faceCoords(f, L[2])};
+            const SoftFace& face = faces_[f];
+            softFaceCells(clipToNear(fc, nearHalf), {face.invLo, face.zScale, sl},
+                          {r.x0, r.y0, r.x1, r.y1, r.z0, r.z1}, res, kBoundsGrowth,
+                          [&](std::uint32_t z, std::uint32_t y, std::uint32_t x0,
+                              std::uint32_t x1) { sink(cellIndex(f, x0, y, z), x1 - x0 + 1u); });
+        }
+    };
+    const bool fits =
+        bins_.build(refCount_, kFaces * cellsPerFace(), maxReferences, scheduler, cells);
     if (!fits) return false;
 
     // The near list and the count of inserted triangles, in id order.

@@ -10,8 +10,10 @@
 // Every point of the light lies inside the cube of half-size nearHalf() around the centre (the
 // near region). The faces hold the parts of the triangles outside it (clipped to the near
 // plane w >= nearHalf, paper 4); triangles that reach into it are also on the near list, which
-// every ray tests. Closed meshes leave out the triangles that every point of the light sees
-// from the front (front-face culling generalised to an area, paper 5.3); two-sided and
+// every ray tests. A triangle is listed in the cells of each slice that its part between the
+// slice's depths reaches into, row by row (grid/soft_face_cells.h), not in its bounding box
+// over every slice it spans. Closed meshes leave out the triangles that every point of the light
+// sees from the front (front-face culling generalised to an area, paper 5.3); two-sided and
 // alpha-tested triangles are kept.
 
 #include <cstdint>
