@@ -277,6 +277,19 @@ bool SoftGrid::build(const TriangleInput& input, const AreaLight& light, const B
         bins_.build(refCount_, kFaces * cellsPerFace(), maxReferences, scheduler, cells);
     if (!fits) return false;
 
+    const std::uint32_t cellCount = kFaces * cellsPerFace();
+    occupied_.resize((std::size_t(cellCount) + 63) / 64);
+    scheduler.parallelFor(occupied_.size(), 256, [&](std::size_t b, std::size_t e, std::uint32_t) {
+        for (std::size_t w = b; w < e; ++w) {
+            std::uint64_t bits = 0;
+            const std::uint32_t first = std::uint32_t(w * 64);
+            const std::uint32_t count = std::min<std::uint32_t>(64, cellCount - first);
+            for (std::uint32_t k = 0; k < count; ++k)
+                bits |= std::uint64_t(!bins_.cell(first + k).empty()) << k;
+            occupied_[w] = bits;
+        }
+    });
+
     // The near list and the count of inserted triangles, in id order.
     near_.clear();
     inserted_ = 0;
@@ -298,7 +311,7 @@ std::size_t SoftGrid::memoryBytes() const {
     return setup_.capacity() * sizeof(SoftTriangle) + boxes_.capacity() * sizeof(FaceBox) +
            nearFlag_.capacity() + refCount_.capacity() * sizeof(std::uint32_t) +
            chunks_.capacity() * sizeof(ChunkBounds) + near_.capacity() * sizeof(std::uint32_t) +
-           bins_.memoryBytes();
+           occupied_.capacity() * sizeof(std::uint64_t) + bins_.memoryBytes();
 }
 
 }  // namespace gnomon::detail

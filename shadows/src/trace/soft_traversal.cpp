@@ -285,8 +285,8 @@ void traceSoftPacket(const SoftGrid& grid, const TriangleInput& in, std::uint32_
                     ++scratch.steps;
                     const std::uint32_t cell =
                         grid.cellIndex(f, std::uint32_t(x), std::uint32_t(y), std::uint32_t(z));
+                    if (!grid.cellOccupied(cell)) return true;  // most cells: nothing to remember
                     const std::span<const std::uint32_t> list = grid.cellTriangles(cell);
-                    if (list.empty()) return true;  // most cells: nothing to remember
                     SoftScratch::MailSlot& slot =
                         scratch.cellbox[cell & (SoftScratch::kCellSlots - 1)];
                     if (slot.id != cell || slot.stamp != stamp) {
