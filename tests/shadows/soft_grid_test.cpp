@@ -266,7 +266,11 @@ TEST(SoftTraversal, AnyHitMatchesADoublePrecisionSegmentTest) {
         const AreaLight light = detail::makeAreaLight(c.light);
         g.build(in, light, box, 17, 4, serial);
         detail::SoftScratch scratch;
-        std::size_t compared = 0, ties = 0, blocked = 0, wrong = 0;
+        std::size_t compared = 0, ties = 0, blocked = 0, wrong = 0, wrongFirst = 0;
+        std::size_t namedWrong = 0;
+        // Triangles tested before the walk, as the tile pass passes the previous pixel's
+        // blockers: the last packet's, and one at random.
+        std::vector<std::uint32_t> testFirst;
         for (int r = 0; r < 3000; ++r) {
             const glm::vec3 x =
                 box.min + glm::vec3(u01(rng), u01(rng), u01(rng)) * (box.max - box.min);
@@ -279,10 +283,15 @@ TEST(SoftTraversal, AnyHitMatchesADoublePrecisionSegmentTest) {
                 const glm::vec3 s = sampler.sample(k);
                 p.add(s, g.toFrame(s));
             }
+            detail::SoftPacket q = p;
+            testFirst.push_back(std::uint32_t(rng() % in.count));
             detail::traceSoftPacket(g, in, kNoTriangle, p, scratch, nullptr);
+            detail::traceSoftPacket(g, in, kNoTriangle, q, scratch, nullptr, nullptr, testFirst);
+            testFirst.clear();
             for (std::uint32_t k = 0; k < 4; ++k) {
-                const SegmentTruth t =
-                    segmentTruth(in, glm::dvec3(light.centre + p.s[k]), glm::dvec3(x));
+                if (p.occluded[k]) testFirst.push_back(p.blocker[k]);
+                const glm::dvec3 from(light.centre + p.s[k]);
+                const SegmentTruth t = segmentTruth(in, from, glm::dvec3(x));
                 if (t.tie) {
                     ++ties;
                     continue;
@@ -290,10 +299,22 @@ TEST(SoftTraversal, AnyHitMatchesADoublePrecisionSegmentTest) {
                 ++compared;
                 blocked += t.blocked;
                 wrong += t.blocked != (p.occluded[k] != 0);
+                wrongFirst += t.blocked != (q.occluded[k] != 0);
+                // The blocker named blocks the segment by itself.
+                for (const detail::SoftPacket* a : {&p, &q}) {
+                    if (!a->occluded[k]) continue;
+                    TriangleInput one;
+                    one.positions = in.positions + 3 * std::size_t(a->blocker[k]);
+                    one.count = 1;
+                    const SegmentTruth b = segmentTruth(one, from, glm::dvec3(x));
+                    namedWrong += !b.blocked && !b.tie;
+                }
             }
         }
         EXPECT_EQ(wrong, 0u) << c.scene.name << ": " << compared << " segments (" << blocked
                              << " blocked), " << ties << " ties";
+        EXPECT_EQ(wrongFirst, 0u) << c.scene.name << ", with triangles tested first";
+        EXPECT_EQ(namedWrong, 0u) << c.scene.name << ": blockers that do not block";
         EXPECT_GT(blocked, compared / 20) << c.scene.name << ": too few blocked segments";
         EXPECT_LT(ties, compared / 50) << c.scene.name;
     }

@@ -43,6 +43,11 @@ void traceSoftTile(const TileFrame& frame, const TileRect& rect, TileScratch& s,
     std::uint8_t* mask = frame.output->masks ? frame.output->masks + l * imagePixels : nullptr;
     SoftPacket packet;
     const QueryRecorder rec(frame, rect, stride, l);  // query kind
+    // The distinct triangles that blocked the previous pixel's rays, tested first for the next
+    // one's (an occluder cache): in an umbra they block every ray before its walk begins.
+    constexpr std::uint32_t kCached = 4;
+    std::uint32_t cached[kCached], cachedCount = 0;
+    std::uint32_t found[kCached], foundCount = 0;
 
     for (std::uint32_t y = 0; y < rect.y1 - rect.y0; ++y) {
         for (std::uint32_t x = 0; x < rect.x1 - rect.x0; ++x) {
@@ -79,14 +84,19 @@ void traceSoftTile(const TileFrame& frame, const TileRect& rect, TileScratch& s,
                 const AreaSampler sampler(light, strata,
                                           pixelScramble(rect.x0 + x, rect.y0 + y, soft.seed), q0);
                 packet.count = 0;
+                foundCount = 0;
                 auto flush = [&] {
                     traceSoftPacket(grid, in, s.tri[p], packet, s.soft, inputs.regular,
-                                    inputs.regularFace);
+                                    inputs.regularFace, {cached, cachedCount});
                     for (std::uint32_t k = 0; k < packet.count; ++k) {
                         if (!packet.occluded[k]) {
                             ++visible;
                             continue;
                         }
+                        const std::uint32_t id = packet.blocker[k];
+                        if (foundCount < kCached &&
+                            std::find(found, found + foundCount, id) == found + foundCount)
+                            found[foundCount++] = id;
                         const float t = std::clamp(packet.blockedAt[k], 0.0f, 1.0f);
                         penumbra += size * (1.0f - t) / std::fmax(t, 1e-3f);
                         ++blocked;
@@ -101,6 +111,8 @@ void traceSoftTile(const TileFrame& frame, const TileRect& rect, TileScratch& s,
                     if (packet.count == SoftPacket::kWidth) flush();
                 }
                 if (packet.count > 0) flush();
+                std::copy_n(found, foundCount, cached);
+                cachedCount = foundCount;
             }
             // round(255 visible / n), halves up, in integers.
             const std::uint8_t value = std::uint8_t((510u * visible + n) / (2u * n));

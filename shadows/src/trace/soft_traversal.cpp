@@ -123,6 +123,7 @@ void testTriangle(const SoftGrid& grid, const TriangleInput& in, std::uint32_t i
         if (hasAlpha(in, id) && !alphaSolidAt(in, id, e[0][k], e[1][k], e[2][k])) continue;
         p.occluded[k] = -1;
         p.blockedAt[k] = fs[k] / (fs[k] - fo);
+        p.blocker[k] = id;
         --active;
     }
 }
@@ -195,7 +196,7 @@ void SoftPacket::add(const glm::vec3& sample, const glm::vec3& sampleL) {
 
 void traceSoftPacket(const SoftGrid& grid, const TriangleInput& in, std::uint32_t exclude,
                      SoftPacket& p, SoftScratch& scratch, const RegularGridCount* regular,
-                     const RegularGridCount* regularFace) {
+                     const RegularGridCount* regularFace, std::span<const std::uint32_t> testFirst) {
     const std::uint32_t stamp = scratch.nextStamp();
     std::uint32_t active = p.count;
     for (std::uint32_t k = p.count; k < SoftPacket::kWidth; ++k) {
@@ -212,6 +213,10 @@ void traceSoftPacket(const SoftGrid& grid, const TriangleInput& in, std::uint32_
         slot = {id, stamp};
         testTriangle(grid, in, id, p, active, scratch);
     };
+    for (std::uint32_t id : testFirst) {
+        if (active == 0) break;
+        visit(id);
+    }
     if (regular) {
         const glm::vec3 c = grid.light().centre;
         for (std::uint32_t k = 0; k < p.count; ++k) {

@@ -16,6 +16,7 @@
 // 71 cells per ray where the rays themselves cross 8 (courtyard, 1 m rect light).
 
 #include <cstdint>
+#include <span>
 
 #include <glm/vec3.hpp>
 
@@ -75,15 +76,20 @@ struct SoftPacket {
     alignas(16) std::int32_t occluded[kWidth];
     /// Where a blocked ray was blocked: the fraction of the way from its sample to o.
     float blockedAt[kWidth];
+    /// The triangle that blocked it.
+    std::uint32_t blocker[kWidth];
 
     void add(const glm::vec3& sample, const glm::vec3& sampleL);
 };
 
 /// Any-hit for every ray of the packet against the grid's triangles other than `exclude`
-/// (alpha-masked triangles are holes where their mask says so); sets occluded[]. With
-/// `regular` (and `regularFace`), also counts the rays' cells in those grids.
+/// (alpha-masked triangles are holes where their mask says so); sets occluded[]. The triangles
+/// `testFirst` (listed in the grid, or not: they are tested all the same) are tested before the
+/// walk: the blockers of the previous pixel, which block most rays of the next one in an
+/// umbra. With `regular` (and `regularFace`), also counts the rays' cells in those grids.
 void traceSoftPacket(const SoftGrid& grid, const TriangleInput& triangles, std::uint32_t exclude,
                      SoftPacket& packet, SoftScratch& scratch, const RegularGridCount* regular,
-                     const RegularGridCount* regularFace = nullptr);
+                     const RegularGridCount* regularFace = nullptr,
+                     std::span<const std::uint32_t> testFirst = {});
 
 }  // namespace gnomon::detail
