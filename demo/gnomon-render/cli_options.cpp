@@ -199,7 +199,8 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
                    withDefault("cells per face edge of area-light soft-shadow grids, 1..4096",
                                defaults.softGridResolution));
     app.add_option("--soft-slices", raw.softSlices,
-                   withDefault("depth slices of area-light soft-shadow grids, 1..64",
+                   withDefault("fewest depth slices of area-light soft-shadow grids, 1..64 "
+                               "(more, up to 16, where the casters reach deep)",
                                defaults.softGridSlices));
     app.add_option("--soft-seed", raw.softSeed, "soft-shadow sample scramble seed (default 0)");
     app.add_flag("--denoise", raw.denoise,

@@ -224,6 +224,35 @@ TEST(SoftGrid, ALongThinTriangleIsListedInTheCellsItReachesNotItsBox) {
         << g.references() << " references, boxes of " << boxCells << " cells";
 }
 
+// Slices are uniform in 1 / w, so a face's last one spans [w, w (1 + (wHi / wLo - 1) / n)] in
+// depth; the grid doubles its slices from the fewest asked until that is at most 4x, up to 16.
+TEST(SoftGrid, DeepFacesGetMoreSlicesShallowOnesTheFewestAsked) {
+    auto twoQuads = [](float nearDepth, float farDepth) {
+        TestScene s;
+        s.name = "quads";
+        s.add(grid({nearDepth, -0.2f, -0.2f}, {0, 0.4f, 0}, {0, 0, 0.4f}, 1, 1), false);
+        s.add(grid({farDepth, -0.2f, -0.2f}, {0, 0.4f, 0}, {0, 0, 0.4f}, 1, 1), false);
+        return s;
+    };
+    const AreaLight light = detail::makeAreaLight(rectLight({0, 0, 0}, {0.1f, 0, 0}, {0, 0, 0.1f}));
+    SerialScheduler serial;
+    struct Case {
+        float nearDepth, farDepth;
+        std::uint32_t fewest, expected;
+    };
+    // Depth ratios 2 (1.25 with 4 slices), 10 (3.25 with 4), 13.5 (4.125 with 4, 2.56 with 8),
+    // 40 (3.44 with 16, the most), and the fewest asked above what depth needs.
+    for (const Case& c : {Case{1, 2, 4, 4}, Case{1, 10, 4, 4}, Case{1, 13.5f, 4, 8},
+                          Case{1, 40, 4, 16}, Case{1, 40, 2, 16}, Case{1, 2, 32, 32}}) {
+        const TestScene scene = twoQuads(c.nearDepth, c.farDepth);
+        SoftGrid g;
+        ASSERT_TRUE(g.build(scene.input(), light, sceneBox(scene), 16, c.fewest, serial));
+        EXPECT_EQ(g.slices(), c.expected)
+            << "casters at " << c.nearDepth << " and " << c.farDepth << ", fewest " << c.fewest;
+        EXPECT_EQ(g.cellsPerFace(), 16u * 16u * c.expected);
+    }
+}
+
 // Margins of a double-precision segment test: how far the answer is from flipping.
 struct SegmentTruth {
     bool blocked = false;

@@ -74,11 +74,10 @@ struct Options {
     std::uint32_t softSamples = 8;
     /// Cells per edge of each face of an area light's 3D perspective grid (paper: 200).
     std::uint32_t softGridResolution = 200;
-    /// Depth slices of each face, spaced uniformly in 1/distance, in [1, 64]. The paper used 4;
-    /// 8 measured as fast on the courtyard and the bunny and 1.45x as fast on Sponza, whose
-    /// last of 4 slices held the whole nave (480x300, 1 thread, interleaved runs; 16: Sponza
-    /// 1.1x faster again, the courtyard 1.24x slower).
-    std::uint32_t softGridSlices = 8;
+    /// The fewest depth slices of each face, spaced uniformly in 1/distance, in [1, 64] (paper:
+    /// 4). A light whose casters reach far deeper than its nearest gets more, up to 16, so
+    /// that no face's last slice spans more than 4x in depth (Sponza's light: 16).
+    std::uint32_t softGridSlices = 4;
     /// Seed of the per-pixel sample scramble; the same seed gives the same noise every frame.
     std::uint32_t softSeed = 0;
     /// Edge-aware spatial filter of the visible fraction, guided by depth and normal.

@@ -27,6 +27,27 @@ constexpr float kSliceGrowth = 1e-4f;
 // per ray; from 16 cells on, 9.5 ms and 6.8 tests (8.5 unnarrowed).
 constexpr std::uint32_t kNarrowedBoxCells = 16;
 
+// Slices are uniform in 1 / w, so the last of a face's n slices spans the depths [w, w (1 + (wHi
+// / wLo - 1) / n)]: the nave of Sponza's soft benchmark (wHi / wLo = 47) fell into the last of
+// 4 slices, and its cells listed the arcades and the floor all along their frusta. The grid
+// takes more slices, doubling, until that ratio is at most kLastSliceDepthRatio, up to
+// kMostAdaptedSlices. Shadow time, 1 thread, runs interleaved: Sponza (480x300) 0.85x with
+// 16 slices against 8, and 1.11x with 32 against 16; the courtyard (ratio 6, 1920x1200) 1.11x
+// with 8 against 4; the bunny (ratio 1.3) within 3% from 4 to 8. A ratio of 4 puts the
+// courtyard and the bunny on the paper's 4 slices and Sponza on 16.
+constexpr float kLastSliceDepthRatio = 4.0f;
+constexpr std::uint32_t kMostAdaptedSlices = 16;
+
+std::uint32_t adaptedSlices(std::uint32_t fewest, const SoftFace (&faces)[SoftGrid::kFaces]) {
+    float deepest = 1.0f;
+    for (const SoftFace& f : faces)
+        if (f.active) deepest = std::fmax(deepest, f.wHi / f.wLo);
+    std::uint32_t n = fewest;
+    while (n < kMostAdaptedSlices && 1.0f + (deepest - 1.0f) / float(n) > kLastSliceDepthRatio)
+        n = std::min(2 * n, kMostAdaptedSlices);
+    return n;
+}
+
 // Triangles [chunkBegin(k), chunkBegin(k + 1)) form chunk k: a fixed split (not one per
 // worker), so the per-chunk depth bounds reduce to the same values for any worker count.
 std::size_t chunkBegin(std::size_t k, std::size_t n) {
@@ -216,8 +237,10 @@ bool SoftGrid::build(const TriangleInput& input, const AreaLight& light, const B
         face.wLo = lo;
         face.wHi = hi;
         face.invLo = 1.0f / lo;
-        face.zScale = float(slices_) / (1.0f / lo - 1.0f / hi);
     }
+    slices_ = adaptedSlices(slices_, faces_);
+    for (SoftFace& face : faces_)
+        if (face.active) face.zScale = float(slices_) / (1.0f / face.wLo - 1.0f / face.wHi);
     for (const ChunkBounds& cb : chunks_)
         casterBox_.extend(cb.box);
 
