@@ -253,6 +253,24 @@ TEST(SoftGrid, DeepFacesGetMoreSlicesShallowOnesTheFewestAsked) {
     }
 }
 
+// The slices added for depth multiply the references of triangles that run along the depth; a
+// grid over the budget with them is built with the fewest asked instead, if that fits.
+TEST(SoftGrid, OverTheBudgetWithAddedSlicesItFallsBackToTheFewestAsked) {
+    const TestScene scene = corniceScene();
+    const TriangleInput in = scene.input();
+    const AreaLight light = detail::makeAreaLight(rectLight({0, 0, 0}, {0.3f, 0, 0}, {0, 0, 0.3f}));
+    SerialScheduler serial;
+    SoftGrid deep, fewest, none;
+    ASSERT_TRUE(deep.build(in, light, sceneBox(scene), 32, 2, serial));
+    ASSERT_GT(deep.slices(), 2u);
+    // The budget counts the cells' references (the near list is not binned).
+    const std::uint64_t deepRefs = deep.references() - deep.nearTriangles().size();
+    ASSERT_TRUE(fewest.build(in, light, sceneBox(scene), 32, 2, serial, deepRefs - 1));
+    EXPECT_EQ(fewest.slices(), 2u);
+    EXPECT_LT(fewest.references() - fewest.nearTriangles().size(), deepRefs);
+    EXPECT_FALSE(none.build(in, light, sceneBox(scene), 32, 2, serial, 10));
+}
+
 // Margins of a double-precision segment test: how far the answer is from flipping.
 struct SegmentTruth {
     bool blocked = false;

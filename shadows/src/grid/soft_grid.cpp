@@ -238,11 +238,24 @@ bool SoftGrid::build(const TriangleInput& input, const AreaLight& light, const B
         face.wHi = hi;
         face.invLo = 1.0f / lo;
     }
-    slices_ = adaptedSlices(slices_, faces_);
-    for (SoftFace& face : faces_)
-        if (face.active) face.zScale = float(slices_) / (1.0f / face.wLo - 1.0f / face.wHi);
     for (const ChunkBounds& cb : chunks_)
         casterBox_.extend(cb.box);
+    const std::uint32_t fewest = slices_;
+    if (binInSlices(input, adaptedSlices(fewest, faces_), maxReferences, scheduler)) return true;
+    // Over the budget with the slices added for depth: the grid the caller asked for, if that
+    // fits, rather than no grid.
+    return slices_ != fewest && binInSlices(input, fewest, maxReferences, scheduler);
+}
+
+bool SoftGrid::binInSlices(const TriangleInput& input, std::uint32_t slices,
+                           std::uint64_t maxReferences, TaskScheduler& scheduler) {
+    slices_ = slices;
+    for (SoftFace& face : faces_)
+        if (face.active) face.zScale = float(slices_) / (1.0f / face.wLo - 1.0f / face.wHi);
+    const std::size_t n = input.count;
+    const std::uint32_t res = resolution_;
+    const float nearHalf = nearHalf_;
+    const glm::vec3 c = light_.centre;
 
     // Pass 2: slice ranges and reference counts.
     const std::uint32_t sl = slices_;

@@ -116,6 +116,10 @@ public:
     std::size_t memoryBytes() const;
 
 private:
+    // Pass 2 and the sort at `slices` depth slices; false when over maxReferences.
+    bool binInSlices(const TriangleInput& triangles, std::uint32_t slices,
+                     std::uint64_t maxReferences, TaskScheduler& scheduler);
+
     // Per triangle and face: the cell box (x0 > x1 when the face is not touched) and the depth
     // range of the part beyond the near plane.
     struct FaceBox {
