@@ -224,8 +224,9 @@ TEST(SoftGrid, ALongThinTriangleIsListedInTheCellsItReachesNotItsBox) {
         << g.references() << " references, boxes of " << boxCells << " cells";
 }
 
-// Slices are uniform in 1 / w, so a face's last one spans [w, w (1 + (wHi / wLo - 1) / n)] in
-// depth; the grid doubles its slices from the fewest asked until that is at most 4x, up to 16.
+// Slices are uniform in 1 / w, so a face's last one spans [w, w (1 + (W / wLo - 1) / n)] in
+// depth up to W, where the farthest-starting caster begins; the grid doubles its slices from the
+// fewest asked until that is at most 4x, up to 16.
 TEST(SoftGrid, DeepFacesGetMoreSlicesShallowOnesTheFewestAsked) {
     auto twoQuads = [](float nearDepth, float farDepth) {
         TestScene s;
@@ -251,6 +252,16 @@ TEST(SoftGrid, DeepFacesGetMoreSlicesShallowOnesTheFewestAsked) {
             << "casters at " << c.nearDepth << " and " << c.farDepth << ", fewest " << c.fewest;
         EXPECT_EQ(g.cellsPerFace(), 16u * 16u * c.expected);
     }
+    // What counts is where the farthest caster begins: a floor running from depth 1 to 40 lies
+    // in every slice whatever their number, so it keeps the fewest.
+    TestScene floor;
+    floor.name = "floor";
+    floor.add(grid({1.0f, -0.2f, -0.2f}, {39.0f, 0, 0}, {0, 0, 0.4f}, 1, 1), false);
+    floor.add(grid({1.0f, -0.2f, -0.2f}, {0, 0.4f, 0}, {0, 0, 0.4f}, 1, 1), false);
+    SoftGrid g;
+    ASSERT_TRUE(g.build(floor.input(), light, sceneBox(floor), 16, 4, serial));
+    EXPECT_EQ(g.slices(), 4u);
+    EXPECT_GT(g.face(0).wHi, 30.0f * g.face(0).wLo);
 }
 
 // The slices added for depth multiply the references of triangles that run along the depth; a

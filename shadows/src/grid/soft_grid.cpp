@@ -27,21 +27,24 @@ constexpr float kSliceGrowth = 1e-4f;
 // per ray; from 16 cells on, 9.5 ms and 6.8 tests (8.5 unnarrowed).
 constexpr std::uint32_t kNarrowedBoxCells = 16;
 
-// Slices are uniform in 1 / w, so the last of a face's n slices spans the depths [w, w (1 + (wHi
-// / wLo - 1) / n)]: the nave of Sponza's soft benchmark (wHi / wLo = 47) fell into the last of
-// 4 slices, and its cells listed the arcades and the floor all along their frusta. The grid
-// takes more slices, doubling, until that ratio is at most kLastSliceDepthRatio, up to
-// kMostAdaptedSlices. Shadow time, 1 thread, runs interleaved: Sponza (480x300) 0.85x with
-// 16 slices against 8, and 1.11x with 32 against 16; the courtyard (ratio 6, 1920x1200) 1.11x
-// with 8 against 4; the bunny (ratio 1.3) within 3% from 4 to 8. A ratio of 4 puts the
-// courtyard and the bunny on the paper's 4 slices and Sponza on 16.
+// Slices are uniform in 1 / w, so the last of a face's n slices spans the depths [w, w (1 + (W
+// / wLo - 1) / n)] up to W: the nave of Sponza's soft benchmark (casters starting as far as 47
+// wLo) fell into the last of 4 slices, and its cells listed the arcades and the floor all along
+// their frusta. The grid takes more slices, doubling, until that ratio is at most
+// kLastSliceDepthRatio, up to kMostAdaptedSlices. W is where the farthest-starting caster
+// begins, not wHi: one long receiver (the bench's ground quad under the bunny, reaching 20x
+// deeper than the bunny) lies in every slice whatever their number, and 16 slices made the
+// bench's bunnies 1.3-1.55x slower. Shadow time, 1 thread, runs interleaved: Sponza (480x300)
+// 0.85x with 16 slices against 8, and 1.11x with 32 against 16; the courtyard (ratio 6,
+// 1920x1200) 1.11x with 8 against 4; the bunny alone (ratio 1.3) within 3% from 4 to 8. A ratio
+// of 4 puts the courtyard and the bunnies on the paper's 4 slices and Sponza on 16.
 constexpr float kLastSliceDepthRatio = 4.0f;
 constexpr std::uint32_t kMostAdaptedSlices = 16;
 
 std::uint32_t adaptedSlices(std::uint32_t fewest, const SoftFace (&faces)[SoftGrid::kFaces]) {
     float deepest = 1.0f;
     for (const SoftFace& f : faces)
-        if (f.active) deepest = std::fmax(deepest, f.wHi / f.wLo);
+        if (f.active) deepest = std::fmax(deepest, f.wStart / f.wLo);
     std::uint32_t n = fewest;
     while (n < kMostAdaptedSlices && 1.0f + (deepest - 1.0f) / float(n) > kLastSliceDepthRatio)
         n = std::min(2 * n, kMostAdaptedSlices);
@@ -132,6 +135,7 @@ bool SoftGrid::build(const TriangleInput& input, const AreaLight& light, const B
             for (std::uint32_t f = 0; f < kFaces; ++f) {
                 cb.wMin[f] = INFINITY;
                 cb.wMax[f] = -INFINITY;
+                cb.wStart[f] = -INFINITY;
             }
             cb.box = Box{};
             for (std::size_t i = chunkBegin(k, n); i < chunkBegin(k + 1, n); ++i) {
@@ -200,6 +204,7 @@ bool SoftGrid::build(const TriangleInput& input, const AreaLight& light, const B
                              wMin,
                              wMax};
                     cb.wMin[f] = std::fmin(cb.wMin[f], wMin);
+                    cb.wStart[f] = std::fmax(cb.wStart[f], wMin);
                     cb.wMax[f] = std::fmax(cb.wMax[f], wMax);
                     inserted = true;
                 }
@@ -221,10 +226,11 @@ bool SoftGrid::build(const TriangleInput& input, const AreaLight& light, const B
     // Per-face depth range (min and max do not depend on the order of reduction).
     casterBox_ = Box{};
     for (std::uint32_t f = 0; f < kFaces; ++f) {
-        float lo = INFINITY, hi = -INFINITY;
+        float lo = INFINITY, hi = -INFINITY, start = -INFINITY;
         for (const ChunkBounds& cb : chunks_) {
             lo = std::fmin(lo, cb.wMin[f]);
             hi = std::fmax(hi, cb.wMax[f]);
+            start = std::fmax(start, cb.wStart[f]);
         }
         SoftFace& face = faces_[f];
         face.active = lo <= hi;
@@ -236,6 +242,7 @@ bool SoftGrid::build(const TriangleInput& input, const AreaLight& light, const B
         hi = std::fmax(hi, lo * (1.0f + 1e-4f));
         face.wLo = lo;
         face.wHi = hi;
+        face.wStart = std::clamp(start, lo, hi);
         face.invLo = 1.0f / lo;
     }
     for (const ChunkBounds& cb : chunks_)

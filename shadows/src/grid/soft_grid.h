@@ -54,6 +54,7 @@ struct SoftFace {
     bool active = false;  ///< holds at least one triangle
     float wLo = 1.0f;     ///< nearest caster depth (>= nearHalf)
     float wHi = 1.0f;     ///< farthest useful depth (casters beyond every receiver are dropped)
+    float wStart = 1.0f;  ///< depth where the farthest-starting caster begins (<= wHi)
     float invLo = 1.0f;   ///< 1 / wLo
     float zScale = 1.0f;  ///< slices / (1 / wLo - 1 / wHi): slice coordinate = (invLo - 1/w) zScale
 };
@@ -128,7 +129,7 @@ private:
         float wMin, wMax;
     };
     struct ChunkBounds {
-        float wMin[kFaces], wMax[kFaces];
+        float wMin[kFaces], wMax[kFaces], wStart[kFaces];
         Box box;
     };
 
