@@ -134,7 +134,12 @@ void gridText(const gnomon::Light& light, const gnomon::Options& o, const gnomon
     if (o.shadows == gnomon::ShadowMode::kOff) {
         std::snprintf(out, n, "-");
     } else if (o.shadows == gnomon::ShadowMode::kSoft && isArea(light)) {
-        std::snprintf(out, n, "%u^2 x %u", o.softGridResolution, o.softGridSlices);
+        // The slices built: more than asked where the light's casters reach deep.
+        const std::uint64_t perSlice = 6ull * o.softGridResolution * o.softGridResolution;
+        const std::uint32_t slices = ls && ls->cells > 0 && perSlice > 0
+                                         ? std::uint32_t(ls->cells / perSlice)
+                                         : o.softGridSlices;
+        std::snprintf(out, n, "%u^2 x %u", o.softGridResolution, slices);
     } else if (light.type == gnomon::LightType::kSpot) {
         std::snprintf(out, n, "%u^2", built ? ls->resolution : o.spotResolution);
     } else if (light.type == gnomon::LightType::kDirectional) {
