@@ -327,7 +327,13 @@ TEST(SoftTraversal, AnyHitMatchesADoublePrecisionSegmentTest) {
         std::size_t compared = 0, ties = 0, blocked = 0, wrong = 0, wrongFirst = 0;
         std::size_t namedWrong = 0;
         // Triangles tested before the walk, as the tile pass passes the previous pixel's
-        // blockers: the last packet's, and one at random.
+        // blockers: the last packet's, and one of the grid's at random (only listed triangles
+        // have a setup).
+        std::vector<std::uint32_t> listed(g.nearTriangles().begin(), g.nearTriangles().end());
+        for (std::uint32_t cell = 0; cell < SoftGrid::kFaces * g.cellsPerFace(); ++cell)
+            for (std::uint32_t id : g.cellTriangles(cell))
+                listed.push_back(id);
+        ASSERT_FALSE(listed.empty()) << c.scene.name;
         std::vector<std::uint32_t> testFirst;
         for (int r = 0; r < 3000; ++r) {
             const glm::vec3 x =
@@ -342,7 +348,7 @@ TEST(SoftTraversal, AnyHitMatchesADoublePrecisionSegmentTest) {
                 p.add(s, g.toFrame(s));
             }
             detail::SoftPacket q = p;
-            testFirst.push_back(std::uint32_t(rng() % in.count));
+            testFirst.push_back(listed[rng() % listed.size()]);
             detail::traceSoftPacket(g, in, kNoTriangle, p, scratch, nullptr);
             detail::traceSoftPacket(g, in, kNoTriangle, q, scratch, nullptr, nullptr, testFirst);
             testFirst.clear();

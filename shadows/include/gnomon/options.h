@@ -75,7 +75,7 @@ struct Options {
     /// Cells per edge of each face of an area light's 3D perspective grid (paper: 200).
     std::uint32_t softGridResolution = 200;
     /// The fewest depth slices of each face, spaced uniformly in 1/distance, in [1, 64] (paper:
-    /// 4). A light whose casters reach far deeper than its nearest gets more, up to 16, so
+    /// 4). A light whose casters begin far deeper than its nearest gets more, up to 16, so
     /// that no face's last slice spans more than 4x in depth (Sponza's light: 16).
     std::uint32_t softGridSlices = 4;
     /// Seed of the per-pixel sample scramble; the same seed gives the same noise every frame.

@@ -65,8 +65,9 @@ public:
 
     /// Rebuilds the grid of `light` (hasArea) over the frame's triangles. Casters farther along
     /// a face than every receiver in `receivers` are left out. `resolution` in [1, 4096] cells
-    /// per face edge; `slices` in [1, 64] is the fewest depth slices: a light whose faces reach
-    /// deep (farthest caster over nearest) gets more, up to 16, read back by slices().
+    /// per face edge; `slices` in [1, 64] is the fewest depth slices: a light whose casters
+    /// begin far deeper than its nearest one (SoftFace::wStart over wLo) gets more, up to 16,
+    /// read back by slices().
     /// Returns false, leaving a grid that must not be queried, when its references would
     /// exceed `maxReferences`.
     bool build(const TriangleInput& triangles, const AreaLight& light, const Box& receivers,

@@ -84,9 +84,10 @@ struct SoftPacket {
 
 /// Any-hit for every ray of the packet against the grid's triangles other than `exclude`
 /// (alpha-masked triangles are holes where their mask says so); sets occluded[]. The triangles
-/// `testFirst` (listed in the grid, or not: they are tested all the same) are tested before the
-/// walk: the blockers of the previous pixel, which block most rays of the next one in an
-/// umbra. With `regular` (and `regularFace`), also counts the rays' cells in those grids.
+/// `testFirst`, which must be listed in the grid (in a cell or on the near list: only those have
+/// a setup), are tested before the walk: the blockers of the previous pixel, which block most
+/// rays of the next one in an umbra. With `regular` (and `regularFace`), also counts the rays'
+/// cells in those grids.
 void traceSoftPacket(const SoftGrid& grid, const TriangleInput& triangles, std::uint32_t exclude,
                      SoftPacket& packet, SoftScratch& scratch, const RegularGridCount* regular,
                      const RegularGridCount* regularFace = nullptr,
